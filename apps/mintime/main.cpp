@@ -1,0 +1,29 @@
+// mintime command-line tool: parses, dispatches, prints. The numerics live in the libraries.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "mintime/core/error.hpp"
+#include "reproduce_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"mintime: minimum-time motion of robot manipulators"};
+  app.set_version_flag("--version", std::string("mintime ") + MINTIME_VERSION);
+  app.require_subcommand(1);
+  const auto reproduce = mintime::cli::add_reproduce_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    const int code = reproduce();
+    if (code >= 0) return code;
+  } catch (const mintime::InvalidArgument& e) {
+    std::cerr << "mintime: invalid input: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "mintime: " << e.what() << "\n";
+    return 4;
+  }
+  return 0;
+}

@@ -1,0 +1,79 @@
+#include "reproduce_command.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "mintime/io/atomic_file.hpp"
+#include "mintime/reproduce/fanni.hpp"
+#include "mintime/reproduce/reproduction_files.hpp"
+
+namespace mintime::cli {
+namespace {
+
+struct ReproduceArguments {
+  std::string paper;
+  std::string json;
+  std::string out;
+  bool no_plots = false;
+  bool no_tuning = false;
+  bool quiet = false;
+};
+
+std::string script_dir() {
+  if (const char* env = std::getenv("MINTIME_SCRIPT_DIR")) return env;
+  return MINTIME_SCRIPT_DIR;
+}
+
+/// Runs the plotting script on the CSV files; false when Python or matplotlib is missing.
+bool plot(const std::string& paper, const std::string& dir) {
+  const std::string command = "python3 '" + script_dir() + "/plot_reproduction.py' " + paper +
+                              " '" + dir + "'";
+  return std::system(command.c_str()) == 0;
+}
+
+int run(const ReproduceArguments& args) {
+  reproduce::FanniSettings settings;
+  settings.tune_gains = !args.no_tuning;
+  const reproduce::Reproduction reproduction = reproduce::reproduce_fanni(settings);
+  if (!args.quiet) {
+    std::cout << reproduction.title << "\n\n" << io::records_to_text(reproduction.records);
+  }
+  const std::string out = args.out.empty() ? "results/" + args.paper : args.out;
+  const auto written = reproduce::write_reproduction(reproduction, out);
+  if (!args.json.empty()) io::write_file_atomically(args.json, io::records_to_json(reproduction.records));
+  if (!args.quiet) {
+    std::cout << "\nwrote " << written.size() << " files to " << out << "/";
+    if (!args.json.empty()) std::cout << " and " << args.json;
+    std::cout << "\n";
+  }
+  if (!args.no_plots) {
+    if (!plot(args.paper, out)) {
+      std::cerr << "mintime: the figures could not be drawn (python3 with matplotlib is needed; "
+                   "--no-plots skips them)\n";
+      return 3;
+    }
+    if (!args.quiet) std::cout << "figures in " << out << "/\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> add_reproduce_command(CLI::App& app) {
+  auto args = std::make_shared<ReproduceArguments>();
+  CLI::App* sub = app.add_subcommand("reproduce", "Print a paper's published numbers beside ours");
+  sub->add_option("paper", args->paper, "Which paper")
+      ->required()
+      ->check(CLI::IsMember({"fanni"}));
+  sub->add_option("--json", args->json, "Also write the records as JSON to this file");
+  sub->add_option("--out", args->out, "Directory for CSV, records and figures (results/<paper>)");
+  sub->add_flag("--no-plots", args->no_plots, "Do not draw the figures");
+  sub->add_flag("--no-tuning", args->no_tuning, "Skip the settling-time optimisations");
+  sub->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
+  return [sub, args]() { return sub->parsed() ? run(*args) : -1; };
+}
+
+}  // namespace mintime::cli

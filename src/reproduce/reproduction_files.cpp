@@ -1,0 +1,27 @@
+#include "mintime/reproduce/reproduction_files.hpp"
+
+#include <system_error>
+
+#include "mintime/core/error.hpp"
+#include "mintime/io/atomic_file.hpp"
+
+namespace mintime::reproduce {
+
+std::vector<std::filesystem::path> write_reproduction(const Reproduction& reproduction,
+                                                      const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw IoError("cannot create directory " + dir.string() + ": " + ec.message());
+  std::vector<std::filesystem::path> written;
+  for (const Series& series : reproduction.series) {
+    written.push_back(dir / (series.name + ".csv"));
+    io::write_file_atomically(written.back(), series.table.to_csv());
+  }
+  written.push_back(dir / "records.json");
+  io::write_file_atomically(written.back(), io::records_to_json(reproduction.records));
+  written.push_back(dir / "records.txt");
+  io::write_file_atomically(written.back(), io::records_to_text(reproduction.records));
+  return written;
+}
+
+}  // namespace mintime::reproduce

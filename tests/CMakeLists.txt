@@ -1,0 +1,30 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(mintime_test_support INTERFACE)
+target_include_directories(mintime_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# mintime_test(<name> LABEL <label> SOURCES ... LIBS ...): one GoogleTest binary, its tests
+# registered individually with CTest and labelled.
+function(mintime_test name)
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} mintime_test_support GTest::gtest_main)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(GLOB core_tests CONFIGURE_DEPENDS core/test_*.cpp)
+mintime_test(test_core LABEL unit SOURCES ${core_tests} LIBS mintime::core)
+file(GLOB ode_tests CONFIGURE_DEPENDS ode/test_*.cpp)
+mintime_test(test_ode LABEL unit SOURCES ${ode_tests} LIBS mintime::ode Boost::boost)
+file(GLOB models_tests CONFIGURE_DEPENDS models/test_*.cpp)
+mintime_test(test_models LABEL unit SOURCES ${models_tests} LIBS mintime::models mintime::ode)
+file(GLOB ocp_tests CONFIGURE_DEPENDS ocp/test_*.cpp)
+mintime_test(test_ocp LABEL unit SOURCES ${ocp_tests} LIBS mintime::ocp mintime::ode)
+file(GLOB control_tests CONFIGURE_DEPENDS control/test_*.cpp)
+mintime_test(test_control LABEL unit SOURCES ${control_tests} LIBS mintime::control)
+file(GLOB io_tests CONFIGURE_DEPENDS io/test_*.cpp)
+mintime_test(test_io LABEL unit SOURCES ${io_tests} LIBS mintime::io nlohmann_json::nlohmann_json)
+file(GLOB reproduce_tests CONFIGURE_DEPENDS reproduce/test_*.cpp)
+mintime_test(test_reproduce LABEL paper SOURCES ${reproduce_tests} LIBS mintime::reproduce)

@@ -1,0 +1,75 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "mintime/core/error.hpp"
+#include "mintime/io/atomic_file.hpp"
+#include "mintime/io/csv_table.hpp"
+#include "mintime/io/reproduction_record.hpp"
+
+namespace mintime::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(CsvTable, RoundTripPrecision) {
+  CsvTable table{{"t", "y"}, {}};
+  table.add_row({0.1, 1.0 / 3.0});
+  const std::string csv = table.to_csv();
+  EXPECT_EQ(csv.substr(0, 4), "t,y\n");
+  const double y = std::stod(csv.substr(csv.find(',', 4) + 1));
+  EXPECT_EQ(y, 1.0 / 3.0);
+  EXPECT_THROW(table.add_row({1.0}), InvalidArgument);
+}
+
+TEST(ReproductionRecord, JsonHasTheAgreedFieldsAndNulls) {
+  const std::vector<ReproductionRecord> records{
+      {"t_f", 0.1125, 0.11247721473490702, "s", 0.005, "note"},
+      {"extra", std::nullopt, std::nan(""), "-", std::nullopt, ""}};
+  const auto json = nlohmann::json::parse(records_to_json(records));
+  ASSERT_EQ(json.size(), 2u);
+  EXPECT_EQ(json[0]["quantity"], "t_f");
+  EXPECT_EQ(json[0]["published"].get<double>(), 0.1125);
+  EXPECT_EQ(json[0]["computed"].get<double>(), 0.11247721473490702);  // full precision
+  EXPECT_EQ(json[0]["unit"], "s");
+  EXPECT_EQ(json[0]["tolerance"].get<double>(), 0.005);
+  EXPECT_EQ(json[0]["note"], "note");
+  EXPECT_TRUE(json[1]["published"].is_null());
+  EXPECT_TRUE(json[1]["computed"].is_null());
+  EXPECT_TRUE(json[1]["tolerance"].is_null());
+  EXPECT_NEAR(records[0].relative_difference(), (0.11247721473490702 - 0.1125) / 0.1125, 1e-15);
+  EXPECT_NE(records_to_text(records).find("-0.02%"), std::string::npos);
+}
+
+TEST(AtomicFile, WritesWholeAndReplaces) {
+  const fs::path dir = fs::temp_directory_path() / "mintime_test_atomic";
+  fs::create_directories(dir);
+  const fs::path file = dir / "out.txt";
+  write_file_atomically(file, "first");
+  write_file_atomically(file, "second");
+  EXPECT_EQ(read(file), "second");
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 1);  // no temporary left behind
+  fs::remove_all(dir);
+}
+
+TEST(AtomicFile, MissingDirectoryIsAnErrorAndWritesNothing) {
+  const fs::path file = fs::temp_directory_path() / "mintime_no_such_dir" / "x.txt";
+  EXPECT_THROW(write_file_atomically(file, "x"), IoError);
+  EXPECT_FALSE(fs::exists(file));
+}
+
+}  // namespace
+}  // namespace mintime::io
