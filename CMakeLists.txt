@@ -46,9 +46,15 @@ if(MINTIME_BUILD_APPS)
   add_subdirectory(apps/mintime)
 endif()
 
+option(MINTIME_BUILD_EXAMPLES "Build the numbered examples" ON)
+
 if(MINTIME_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(MINTIME_BUILD_EXAMPLES)
+  add_subdirectory(examples)
 endif()
 
 if(MINTIME_BUILD_BENCHMARKS)

@@ -12,6 +12,7 @@ function(mintime_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} mintime_test_support GTest::gtest_main)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+  set_property(GLOBAL APPEND PROPERTY MINTIME_TEST_BINARIES ${name})
 endfunction()
 
 file(GLOB core_tests CONFIGURE_DEPENDS core/test_*.cpp)
@@ -28,3 +29,36 @@ file(GLOB io_tests CONFIGURE_DEPENDS io/test_*.cpp)
 mintime_test(test_io LABEL unit SOURCES ${io_tests} LIBS mintime::io nlohmann_json::nlohmann_json)
 file(GLOB reproduce_tests CONFIGURE_DEPENDS reproduce/test_*.cpp)
 mintime_test(test_reproduce LABEL paper SOURCES ${reproduce_tests} LIBS mintime::reproduce)
+
+# The command-line tool, end to end (label "cli").
+if(MINTIME_BUILD_APPS)
+  set(cli $<TARGET_FILE:mintime>)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/cli_fanni)
+  find_program(MINTIME_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(NOT MINTIME_TEST_PYTHON)
+    find_program(MINTIME_TEST_PYTHON NAMES python3 REQUIRED)
+  endif()
+  add_test(NAME cli.version COMMAND ${cli} --version)
+  set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "mintime ${PROJECT_VERSION}")
+  add_test(NAME cli.reproduce_fanni
+           COMMAND ${cli} reproduce fanni --out ${out} --json ${out}.json)
+  add_test(NAME cli.reproduce_fanni_files
+           COMMAND ${MINTIME_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_reproduction.py
+                   ${out}.json ${out} 12)
+  set_tests_properties(cli.reproduce_fanni_files PROPERTIES DEPENDS cli.reproduce_fanni)
+  set_tests_properties(cli.reproduce_fanni cli.reproduce_fanni_files PROPERTIES
+                       LABELS cli RESOURCE_LOCK cli_fanni)
+  # Exit codes: 2 for a command line that does not parse, 4 for a file that cannot be written.
+  foreach(case "unknown_paper|2|reproduce nosuch"
+               "no_subcommand|2|"
+               "unknown_option|2|reproduce fanni --bogus"
+               "unwritable_json|4|reproduce fanni --no-plots --no-tuning -q --out ${out}_x --json /nonexistent/dir/r.json")
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 name)
+    list(GET parts 1 code)
+    list(GET parts 2 arguments)
+    add_test(NAME cli.${name}
+             COMMAND sh -c "\"$0\" ${arguments}; test $? -eq ${code}" ${cli})
+    set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+  endforeach()
+endif()

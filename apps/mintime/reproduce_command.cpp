@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -27,10 +28,21 @@ std::string script_dir() {
   return MINTIME_SCRIPT_DIR;
 }
 
+/// Debian's interpreter, where python3-matplotlib lives, unless MINTIME_PYTHON says otherwise.
+std::string python() {
+  if (const char* env = std::getenv("MINTIME_PYTHON")) return env;
+  return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+}
+
 /// Runs the plotting script on the CSV files; false when Python or matplotlib is missing.
-bool plot(const std::string& paper, const std::string& dir) {
-  const std::string command = "python3 '" + script_dir() + "/plot_reproduction.py' " + paper +
-                              " '" + dir + "'";
+bool plot(const std::string& paper, const std::string& dir, bool quiet) {
+  const std::string script = script_dir() + "/plot_reproduction.py";
+  if (!std::filesystem::exists(script)) {
+    std::cerr << "mintime: plot script not found: " << script << " (set MINTIME_SCRIPT_DIR)\n";
+    return false;
+  }
+  const std::string command = "'" + python() + "' '" + script + "' " + paper + " '" + dir + "'" +
+                              (quiet ? " > /dev/null" : "");
   return std::system(command.c_str()) == 0;
 }
 
@@ -50,7 +62,7 @@ int run(const ReproduceArguments& args) {
     std::cout << "\n";
   }
   if (!args.no_plots) {
-    if (!plot(args.paper, out)) {
+    if (!plot(args.paper, out, args.quiet)) {
       std::cerr << "mintime: the figures could not be drawn (python3 with matplotlib is needed; "
                    "--no-plots skips them)\n";
       return 3;

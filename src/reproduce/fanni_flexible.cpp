@@ -72,8 +72,13 @@ void flexible_arm(const FanniSettings& s, Reproduction& out) {
   const control::OptimalPolePd pole = control::optimal_pole_pd(arm);
   const control::PdGains g = pole.gains();
   const std::string how = pole.closed_form ? "eqs 17-18" : "triple root, b1^2/b0^2 > 4";
-  add_record(out, "optimal-pole PD: k = k_v", 69.0, g.k, "N m s/rad", 0.005, how);
-  add_record(out, "optimal-pole PD: rho = k_p/k_v", 145.0, g.rho, "1/s", 0.005, how);
+  // The printed k and rho are rounded (the triple root is ill-conditioned: the printed pair puts
+  // the poles far from the printed poles), so they are compared through k_p = k rho.
+  const std::string rounded = how + "; printed value rounded, compared through k_p";
+  add_record(out, "optimal-pole PD: k = k_v", 69.0, g.k, "N m s/rad", std::nullopt, rounded);
+  add_record(out, "optimal-pole PD: rho = k_p/k_v", 145.0, g.rho, "1/s", std::nullopt, rounded);
+  add_record(out, "optimal-pole PD: k_p = k rho", 69.0 * 145.0, pole.kp, "N m/rad", 0.005,
+             "published value is the product of the printed k and rho");
   add_record(out, "optimal-pole PD: fast pole", -834.0, pole.poles[0].real(), "1/s", 0.005);
   add_record(out, "optimal-pole PD: real part of the triple pole", -519.0, pole.poles[2].real(),
              "1/s", 0.005, "published as -519 +- 0.4i and -519");

@@ -59,7 +59,8 @@ TEST(Fanni, OptimalPoleGainsArePrintedRounded) {
   const double rho = computed("optimal-pole PD: rho = k_p/k_v");
   EXPECT_NEAR(k, 69.69, 0.01);
   EXPECT_NEAR(rho, 143.36, 0.01);
-  EXPECT_NEAR(k * rho, 69.0 * 145.0, 0.005 * 69.0 * 145.0);
+  expect_published("optimal-pole PD: k_p = k rho", 69.0 * 145.0, 0.005);
+  EXPECT_NEAR(computed("optimal-pole PD: k_p = k rho"), k * rho, 1e-9 * k * rho);
   const auto arm = models::FlexibleArm::from_data(FanniSettings{}.arm);
   const auto printed = control::closed_loop_poles(arm, 69.0 * 145.0, 69.0);
   EXPECT_GT(std::abs(printed[3].real() - -519.0), 100.0);

@@ -1,0 +1,12 @@
+# Google Benchmark programs: closed-loop simulation and gain tuning of paper 003's flexible arm
+# (bench_closed_loop) and the whole paper 003 reproduction (bench_reproduce).
+find_package(benchmark REQUIRED)
+
+function(mintime_benchmark name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} benchmark::benchmark_main)
+  target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic)
+endfunction()
+
+mintime_benchmark(bench_closed_loop mintime::control)
+mintime_benchmark(bench_reproduce mintime::reproduce)

@@ -1,0 +1,12 @@
+# Numbered runnable examples; CTest runs each one (label "example").
+file(GLOB examples CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/[0-9]*.cpp)
+foreach(source ${examples} ${CMAKE_CURRENT_SOURCE_DIR}/papers/fanni/reproduce_fanni.cpp)
+  get_filename_component(name ${source} NAME_WE)
+  set(target example_${name})
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE mintime::reproduce)
+  if(MINTIME_BUILD_TESTS)
+    add_test(NAME example.${name} COMMAND ${target})
+    set_tests_properties(example.${name} PROPERTIES LABELS example)
+  endif()
+endforeach()

@@ -1,0 +1,39 @@
+"""Checks what `mintime reproduce <paper> --out DIR --json FILE` wrote: the records' schema, that
+every record with a tolerance meets it, the CSV headers and the figures."""
+import json
+import math
+import os
+import sys
+
+FIELDS = {"quantity", "published", "computed", "unit", "tolerance", "note"}
+
+
+def main(json_path, out_dir, min_figures):
+    with open(json_path) as f:
+        records = json.load(f)
+    assert isinstance(records, list) and records, "records must be a non-empty list"
+    for r in records:
+        assert set(r) == FIELDS, f"record fields {sorted(r)}"
+        if r["tolerance"] is not None:
+            p, c = r["published"], r["computed"]
+            assert p is not None and c is not None, r["quantity"]
+            assert abs(c - p) <= r["tolerance"] * abs(p), f"{r['quantity']}: {c} vs {p}"
+    with open(os.path.join(out_dir, "records.json")) as f:
+        assert json.load(f) == records, "records.json differs from --json output"
+    csvs = [n for n in os.listdir(out_dir) if n.endswith(".csv")]
+    assert csvs, "no CSV written"
+    for name in csvs:
+        with open(os.path.join(out_dir, name)) as f:
+            assert f.readline().strip() == "t,y1,y2,u", name
+            row = [float(v) for v in f.readline().split(",")]
+            assert all(math.isfinite(v) for v in row), name
+    pngs = [n for n in os.listdir(out_dir) if n.endswith(".png")]
+    assert len(pngs) >= min_figures, f"only {len(pngs)} figures"
+    for name in pngs:
+        with open(os.path.join(out_dir, name), "rb") as f:
+            assert f.read(8) == b"\x89PNG\r\n\x1a\n", name
+    print(f"{len(records)} records, {len(csvs)} CSV files, {len(pngs)} figures: ok")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2], int(sys.argv[3]))
