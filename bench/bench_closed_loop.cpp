@@ -38,8 +38,8 @@ struct Run {
   control::ResponseSummary summary;
 };
 
-Run run(const models::ControlledSystem& plant, control::FeedbackLaw& law,
-        const Eigen::VectorXd& x0, double sampling_period = 0.0) {
+Run run(const models::ControlledSystem& plant, control::FeedbackLaw& law, const Eigen::VectorXd& x0,
+        double sampling_period = 0.0) {
   control::SimulationOptions options;
   options.duration = duration;
   options.sampling_period = sampling_period;

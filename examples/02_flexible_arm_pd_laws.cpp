@@ -29,9 +29,11 @@ int main() {
   control::SimulationOptions options;
   options.duration = 6.0 * design.bang_bang.travel_time;
   std::printf("%-16s %12s %12s\n", "law", "2% t_s [s]", "overshoot %");
-  const std::pair<const char*, control::FeedbackLaw*> laws[] = {
-      {"bang-bang", &bang_bang}, {"double-line PD", &double_line}, {"single-line PD", &single_line},
-      {"rigid PD", &rigid},      {"optimal-pole PD", &optimal_pole}};
+  const std::pair<const char*, control::FeedbackLaw*> laws[] = {{"bang-bang", &bang_bang},
+                                                                {"double-line PD", &double_line},
+                                                                {"single-line PD", &single_line},
+                                                                {"rigid PD", &rigid},
+                                                                {"optimal-pole PD", &optimal_pole}};
   for (auto [name, law] : laws) {
     const auto result = control::simulate(plant, *law, arm.rest_state(y0), options);
     const auto summary = control::summarize_response(result, plant, 0.0, 0.02);

@@ -55,7 +55,8 @@ int run(const ReproduceArguments& args) {
   }
   const std::string out = args.out.empty() ? "results/" + args.paper : args.out;
   const auto written = reproduce::write_reproduction(reproduction, out);
-  if (!args.json.empty()) io::write_file_atomically(args.json, io::records_to_json(reproduction.records));
+  if (!args.json.empty())
+    io::write_file_atomically(args.json, io::records_to_json(reproduction.records));
   if (!args.quiet) {
     std::cout << "\nwrote " << written.size() << " files to " << out << "/";
     if (!args.json.empty()) std::cout << " and " << args.json;
@@ -77,9 +78,7 @@ int run(const ReproduceArguments& args) {
 std::function<int()> add_reproduce_command(CLI::App& app) {
   auto args = std::make_shared<ReproduceArguments>();
   CLI::App* sub = app.add_subcommand("reproduce", "Print a paper's published numbers beside ours");
-  sub->add_option("paper", args->paper, "Which paper")
-      ->required()
-      ->check(CLI::IsMember({"fanni"}));
+  sub->add_option("paper", args->paper, "Which paper")->required()->check(CLI::IsMember({"fanni"}));
   sub->add_option("--json", args->json, "Also write the records as JSON to this file");
   sub->add_option("--out", args->out, "Directory for CSV, records and figures (results/<paper>)");
   sub->add_flag("--no-plots", args->no_plots, "Do not draw the figures");

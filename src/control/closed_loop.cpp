@@ -83,11 +83,10 @@ void run_continuous(const models::ControlledSystem& plant, Loop& loop, Eigen::Ve
         loop.rates(t, xs, loop.feedback(t, xs), dx);
       },
       plant.state_dim(), options.integrator);
-  const ode::Event mode_event{
-      [&](double t, const Eigen::Ref<const Eigen::VectorXd>& xs) {
-        return loop.law().mode_switch(t, loop.output(xs));
-      },
-      ode::Crossing::falling};
+  const ode::Event mode_event{[&](double t, const Eigen::Ref<const Eigen::VectorXd>& xs) {
+                                return loop.law().mode_switch(t, loop.output(xs));
+                              },
+                              ode::Crossing::falling};
   const auto observer = [&](double t, const Eigen::Ref<const Eigen::VectorXd>& xs) {
     loop.record(t, xs, loop.feedback(t, xs));
   };
@@ -142,8 +141,8 @@ void run_sampled(const models::ControlledSystem& plant, Loop& loop, Eigen::Vecto
     held = loop.feedback(t, x);
     loop.record(t, x, held);
     integrator.initialize(t, x);
-    const ode::RunResult run = integrator.run(std::min((k + 1) * period, options.duration), {},
-                                              observer);
+    const ode::RunResult run =
+        integrator.run(std::min((k + 1) * period, options.duration), {}, observer);
     result.steps += run.steps;
     x = integrator.state();
     if (run.status != Status::success) {

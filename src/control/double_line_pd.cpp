@@ -8,9 +8,7 @@ namespace mintime::control {
 
 DoubleLinePd::DoubleLinePd(double k, double rho1, double rho2, ocp::PhasePoint midpoint,
                            double y1_0, double bound)
-    : first_({k, rho1}, bound, midpoint.y1, midpoint.y2),
-      second_({k, rho2}, bound),
-      y1_0_(y1_0) {
+    : first_({k, rho1}, bound, midpoint.y1, midpoint.y2), second_({k, rho2}, bound), y1_0_(y1_0) {
   check::non_zero("DoubleLinePd y1_0", y1_0);
 }
 

@@ -13,7 +13,7 @@ TuningResult tune_pd_gains(const std::function<double(const PdGains&)>& objectiv
   if (!objective) throw InvalidArgument("tune_pd_gains: objective is empty");
   start.validate();
   check::positive("TuningOptions.initial_step", options.initial_step);
-  check::positive("TuningOptions.relative_tolerance", options.relative_tolerance);
+  check::positive("TuningOptions.gain_tolerance", options.gain_tolerance);
   if (options.max_evaluations <= 0)
     throw InvalidArgument("TuningOptions.max_evaluations: expected > 0");
 
@@ -32,8 +32,8 @@ TuningResult tune_pd_gains(const std::function<double(const PdGains&)>& objectiv
   // Search variables: (log k, log rho), or log rho alone.
   const auto f = [](unsigned n, const double* z, double*, void* data) -> double {
     auto& c = *static_cast<Context*>(data);
-    const PdGains gains = n == 2 ? PdGains{std::exp(z[0]), std::exp(z[1])}
-                                 : PdGains{c.fixed_k, std::exp(z[0])};
+    const PdGains gains =
+        n == 2 ? PdGains{std::exp(z[0]), std::exp(z[1])} : PdGains{c.fixed_k, std::exp(z[0])};
     const double value = (*c.objective)(gains);
     ++c.result->evaluations;
     if (!std::isfinite(value)) return std::numeric_limits<double>::max();
@@ -50,11 +50,12 @@ TuningResult tune_pd_gains(const std::function<double(const PdGains&)>& objectiv
   const unsigned n = options.tune_k ? 2 : 1;
   nlopt::opt opt(algorithm, n);
   opt.set_min_objective(f, &context);
-  opt.set_xtol_rel(options.relative_tolerance);
+  opt.set_xtol_abs(options.gain_tolerance);
   opt.set_maxeval(options.max_evaluations);
   opt.set_initial_step(std::vector<double>(n, std::log1p(options.initial_step)));
-  std::vector<double> z = options.tune_k ? std::vector<double>{std::log(start.k), std::log(start.rho)}
-                                         : std::vector<double>{std::log(start.rho)};
+  std::vector<double> z = options.tune_k
+                              ? std::vector<double>{std::log(start.k), std::log(start.rho)}
+                              : std::vector<double>{std::log(start.rho)};
   double best = 0.0;
   try {
     const nlopt::result code = opt.optimize(z, best);

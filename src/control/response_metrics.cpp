@@ -105,9 +105,8 @@ double settling_time(const ScalarSignal& s, double target, double move, double f
       const double edge = va > target ? target + band : target - band;
       auto f = [&](double t) { return segment_value(s, j, t) - edge; };
       std::uintmax_t iterations = 200;
-      auto root = boost::math::tools::toms748_solve(f, a, b, f(a), f(b),
-                                                    boost::math::tools::eps_tolerance<double>(50),
-                                                    iterations);
+      auto root = boost::math::tools::toms748_solve(
+          f, a, b, f(a), f(b), boost::math::tools::eps_tolerance<double>(50), iterations);
       return 0.5 * (root.first + root.second);
     }
   }

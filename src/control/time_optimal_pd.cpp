@@ -34,8 +34,8 @@ void check_sampling_limits(const PdGains& gains, double gain, double sampling_pe
     throw InvalidArgument(message.str());
   }
   if (!(gains.rho < rho_limit)) {
-    message << "PD ratio rho: expected rho < 2/T = " << rho_limit << " 1/s for T = "
-            << sampling_period << " s (eq 5), got " << gains.rho
+    message << "PD ratio rho: expected rho < 2/T = " << rho_limit
+            << " 1/s for T = " << sampling_period << " s (eq 5), got " << gains.rho
             << "; shorten the sampling period";
     throw InvalidArgument(message.str());
   }

@@ -4,13 +4,20 @@ namespace mintime {
 
 std::string_view to_string(Status status) {
   switch (status) {
-    case Status::success: return "success";
-    case Status::max_iterations: return "max_iterations";
-    case Status::max_steps: return "max_steps";
-    case Status::step_size_underflow: return "step_size_underflow";
-    case Status::not_settled: return "not_settled";
-    case Status::not_converged: return "not_converged";
-    case Status::numerical_failure: return "numerical_failure";
+    case Status::success:
+      return "success";
+    case Status::max_iterations:
+      return "max_iterations";
+    case Status::max_steps:
+      return "max_steps";
+    case Status::step_size_underflow:
+      return "step_size_underflow";
+    case Status::not_settled:
+      return "not_settled";
+    case Status::not_converged:
+      return "not_converged";
+    case Status::numerical_failure:
+      return "numerical_failure";
   }
   return "unknown";
 }

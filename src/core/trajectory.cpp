@@ -65,8 +65,8 @@ void Trajectory::require_inside(double t) const {
   if (!(t >= times_.front() && t <= times_.back())) {
     std::ostringstream message;
     message.precision(17);
-    message << "Trajectory: t expected in [" << times_.front() << ", " << times_.back()
-            << "], got " << t;
+    message << "Trajectory: t expected in [" << times_.front() << ", " << times_.back() << "], got "
+            << t;
     throw InvalidArgument(message.str());
   }
 }
@@ -83,7 +83,8 @@ std::size_t Trajectory::segment(double t) const {
 
 Eigen::VectorXd Trajectory::state(double t) const {
   const std::size_t i = segment(t);
-  if (times_.size() == 1 || times_[i + 1] == times_[i]) return state_at(std::min(i + 1, size() - 1));
+  if (times_.size() == 1 || times_[i + 1] == times_[i])
+    return state_at(std::min(i + 1, size() - 1));
   const HermiteSegment segment{times_[i], times_[i + 1]};
   return segment.value(t, state_at(i), rate_at(i), state_at(i + 1), rate_at(i + 1));
 }
@@ -97,7 +98,8 @@ Eigen::VectorXd Trajectory::rate(double t) const {
 
 Eigen::VectorXd Trajectory::control(double t) const {
   const std::size_t i = segment(t);
-  if (times_.size() == 1 || times_[i + 1] == times_[i]) return control_at(std::min(i + 1, size() - 1));
+  if (times_.size() == 1 || times_[i + 1] == times_[i])
+    return control_at(std::min(i + 1, size() - 1));
   const double w = (t - times_[i]) / (times_[i + 1] - times_[i]);
   return (1.0 - w) * control_at(i) + w * control_at(i + 1);
 }

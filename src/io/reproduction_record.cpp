@@ -37,7 +37,7 @@ std::string records_to_json(const std::vector<ReproductionRecord>& records) {
 std::string records_to_text(const std::vector<ReproductionRecord>& records) {
   std::string out;
   char line[512];
-  std::snprintf(line, sizeof line, "%-46s %13s %13s %9s  %-7s %s\n", "quantity", "published",
+  std::snprintf(line, sizeof line, "%-56s %13s %13s %9s  %-9s %s\n", "quantity", "published",
                 "computed", "rel.diff", "unit", "note");
   out += line;
   for (const auto& r : records) {
@@ -45,7 +45,7 @@ std::string records_to_text(const std::vector<ReproductionRecord>& records) {
     if (r.published) std::snprintf(published, sizeof published, "%.6g", *r.published);
     const double d = r.relative_difference();
     if (std::isfinite(d)) std::snprintf(difference, sizeof difference, "%+.2f%%", 100.0 * d);
-    std::snprintf(line, sizeof line, "%-46s %13s %13.6g %9s  %-7s %s\n", r.quantity.c_str(),
+    std::snprintf(line, sizeof line, "%-56s %13s %13.6g %9s  %-9s %s\n", r.quantity.c_str(),
                   published, r.computed, difference, r.unit.c_str(), r.note.c_str());
     out += line;
   }

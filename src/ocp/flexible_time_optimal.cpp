@@ -8,8 +8,8 @@
 
 namespace mintime::ocp {
 
-Eigen::Vector4d propagate_modal(const models::FlexibleArm& arm, const Eigen::Vector4d& x,
-                                double u, double t) {
+Eigen::Vector4d propagate_modal(const models::FlexibleArm& arm, const Eigen::Vector4d& x, double u,
+                                double t) {
   const double w = arm.omega, c = std::cos(w * t), s = std::sin(w * t);
   Eigen::Vector4d next;
   next[0] = 0.5 * u * arm.b0 * t * t + x[1] * t + x[0];

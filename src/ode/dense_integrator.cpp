@@ -17,9 +17,12 @@ using Stepper = odeint::result_of::make_dense_output<odeint::runge_kutta_dopri5<
 bool crossed(Crossing crossing, double before, double after) {
   if (before == 0.0) return false;  // a run that starts on an event does not fire it again
   switch (crossing) {
-    case Crossing::rising: return before < 0.0 && after >= 0.0;
-    case Crossing::falling: return before > 0.0 && after <= 0.0;
-    case Crossing::any: return (before < 0.0) != (after < 0.0) || after == 0.0;
+    case Crossing::rising:
+      return before < 0.0 && after >= 0.0;
+    case Crossing::falling:
+      return before > 0.0 && after <= 0.0;
+    case Crossing::any:
+      return (before < 0.0) != (after < 0.0) || after == 0.0;
   }
   return false;
 }
@@ -78,8 +81,12 @@ DenseIntegrator::~DenseIntegrator() = default;
 DenseIntegrator::DenseIntegrator(DenseIntegrator&&) noexcept = default;
 DenseIntegrator& DenseIntegrator::operator=(DenseIntegrator&&) noexcept = default;
 
-int DenseIntegrator::dim() const { return impl_->dim; }
-double DenseIntegrator::time() const { return impl_->t; }
+int DenseIntegrator::dim() const {
+  return impl_->dim;
+}
+double DenseIntegrator::time() const {
+  return impl_->t;
+}
 Eigen::Map<const Eigen::VectorXd> DenseIntegrator::state() const {
   return {impl_->x.data(), impl_->dim};
 }

@@ -27,8 +27,8 @@ void flexible_arm(const FanniSettings& s, Reproduction& out) {
       {0.15888, -5.2694}, {0.15708, -5.0445}, {0.15528, -5.2694}};
   for (int i = 0; i < 3; ++i) {
     const std::string name = "flexible: s" + std::to_string(i + 1);
-    add_record(out, name + " y1 (eq 14)", published_points[i][0], bb.switching_points[i].y1,
-               "rad", 0.005);
+    add_record(out, name + " y1 (eq 14)", published_points[i][0], bb.switching_points[i].y1, "rad",
+               0.005);
     add_record(out, name + " y2 (eq 14)", published_points[i][1], bb.switching_points[i].y2,
                "rad/s", 0.005);
   }
@@ -64,8 +64,8 @@ void flexible_arm(const FanniSettings& s, Reproduction& out) {
   for (const Case& c : cases) {
     const Response r = run_response(plant, *c.law, x0, s.flexible_duration, s.band);
     add_record(out, c.quantity, c.published, r.summary.settling_time, "s", 0.01,
-               "k = " + std::to_string(k) + ", overshoot " +
-                   std::to_string(r.summary.overshoot_percent) + " %");
+               "k = " + format_number(k) + ", overshoot " +
+                   format_number(r.summary.overshoot_percent, 3) + " %");
     out.series.push_back(response_series(c.name, c.quantity, r, plant, s.csv_points));
   }
 
@@ -85,7 +85,7 @@ void flexible_arm(const FanniSettings& s, Reproduction& out) {
   control::SaturatedPd optimal_pole_law(g, M);
   const Response r = run_response(plant, optimal_pole_law, x0, s.optimal_pole_duration, s.band);
   add_record(out, "Fig 12: optimal-pole PD 2% t_s", 0.4722, r.summary.settling_time, "s", 0.01,
-             "overshoot " + std::to_string(r.summary.overshoot_percent) + " %");
+             "overshoot " + format_number(r.summary.overshoot_percent, 3) + " %");
   out.series.push_back(
       response_series("flexible_optimal_pole", "optimal-pole PD", r, plant, s.csv_points));
 }

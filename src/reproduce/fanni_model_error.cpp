@@ -18,7 +18,9 @@ models::FlexibleArm perturbed(const models::FlexibleArm& nominal, double error) 
   return arm;
 }
 
-std::string percent(double fraction) { return std::to_string(static_cast<int>(100 * fraction + 0.5)); }
+std::string percent(double fraction) {
+  return std::to_string(static_cast<int>(100 * fraction + 0.5));
+}
 
 }  // namespace
 
@@ -69,7 +71,8 @@ void model_error(const FanniSettings& s, Reproduction& out) {
     add_record(out, "Table 2: bang-bang + PD tuned k", 38.4025, tuned.gains.k, "-", std::nullopt,
                "flat optimum: tested as t_s(our gains) <= t_s(published gains)");
     add_record(out, "Table 2: bang-bang + PD tuned rho", 134.5193, tuned.gains.rho, "1/s",
-               std::nullopt, "t_s is flat along a ridge whose rho grows with k: compare at fixed k");
+               std::nullopt,
+               "t_s is flat along a ridge whose rho grows with k: compare at fixed k");
     add_record(out, "Table 2: bang-bang + PD ([6,8]) 2% t_s", 0.1349, tuned.objective, "s", 0.01,
                "Subplex from (k, rho1), " + std::to_string(tuned.evaluations) + " simulations");
     // t_s is flat along a ridge in (k, rho); at the published k the best rho is well defined.
@@ -84,23 +87,23 @@ void model_error(const FanniSettings& s, Reproduction& out) {
   }
 
   // Fig 14: double-line PD under growing error in b0.
-  const double t_nominal =
-      run_response(nominal.state_space(), double_line, nominal.rest_state(s.y1_0),
-                   s.flexible_duration, s.band).summary.settling_time;
+  const double t_nominal = run_response(nominal.state_space(), double_line,
+                                        nominal.rest_state(s.y1_0), s.flexible_duration, s.band)
+                               .summary.settling_time;
   for (double error : s.fig14_b0_errors) {
     const models::FlexibleArm arm = perturbed(nominal, error);
     const models::LinearSystem p = arm.state_space();
-    const Response r = run_response(p, double_line, arm.rest_state(s.y1_0), s.flexible_duration,
-                                    s.band);
+    const Response r =
+        run_response(p, double_line, arm.rest_state(s.y1_0), s.flexible_duration, s.band);
     const double increase = 100.0 * (r.summary.settling_time / t_nominal - 1.0);
     std::optional<double> published;
     if (error == 0.10) published = 5.0;
     if (error == 0.30) published = 18.0;
-    add_record(out, "Fig 14: t_s increase, plant b0 +" + percent(error) + " %", published,
-               increase, "%", std::nullopt, "relative to the error-free double-line t_s");
+    add_record(out, "Fig 14: t_s increase, plant b0 +" + percent(error) + " %", published, increase,
+               "%", std::nullopt, "relative to the error-free double-line t_s");
     out.series.push_back(response_series("fig14_b0_plus" + percent(error),
-                                         "double-line PD, plant b0 +" + percent(error) + " %", r,
-                                         p, s.csv_points));
+                                         "double-line PD, plant b0 +" + percent(error) + " %", r, p,
+                                         s.csv_points));
   }
 }
 

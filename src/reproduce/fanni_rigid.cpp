@@ -15,7 +15,7 @@ namespace {
 struct Table1Column {
   double band;
   const char* label;
-  const char* file;  // series name suffix
+  const char* file;                       // series name suffix
   double k, rho, ts, ts_time_optimal_pd;  // published
 };
 constexpr std::array<Table1Column, 3> kTable1{{
@@ -34,8 +34,8 @@ void rigid_servo(const FanniSettings& s, Reproduction& out) {
   const double rho = control::rigid_time_optimal_rho(servo.gain, servo.input_bound, s.rigid_x1_0);
 
   add_record(out, "rigid: rho (eq 3)", 1.414, rho, "1/s", 0.005);
-  add_record(out, "rigid: bang-bang travel time t_f (eq 6)", std::nullopt, optimal.travel_time,
-             "s", std::nullopt, "2 sqrt(|x1_0|/(b M)); the equation is missing from the text");
+  add_record(out, "rigid: bang-bang travel time t_f (eq 6)", std::nullopt, optimal.travel_time, "s",
+             std::nullopt, "2 sqrt(|x1_0|/(b M)); the equation is missing from the text");
 
   control::BangBangThenPd bang_bang(optimal.schedule);
   const Response open_loop = run_response(plant, bang_bang, x0, s.rigid_duration, s.band);
@@ -45,8 +45,8 @@ void rigid_servo(const FanniSettings& s, Reproduction& out) {
     control::SaturatedPd pd({k, rho}, servo.input_bound);
     const Response r = run_response(plant, pd, x0, s.rigid_duration, s.band);
     const std::string name = "rigid_pd_k" + std::to_string(static_cast<int>(k));
-    out.series.push_back(response_series(name, "rigid servo, time-optimal PD, k = " +
-                                                   std::to_string(k), r, plant, s.csv_points));
+    out.series.push_back(response_series(
+        name, "rigid servo, time-optimal PD, k = " + format_number(k), r, plant, s.csv_points));
   }
 
   const double penalty = 2.0 * s.rigid_duration;
@@ -72,8 +72,8 @@ void rigid_servo(const FanniSettings& s, Reproduction& out) {
                    " simulations");
     control::SaturatedPd pd(tuned.gains, servo.input_bound);
     const Response r = run_response(plant, pd, x0, s.rigid_duration, column.band);
-    out.series.push_back(response_series(
-        std::string("rigid_optimal_") + column.file, tag + "tuned PD", r, plant, s.csv_points));
+    out.series.push_back(response_series(std::string("rigid_optimal_") + column.file,
+                                         tag + "tuned PD", r, plant, s.csv_points));
   }
 }
 

@@ -1,6 +1,7 @@
 #include "response_run.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 namespace mintime::reproduce {
 
@@ -8,8 +9,10 @@ Response run_response(const models::ControlledSystem& plant, control::FeedbackLa
                       const Eigen::VectorXd& x0, double duration, double band) {
   control::SimulationOptions options;
   options.duration = duration;
-  options.integrator.absolute_tolerance = 1e-10;
-  options.integrator.relative_tolerance = 1e-10;
+  // 1e-8 keeps settling times accurate to far more digits than the paper prints (they move by
+  // < 1e-7 s between 1e-8 and 1e-10).
+  options.integrator.absolute_tolerance = 1e-8;
+  options.integrator.relative_tolerance = 1e-8;
   Response response{control::simulate(plant, law, x0, options), {}};
   response.summary = control::summarize_response(response.result, plant, 0.0, band);
   return response;
@@ -29,6 +32,12 @@ Series response_series(std::string name, std::string description, const Response
   return series;
 }
 
+std::string format_number(double value, int digits) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+  return buffer;
+}
+
 double settling_or(const Response& response, double penalty) {
   const double t = response.summary.settling_time;
   return std::isfinite(t) && response.result.status == Status::success ? t : penalty;
@@ -37,8 +46,8 @@ double settling_or(const Response& response, double penalty) {
 void add_record(Reproduction& reproduction, std::string quantity, std::optional<double> published,
                 double computed, std::string unit, std::optional<double> tolerance,
                 std::string note) {
-  reproduction.records.push_back({std::move(quantity), published, computed, std::move(unit),
-                                  tolerance, std::move(note)});
+  reproduction.records.push_back(
+      {std::move(quantity), published, computed, std::move(unit), tolerance, std::move(note)});
 }
 
 }  // namespace mintime::reproduce

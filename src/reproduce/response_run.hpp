@@ -26,6 +26,9 @@ Series response_series(std::string name, std::string description, const Response
 /// Settling time, or `penalty` when the response does not settle (keeps optimisers finite).
 double settling_or(const Response& response, double penalty);
 
+/// Shortest decimal text of a number with `digits` significant digits, e.g. "125", "0.47".
+std::string format_number(double value, int digits = 6);
+
 /// Appends a record.
 void add_record(Reproduction& reproduction, std::string quantity, std::optional<double> published,
                 double computed, std::string unit, std::optional<double> tolerance,

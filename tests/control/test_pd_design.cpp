@@ -97,7 +97,8 @@ TEST(OptimalPolePd, BothBranchesMeetAtRatioFour) {
   const auto at = [&](double ratio) {
     return optimal_pole_pd(models::FlexibleArm::from_data({0.2, Z * ratio, Z, 10.0}));
   };
-  const OptimalPolePd below = at(std::sqrt(5.0) * (1 - 1e-7)), above = at(std::sqrt(5.0) * (1 + 1e-7));
+  const OptimalPolePd below = at(std::sqrt(5.0) * (1 - 1e-7)),
+                      above = at(std::sqrt(5.0) * (1 + 1e-7));
   EXPECT_TRUE(below.closed_form);
   EXPECT_FALSE(above.closed_form);
   EXPECT_NEAR(below.kp, above.kp, 1e-4 * below.kp);

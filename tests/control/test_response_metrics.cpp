@@ -39,8 +39,8 @@ double brute_force_exit(F f, double band, double t_end) {
 }
 
 TEST(SettlingTime, ExponentialDecayHasClosedForm) {
-  const auto s = sample([](double t) { return std::exp(-t); }, [](double t) { return -std::exp(-t); },
-                        10.0, 0.05);
+  const auto s = sample([](double t) { return std::exp(-t); },
+                        [](double t) { return -std::exp(-t); }, 10.0, 0.05);
   for (double fraction : {0.02, 0.01, 0.005})
     EXPECT_NEAR(settling_time(s, 0.0, -1.0, fraction), -std::log(fraction), 1e-6) << fraction;
 }
@@ -70,8 +70,8 @@ TEST(SettlingTime, TargetAndSignConventions) {
   const auto flat = sample([](double) { return 1e-4; }, [](double) { return 0.0; }, 1.0, 0.1);
   EXPECT_EQ(settling_time(flat, 0.0, 1.0, 0.02), 0.0);
   // Outside at the end: not settled.
-  const auto slow = sample([](double t) { return std::exp(-t); }, [](double t) { return -std::exp(-t); },
-                           2.0, 0.1);
+  const auto slow = sample([](double t) { return std::exp(-t); },
+                           [](double t) { return -std::exp(-t); }, 2.0, 0.1);
   EXPECT_TRUE(std::isnan(settling_time(slow, 0.0, -1.0, 0.02)));
 }
 
@@ -101,8 +101,8 @@ TEST(ControlEffort, PiecewiseLinearIntegralIsExact) {
 }
 
 TEST(Metrics, RejectBadArguments) {
-  const auto s = sample([](double t) { return std::exp(-t); }, [](double t) { return -std::exp(-t); },
-                        10.0, 0.1);
+  const auto s = sample([](double t) { return std::exp(-t); },
+                        [](double t) { return -std::exp(-t); }, 10.0, 0.1);
   EXPECT_THROW(settling_time(s, 0.0, -1.0, -0.02), InvalidArgument);
   EXPECT_THROW(settling_time(s, 0.0, -1.0, 1.5), InvalidArgument);
   EXPECT_THROW(settling_time(s, 0.0, 0.0, 0.02), InvalidArgument);

@@ -113,8 +113,7 @@ TEST(FlexibleRestToRest, RestToRestOnRandomArms) {
     const double scale = std::abs(move) / arm.b0;
     EXPECT_LT(std::abs(x[0]), 1e-9 * scale) << "seed " << seed << " trial " << trial;
     EXPECT_LT(std::abs(x[1]) * r.travel_time, 1e-9 * scale) << "trial " << trial;
-    EXPECT_LT(std::abs(arm.b1 * x[2]) + std::abs(arm.b1 * x[3] / arm.omega),
-              1e-8 * std::abs(move))
+    EXPECT_LT(std::abs(arm.b1 * x[2]) + std::abs(arm.b1 * x[3] / arm.omega), 1e-8 * std::abs(move))
         << "seed " << seed << " trial " << trial;
   }
 }

@@ -14,9 +14,9 @@ namespace {
 // A lightly damped rigid + oscillating mode, the shape of the flexible-arm model.
 Eigen::Matrix4d test_matrix() {
   Eigen::Matrix4d A;
-  A << 0, 1, 0, 0,  //
+  A << 0, 1, 0, 0,    //
       0, -0.3, 0, 0,  //
-      0, 0, 0, 1,  //
+      0, 0, 0, 1,     //
       0, 0, -400.0, -0.8;
   return A;
 }
@@ -96,9 +96,8 @@ TEST(DenseIntegrator, ObserverSeesIncreasingTimesEndingAtTheStop) {
   DenseIntegrator integrator(linear(test_matrix()), 4);
   integrator.initialize(0.0, Eigen::Vector4d(1, 0, 0.1, 0));
   std::vector<double> times;
-  integrator.run(1.0, {}, [&](double t, const Eigen::Ref<const Eigen::VectorXd>&) {
-    times.push_back(t);
-  });
+  integrator.run(1.0, {},
+                 [&](double t, const Eigen::Ref<const Eigen::VectorXd>&) { times.push_back(t); });
   ASSERT_GT(times.size(), 10u);
   for (std::size_t i = 1; i < times.size(); ++i) EXPECT_GT(times[i], times[i - 1]);
   EXPECT_DOUBLE_EQ(times.back(), 1.0);
@@ -127,8 +126,7 @@ TEST(DenseIntegrator, RejectsMisuse) {
   DenseIntegrator integrator(linear(test_matrix()), 4);
   EXPECT_THROW(integrator.run(1.0), InvalidArgument);  // not initialised
   EXPECT_THROW(integrator.initialize(0.0, Eigen::Vector3d(1, 2, 3)), InvalidArgument);
-  EXPECT_THROW(integrator.initialize(0.0, Eigen::Vector4d(1, std::nan(""), 0, 0)),
-               InvalidArgument);
+  EXPECT_THROW(integrator.initialize(0.0, Eigen::Vector4d(1, std::nan(""), 0, 0)), InvalidArgument);
   integrator.initialize(1.0, Eigen::Vector4d(1, 0, 0, 0));
   EXPECT_THROW(integrator.run(0.5), InvalidArgument);
 }

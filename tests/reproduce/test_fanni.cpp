@@ -21,7 +21,9 @@ const io::ReproductionRecord& record(const std::string& quantity) {
   throw std::runtime_error("no record named '" + quantity + "'");
 }
 
-double computed(const std::string& quantity) { return record(quantity).computed; }
+double computed(const std::string& quantity) {
+  return record(quantity).computed;
+}
 
 /// |computed - published| <= tolerance |published|, with the published value written here again
 /// so that a change in the reproduction's table cannot move the goalposts.

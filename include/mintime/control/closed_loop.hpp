@@ -22,9 +22,9 @@ struct SimulationOptions {
 struct ClosedLoopResult {
   Status status = Status::success;
   std::string message;
-  Trajectory trajectory;  ///< plant states, their rates and the applied control
-  long steps = 0;         ///< accepted integrator steps
-  long mode_switches = 0; ///< times the law advanced its mode
+  Trajectory trajectory;   ///< plant states, their rates and the applied control
+  long steps = 0;          ///< accepted integrator steps
+  long mode_switches = 0;  ///< times the law advanced its mode
 };
 
 /// Simulates the plant under the law from state x0 at t = 0.

@@ -13,7 +13,8 @@ struct TuningOptions {
   Algorithm algorithm = Algorithm::subplex;
   /// First simplex size relative to each gain [-]; the search runs in log(k), log(rho).
   double initial_step = 0.1;
-  double relative_tolerance = 1e-7;  ///< stop when the gains change less than this [-]
+  /// Stop when a step changes every gain by less than this fraction [-] (absolute in log gain).
+  double gain_tolerance = 1e-4;
   int max_evaluations = 600;
   /// false: keep k at its start value and search rho alone (where settling time is flat in k).
   bool tune_k = true;
@@ -22,10 +23,10 @@ struct TuningOptions {
 struct TuningResult {
   Status status = Status::success;
   std::string message;
-  PdGains gains;          ///< best gains found
-  double objective;       ///< objective at gains
-  PdGains start;          ///< where the search started
-  double start_objective; ///< objective there
+  PdGains gains;           ///< best gains found
+  double objective;        ///< objective at gains
+  PdGains start;           ///< where the search started
+  double start_objective;  ///< objective there
   int evaluations = 0;
 };
 

@@ -10,12 +10,12 @@ namespace mintime::io {
 /// {"quantity", "published", "computed", "unit", "tolerance", "note"}; absent numbers and NaN
 /// are written as null.
 struct ReproductionRecord {
-  std::string quantity;              ///< what it is, e.g. "flexible t_f (eqs 9-10)"
-  std::optional<double> published;   ///< the paper's value, if it gives one
-  double computed;                   ///< ours, full precision; NaN when it could not be computed
-  std::string unit;                  ///< SI unit or "-", "%"
-  std::optional<double> tolerance;   ///< relative tolerance our value is tested to, if any
-  std::string note;                  ///< interpretation choices, reasons for a mismatch
+  std::string quantity;             ///< what it is, e.g. "flexible t_f (eqs 9-10)"
+  std::optional<double> published;  ///< the paper's value, if it gives one
+  double computed;                  ///< ours, full precision; NaN when it could not be computed
+  std::string unit;                 ///< SI unit or "-", "%"
+  std::optional<double> tolerance;  ///< relative tolerance our value is tested to, if any
+  std::string note;                 ///< interpretation choices, reasons for a mismatch
 
   /// (computed - published) / |published|; NaN when there is no published value.
   double relative_difference() const;

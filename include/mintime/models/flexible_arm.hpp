@@ -16,10 +16,10 @@ struct FlexibleArmData {
 ///   dx/dt = A x + b u with A = [0 1 0 0; 0 0 0 0; 0 0 0 1; 0 0 -omega^2 0], b = (0, b0, 0, b1),
 ///   y = (b0 x1 + b1 x3, b0 x2 + b1 x4)  (angle [rad], angular rate [rad/s]).
 struct FlexibleArm {
-  double b0;           ///< rigid-mode input weight [kg^-1/2 m^-1]
-  double b1;           ///< flexible-mode input weight [kg^-1/2 m^-1]
-  double omega;        ///< natural frequency of the flexible mode [rad/s]
-  double torque_bound; ///< M [N m]
+  double b0;            ///< rigid-mode input weight [kg^-1/2 m^-1]
+  double b1;            ///< flexible-mode input weight [kg^-1/2 m^-1]
+  double omega;         ///< natural frequency of the flexible mode [rad/s]
+  double torque_bound;  ///< M [N m]
 
   /// Eq 16 with omega = 2 pi P: b0 = 1/sqrt(J), b1 = b0 sqrt(P^2/Z^2 - 1). The text writes
   /// omega = P; only omega in rad/s from P in Hz reproduces the published t_a and switching points

@@ -16,12 +16,12 @@ struct PhasePoint {
 /// Time-optimal rest-to-rest move of the one-mode flexible arm (paper 003, eqs 9, 10, 13, 14):
 /// four bang-bang intervals t_f/2 - t_a, t_a, t_a, t_f/2 - t_a with alternating sign.
 struct FlexibleRestToRest {
-  double travel_time;   ///< t_f [s]
-  double t_a;           ///< length of the two inner intervals [s]
-  double residual_eq9;  ///< (t_f/2)^2 - 2 t_a^2 - |y1_0| / (b0^2 M) [s^2], ~0 at the solution
-  double residual_eq10; ///< cos(omega t_f / 2) - 2 cos(omega t_a) + 1 [-], ~0 at the solution
+  double travel_time;    ///< t_f [s]
+  double t_a;            ///< length of the two inner intervals [s]
+  double residual_eq9;   ///< (t_f/2)^2 - 2 t_a^2 - |y1_0| / (b0^2 M) [s^2], ~0 at the solution
+  double residual_eq10;  ///< cos(omega t_f / 2) - 2 cos(omega t_a) + 1 [-], ~0 at the solution
   BangBangSchedule schedule;
-  std::array<PhasePoint, 3> switching_points;  ///< s1, s2, s3 by eq 14
+  std::array<PhasePoint, 3> switching_points;   ///< s1, s2, s3 by eq 14
   std::array<Eigen::Vector4d, 4> modal_states;  ///< modal state at s1, s2, s3 and at t_f
 };
 
@@ -35,7 +35,7 @@ struct FlexibleRestToRest {
 FlexibleRestToRest flexible_rest_to_rest(const models::FlexibleArm& arm, double y1_0);
 
 /// Eq 14: closed-form propagation of the modal state over one constant-control interval.
-Eigen::Vector4d propagate_modal(const models::FlexibleArm& arm, const Eigen::Vector4d& x,
-                                double u, double duration);
+Eigen::Vector4d propagate_modal(const models::FlexibleArm& arm, const Eigen::Vector4d& x, double u,
+                                double duration);
 
 }  // namespace mintime::ocp

@@ -27,9 +27,9 @@ struct Event {
 
 struct RunResult {
   Status status = Status::success;
-  double time = 0.0;     ///< where the run stopped [s]
-  int event = -1;        ///< index of the event that stopped the run, -1 if none
-  long steps = 0;        ///< accepted steps in this run
+  double time = 0.0;  ///< where the run stopped [s]
+  int event = -1;     ///< index of the event that stopped the run, -1 if none
+  long steps = 0;     ///< accepted steps in this run
 };
 
 /// Adaptive Dormand-Prince 5(4) integration (Boost.Odeint) with its fourth-order dense output,
@@ -50,7 +50,8 @@ class DenseIntegrator {
 
   /// Integrates to t_end, or to the first zero crossing of one of `events`, whichever comes first.
   /// The observer sees every accepted step end before the stop and the stop point itself.
-  RunResult run(double t_end, std::span<const Event> events = {}, const StepObserver& observer = {});
+  RunResult run(double t_end, std::span<const Event> events = {},
+                const StepObserver& observer = {});
 
   double time() const;
   Eigen::Map<const Eigen::VectorXd> state() const;

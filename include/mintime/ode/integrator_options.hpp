@@ -12,7 +12,7 @@ struct IntegratorOptions {
   /// Largest step [s]; infinity leaves it to the error control. A finite cap keeps short events
   /// (a band left and re-entered within one step) from being stepped over.
   double max_step = std::numeric_limits<double>::infinity();
-  long max_steps = 50'000'000;  ///< accepted steps before the run stops with Status::max_steps
+  long max_steps = 50'000'000;     ///< accepted steps before the run stops with Status::max_steps
   double event_tolerance = 1e-14;  ///< event time accuracy [s], relative to |t| + 1
 };
 

@@ -11,12 +11,12 @@ namespace mintime::reproduce {
 /// as a named setting; docs/reproductions/fanni.md explains each one.
 struct FanniSettings {
   // Rigid servo of section 2.
-  double rigid_gain = 1.0;          ///< b [1/s^2 per input unit]
-  double rigid_bound = 5.0;         ///< M [input unit]
-  double rigid_x1_0 = 10.0;         ///< x1(0) [output unit]
-  double rigid_k_high = 300.0;      ///< "high gain" of Figs 1-2 and Table 1
-  double rigid_k_low = 10.0;        ///< "low gain" of Figs 1-2
-  double rigid_duration = 6.0;      ///< simulated time [s]
+  double rigid_gain = 1.0;      ///< b [1/s^2 per input unit]
+  double rigid_bound = 5.0;     ///< M [input unit]
+  double rigid_x1_0 = 10.0;     ///< x1(0) [output unit]
+  double rigid_k_high = 300.0;  ///< "high gain" of Figs 1-2 and Table 1
+  double rigid_k_low = 10.0;    ///< "low gain" of Figs 1-2
+  double rigid_duration = 4.5;  ///< simulated time [s]
 
   // Flexible arm of section 3.
   models::FlexibleArmData arm{0.151, 211.5, 92.9, 15.0};
@@ -24,8 +24,8 @@ struct FanniSettings {
   /// k of the double-line law (stated); also used for the single-line and rigid PD laws, for
   /// which the paper gives no k.
   double flexible_k = 125.0;
-  double flexible_duration = 0.4;       ///< simulated time for the PD laws [s]
-  double optimal_pole_duration = 1.2;   ///< simulated time for the optimal-pole PD law [s]
+  double flexible_duration = 0.3;      ///< simulated time for the PD laws [s]
+  double optimal_pole_duration = 1.2;  ///< simulated time for the optimal-pole PD law [s]
 
   // Section 4: model error and bang-bang followed by PD.
   double b0_error = 0.05;  ///< plant b0 = (1 + b0_error) * nominal b0; b1 and omega unchanged
