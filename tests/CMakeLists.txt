@@ -62,3 +62,11 @@ if(MINTIME_BUILD_APPS)
     set_tests_properties(cli.${name} PROPERTIES LABELS cli)
   endforeach()
 endif()
+
+# The exported CMake package: install, then find_package(mintime) from another project.
+add_test(NAME package.find_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_check
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_install.cmake)
+set_tests_properties(package.find_package PROPERTIES LABELS slow)

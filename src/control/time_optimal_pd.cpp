@@ -20,6 +20,13 @@ SaturatedPd rigid_time_optimal_pd(const models::DoubleIntegrator& plant, double 
                      plant.input_bound);
 }
 
+SaturatedPd rigid_time_optimal_pd(const models::DoubleIntegrator& plant, double x1_0, double k,
+                                  double sampling_period) {
+  SaturatedPd law = rigid_time_optimal_pd(plant, x1_0, k);
+  check_sampling_limits(law.gains(), plant.gain, sampling_period);
+  return law;
+}
+
 void check_sampling_limits(const PdGains& gains, double gain, double sampling_period) {
   gains.validate();
   check::positive("check_sampling_limits gain (b)", gain);

@@ -45,6 +45,10 @@ TEST(SamplingLimits, Eqs4And5) {
   EXPECT_THROW(check_sampling_limits({300.0, 1.414}, 1.0, 0.007), InvalidArgument);  // k
   EXPECT_THROW(check_sampling_limits({1.0, 250.0}, 1.0, 0.01), InvalidArgument);     // rho
   EXPECT_THROW(check_sampling_limits({1.0, 1.0}, 1.0, 0.0), InvalidArgument);
+  // The rigid design refuses a period too long for its gains: k = 300 needs T < 2/300 s.
+  const models::DoubleIntegrator servo{1.0, 5.0};
+  EXPECT_NO_THROW(rigid_time_optimal_pd(servo, 10.0, 300.0, 0.006));
+  EXPECT_THROW(rigid_time_optimal_pd(servo, 10.0, 300.0, 0.01), InvalidArgument);
   EXPECT_THROW(check_sampling_limits({1.0, 1.0}, -1.0, 0.01), InvalidArgument);
   try {
     check_sampling_limits({300.0, 1.414}, 1.0, 0.01);

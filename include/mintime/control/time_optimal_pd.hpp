@@ -13,6 +13,9 @@ double rigid_time_optimal_rho(double gain, double input_bound, double x1_0);
 
 /// Eq 2 for the double integrator: the saturated PD law with rho from eq 3 and the given k.
 SaturatedPd rigid_time_optimal_pd(const models::DoubleIntegrator& plant, double x1_0, double k);
+/// The same law run by a digital controller with period T [s]: also checks eqs 4-5.
+SaturatedPd rigid_time_optimal_pd(const models::DoubleIntegrator& plant, double x1_0, double k,
+                                  double sampling_period);
 
 /// Eqs 4-5: a sampled PD loop with period T [s] needs k < 2/(b T) and rho < 2/T. Throws
 /// InvalidArgument naming the violated limit; b is the plant's high-frequency input gain.

@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.20)
+project(consumer CXX)
+set(CMAKE_CXX_STANDARD 20)
+find_package(mintime REQUIRED)
+add_executable(c main.cpp)
+target_link_libraries(c PRIVATE mintime::control)
