@@ -20,6 +20,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(urdfdom REQUIRED)
 
 # Where the CLI finds its plotting scripts: the source tree for a build, the install tree after
 # `cmake --install`.
@@ -30,7 +31,7 @@ target_link_libraries(mintime_core PUBLIC Eigen3::Eigen)
 mintime_module(ode)
 target_link_libraries(mintime_ode PUBLIC mintime::core PRIVATE Boost::boost)
 mintime_module(models)
-target_link_libraries(mintime_models PUBLIC mintime::core)
+target_link_libraries(mintime_models PUBLIC mintime::core PRIVATE urdfdom::urdfdom_model)
 mintime_module(ocp)
 target_link_libraries(mintime_ocp PUBLIC mintime::models PRIVATE Boost::boost)
 mintime_module(control)

@@ -1,0 +1,108 @@
+#pragma once
+
+// Spatial (6D) vector algebra after Featherstone, generic in the scalar: motion and force vectors
+// are (angular; linear). Used by the serial-chain algorithms.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace mintime::models::spatial {
+
+template <class S>
+using Vector3 = Eigen::Matrix<S, 3, 1>;
+template <class S>
+using Matrix3 = Eigen::Matrix<S, 3, 3>;
+template <class S>
+using Vector6 = Eigen::Matrix<S, 6, 1>;
+template <class S>
+using Matrix6 = Eigen::Matrix<S, 6, 6>;
+
+template <class S>
+Matrix3<S> skew(const Vector3<S>& v) {
+  Matrix3<S> m;
+  m << S(0), -v.z(), v.y(), v.z(), S(0), -v.x(), -v.y(), v.x(), S(0);
+  return m;
+}
+
+/// Rotation by angle q about the unit axis a (Rodrigues).
+template <class S>
+Matrix3<S> axis_rotation(const Vector3<S>& a, const S& q) {
+  using std::cos;
+  using std::sin;
+  const Matrix3<S> K = skew(a);
+  return Matrix3<S>::Identity() + sin(q) * K + (S(1) - cos(q)) * (K * K);
+}
+
+/// Plücker transform B_X_A: E rotates A coordinates into B coordinates, r is B's origin in A.
+template <class S>
+struct Transform {
+  Matrix3<S> E = Matrix3<S>::Identity();
+  Vector3<S> r = Vector3<S>::Zero();
+
+  /// From a frame pose (rotation R whose columns are B's axes in A, origin p of B in A).
+  static Transform from_pose(const Matrix3<S>& R, const Vector3<S>& p) {
+    return {R.transpose(), p};
+  }
+
+  /// Motion vector from A to B.
+  Vector6<S> apply(const Vector6<S>& m) const {
+    Vector6<S> out;
+    out.template head<3>() = E * m.template head<3>();
+    out.template tail<3>() = E * (m.template tail<3>() - r.cross(m.template head<3>()));
+    return out;
+  }
+  /// Force vector from B back to A: (B_X_A)^T f.
+  Vector6<S> apply_transpose_force(const Vector6<S>& f) const {
+    Vector6<S> out;
+    const Vector3<S> lin = E.transpose() * f.template tail<3>();
+    out.template head<3>() = E.transpose() * f.template head<3>() + r.cross(lin);
+    out.template tail<3>() = lin;
+    return out;
+  }
+  /// This transform after `first`: C_X_A = (C_X_B)(B_X_A) with this = C_X_B.
+  Transform after(const Transform& first) const {
+    return {E * first.E, first.r + first.E.transpose() * r};
+  }
+  Matrix6<S> matrix() const {
+    Matrix6<S> X = Matrix6<S>::Zero();
+    X.template topLeftCorner<3, 3>() = E;
+    X.template bottomRightCorner<3, 3>() = E;
+    X.template bottomLeftCorner<3, 3>() = -E * skew(r);
+    return X;
+  }
+};
+
+/// Spatial cross product for motion vectors: v x m.
+template <class S>
+Vector6<S> cross_motion(const Vector6<S>& v, const Vector6<S>& m) {
+  Vector6<S> out;
+  const Vector3<S> w = v.template head<3>(), vl = v.template tail<3>();
+  out.template head<3>() = w.cross(m.template head<3>());
+  out.template tail<3>() = w.cross(m.template tail<3>()) + vl.cross(m.template head<3>());
+  return out;
+}
+
+/// Spatial cross product for force vectors: v x* f.
+template <class S>
+Vector6<S> cross_force(const Vector6<S>& v, const Vector6<S>& f) {
+  Vector6<S> out;
+  const Vector3<S> w = v.template head<3>(), vl = v.template tail<3>();
+  out.template head<3>() = w.cross(f.template head<3>()) + vl.cross(f.template tail<3>());
+  out.template tail<3>() = w.cross(f.template tail<3>());
+  return out;
+}
+
+/// Spatial inertia at the body frame origin of a body with mass m, centre of mass c and rotational
+/// inertia Ic about the centre of mass, all in body coordinates.
+template <class S>
+Matrix6<S> spatial_inertia(const S& m, const Vector3<S>& c, const Matrix3<S>& Ic) {
+  const Matrix3<S> C = skew(c);
+  Matrix6<S> I;
+  I.template topLeftCorner<3, 3>() = Ic + m * C * C.transpose();
+  I.template topRightCorner<3, 3>() = m * C;
+  I.template bottomLeftCorner<3, 3>() = m * C.transpose();
+  I.template bottomRightCorner<3, 3>() = m * Matrix3<S>::Identity();
+  return I;
+}
+
+}  // namespace mintime::models::spatial

@@ -1,0 +1,209 @@
+// Derivative and consistency checks on every ArmDynamics of the model factory.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mintime/models/arm_derivatives.hpp"
+#include "mintime/ode/dense_integrator.hpp"
+#include "support/model_factory.hpp"
+#include "support/random_state.hpp"
+
+namespace mintime::models {
+namespace {
+
+using testing::kSeed;
+
+Eigen::VectorXd random_state(const ArmDynamics& model, std::mt19937& rng) {
+  const int n = model.dof();
+  Eigen::VectorXd x(model.state_dim());
+  x.head(n) = testing::random_configuration(model.chain(), rng);
+  x.tail(model.state_dim() - n) = testing::random_vector(model.state_dim() - n, 2.0, rng);
+  return x;
+}
+
+class ArmContract : public ::testing::TestWithParam<testing::NamedArm> {};
+
+TEST_P(ArmContract, JacobiansMatchCentralDifferences) {
+  const ArmDynamics& model = GetParam().model;
+  ArmDerivatives derivatives(model);
+  ArmDynamics::Data data(model);
+  std::mt19937 rng(kSeed);
+  const int nx = model.state_dim(), nu = model.control_dim();
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::VectorXd x = random_state(model, rng), u = testing::random_vector(nu, 5.0, rng);
+    Eigen::VectorXd f, fp, fm;
+    Eigen::MatrixXd fx, fu;
+    derivatives.jacobians(x, u, f, fx, fu);
+    model.dynamics(data, x, u, fp);
+    EXPECT_LT((f - fp).norm(), 1e-12 * (1.0 + f.norm()));
+    for (int c = 0; c < nx + nu; ++c) {
+      const double h = 1e-6;
+      Eigen::VectorXd xp = x, xm = x, up = u, um = u;
+      (c < nx ? xp[c] : up[c - nx]) += h;
+      (c < nx ? xm[c] : um[c - nx]) -= h;
+      model.dynamics(data, xp, up, fp);
+      model.dynamics(data, xm, um, fm);
+      const Eigen::VectorXd numeric = (fp - fm) / (2 * h);
+      const Eigen::VectorXd exact =
+          c < nx ? Eigen::VectorXd(fx.col(c)) : Eigen::VectorXd(fu.col(c - nx));
+      EXPECT_LT((numeric - exact).norm(), 1e-6 * (1.0 + exact.norm() + f.norm()))
+          << "column " << c << ", seed " << kSeed;
+    }
+  }
+}
+
+// The Hessian of lam' f against central differences of the (AD) gradient fz' lam.
+TEST_P(ArmContract, LagrangianHessianMatchesDifferencesOfTheGradient) {
+  const ArmDynamics& model = GetParam().model;
+  ArmDerivatives derivatives(model);
+  std::mt19937 rng(kSeed);
+  const int nx = model.state_dim(), nu = model.control_dim(), n = nx + nu;
+  const Eigen::VectorXd x = random_state(model, rng), u = testing::random_vector(nu, 5.0, rng);
+  const Eigen::VectorXd lam = testing::random_vector(nx, 1.0, rng);
+  const auto gradient = [&](const Eigen::VectorXd& z) {
+    Eigen::VectorXd f;
+    Eigen::MatrixXd fx, fu;
+    derivatives.jacobians(z.head(nx), z.tail(nu), f, fx, fu);
+    Eigen::VectorXd g(n);
+    g << fx.transpose() * lam, fu.transpose() * lam;
+    return g;
+  };
+  Eigen::VectorXd g;
+  Eigen::MatrixXd H;
+  derivatives.lagrangian_hessian(x, u, lam, g, H);
+  Eigen::VectorXd z(n);
+  z << x, u;
+  EXPECT_LT((g - gradient(z)).norm(), 1e-10 * (1.0 + g.norm()));
+  EXPECT_LT((H - H.transpose()).norm(), 1e-12 * (1.0 + H.norm()));
+  for (int c = 0; c < n; ++c) {
+    const double h = 1e-6;
+    Eigen::VectorXd zp = z, zm = z;
+    zp[c] += h;
+    zm[c] -= h;
+    const Eigen::VectorXd numeric = (gradient(zp) - gradient(zm)) / (2 * h);
+    EXPECT_LT((numeric - H.col(c)).norm(), 1e-5 * (1.0 + H.norm())) << "column " << c;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllArms, ArmContract, ::testing::ValuesIn(testing::all_arms()),
+                         [](const auto& info) { return info.param.name; });
+
+/// Integrates an ArmDynamics under a given voltage history; returns the final state.
+template <class Input>
+Eigen::VectorXd simulate(const ArmDynamics& model, Eigen::VectorXd x0, double duration,
+                         Input u_of_t, double tolerance = 1e-11) {
+  ArmDynamics::Data data(model);
+  Eigen::VectorXd x(model.state_dim()), dx(model.state_dim());
+  ode::IntegratorOptions options;
+  options.absolute_tolerance = options.relative_tolerance = tolerance;
+  ode::DenseIntegrator integrator(
+      [&](double t, const Eigen::Ref<const Eigen::VectorXd>& xs, Eigen::Ref<Eigen::VectorXd> d) {
+        x = xs;
+        model.dynamics(data, x, u_of_t(t), dx);
+        d = dx;
+      },
+      model.state_dim(), options);
+  integrator.initialize(0.0, x0);
+  EXPECT_EQ(integrator.run(duration).status, Status::success);
+  return integrator.state();
+}
+
+Eigen::VectorXd voltages(double t) {
+  return Eigen::Vector2d(8.0 * std::sin(3.0 * t), -6.0 * std::cos(2.0 * t));
+}
+
+// Paper 001's third-order form (q, dq, ddq) and the current form (q, dq, i) are one model.
+TEST(ArmForms, JerkAndCurrentFormsAgree) {
+  const auto arm = pedro_two_link_arm();
+  const ArmDynamics current(arm.chain, arm.motors, ArmStateForm::voltage_current);
+  const ArmDynamics jerk(arm.chain, arm.motors, ArmStateForm::voltage_jerk);
+  Eigen::VectorXd xc(6);
+  xc << 0.1, -0.2, 0.5, -0.3, 1.0, -2.0;  // q, dq, i
+  ArmDynamics::Data data(current);
+  Eigen::VectorXd dxc;
+  current.dynamics(data, xc, voltages(0.0), dxc);
+  Eigen::VectorXd xj(6);
+  xj << xc.head(4), dxc.segment(2, 2);  // q, dq, ddq consistent with i
+  const Eigen::VectorXd end_c = simulate(current, xc, 0.5, voltages);
+  const Eigen::VectorXd end_j = simulate(jerk, xj, 0.5, voltages);
+  EXPECT_LT((end_c.head(4) - end_j.head(4)).norm(), 1e-8);
+  ArmDynamics::Data jerk_data(jerk);
+  const Eigen::VectorXd i_from_jerk = jerk.currents(jerk_data, end_j, voltages(0.5));
+  EXPECT_LT((i_from_jerk - end_c.tail(2)).norm(), 1e-7);
+}
+
+// L -> 0: the current form approaches the second-order voltage model, the gap shrinking with L.
+TEST(ArmForms, VanishingInductanceGivesTheStaticModel) {
+  auto arm = pedro_two_link_arm();
+  const ArmDynamics reduced(arm.chain, arm.motors, ArmStateForm::voltage_static);
+  Eigen::VectorXd x0(4);
+  x0 << 0.1, -0.2, 0.5, -0.3;
+  const Eigen::VectorXd reference = simulate(reduced, x0, 0.2, voltages);
+  std::vector<double> gaps;
+  for (double L : {1e-3, 1e-4}) {
+    for (auto& m : arm.motors) m.inductance = L;
+    const ArmDynamics full(arm.chain, arm.motors, ArmStateForm::voltage_current);
+    ArmDynamics::Data data(full);
+    Eigen::VectorXd x(6);
+    x << x0, reduced.currents(data, Eigen::VectorXd(x0), voltages(0.0));
+    const Eigen::VectorXd end = simulate(full, x, 0.2, voltages, 1e-9);
+    gaps.push_back((end.head(4) - reference).norm());
+  }
+  EXPECT_LT(gaps[1], gaps[0] / 5.0);
+  EXPECT_LT(gaps[1], 1e-3);
+}
+
+// u i = R i^2 + d/dt(L i^2 / 2) + N Ke dq i per motor, and N Kt i dq is the mechanical power into
+// the arm and rotors. So the energy supplied equals resistive losses + magnetic energy + change of
+// mechanical energy + the integral of N (Ke - Kt) dq i (zero for an ideal motor, Ke = Kt).
+TEST(ArmForms, PowerBalanceOfTheMotorModel) {
+  for (bool ideal : {true, false}) {
+    auto arm = pedro_two_link_arm();
+    if (ideal)
+      for (auto& m : arm.motors) m.back_emf_constant = m.torque_constant;
+    const ArmDynamics model(arm.chain, arm.motors, ArmStateForm::voltage_current, true);
+    ArmDynamics::Data data(model);
+    SerialChainData<double> chain_data(arm.chain);
+    // Augmented state: x (6), supplied energy, resistive loss, mismatch term.
+    const auto rhs = [&](double t, const Eigen::Ref<const Eigen::VectorXd>& y,
+                         Eigen::Ref<Eigen::VectorXd> dy) {
+      Eigen::VectorXd x = y.head(6), dx;
+      const Eigen::VectorXd u = voltages(t);
+      model.dynamics(data, x, u, dx);
+      dy.head(6) = dx;
+      dy[6] = dy[7] = dy[8] = 0.0;
+      for (int j = 0; j < 2; ++j) {
+        const DcMotor& m = arm.motors[j];
+        const double i = x[4 + j], dq = x[2 + j];
+        dy[6] += u[j] * i;
+        dy[7] += m.resistance * i * i;
+        dy[8] += m.gear_ratio * (m.back_emf_constant - m.torque_constant) * dq * i;
+      }
+    };
+    const auto stored = [&](const Eigen::VectorXd& y) {
+      const Eigen::VectorXd q = y.head(2), dq = y.segment(2, 2);
+      double e = kinetic_energy(arm.chain, chain_data, q, dq) + potential_energy(arm.chain, q);
+      for (int j = 0; j < 2; ++j) {
+        e += 0.5 * arm.motors[j].reflected_inertia() * dq[j] * dq[j];
+        e += 0.5 * arm.motors[j].inductance * y[4 + j] * y[4 + j];
+      }
+      return e;
+    };
+    ode::IntegratorOptions options;
+    options.absolute_tolerance = options.relative_tolerance = 1e-11;
+    ode::DenseIntegrator integrator(rhs, 9, options);
+    Eigen::VectorXd y0 = Eigen::VectorXd::Zero(9);
+    y0.head(6) << 0.1, -0.2, 0.5, -0.3, 1.0, -2.0;
+    integrator.initialize(0.0, y0);
+    ASSERT_EQ(integrator.run(1.0).status, Status::success);
+    const Eigen::VectorXd y = integrator.state();
+    const double balance = y[6] - y[7] - (stored(y) - stored(y0)) - y[8];
+    EXPECT_LT(std::abs(balance), 1e-8 * y[6]) << (ideal ? "ideal motor" : "paper motor");
+    if (!ideal) {
+      EXPECT_GT(std::abs(y[8]), 1e-4 * y[6]);  // the paper's Ke != Kt does show
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mintime::models

@@ -1,0 +1,179 @@
+// The same checks on every serial chain of the model factory.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "mintime/models/serial_chain_algorithms.hpp"
+#include "mintime/ode/dense_integrator.hpp"
+#include "support/model_factory.hpp"
+#include "support/random_state.hpp"
+
+namespace mintime::models {
+namespace {
+
+using testing::kSeed;
+
+class ChainContract : public ::testing::TestWithParam<testing::NamedChain> {};
+
+TEST_P(ChainContract, MassMatrixIsSymmetricPositiveDefinite) {
+  const SerialChain& chain = GetParam().chain;
+  SerialChainData<double> data(chain);
+  std::mt19937 rng(kSeed);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::MatrixXd M = mass_matrix(chain, data, testing::random_configuration(chain, rng));
+    EXPECT_LT((M - M.transpose()).norm(), 1e-12 * M.norm()) << "seed " << kSeed;
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues().minCoeff(), 0.0)
+        << "seed " << kSeed << " trial " << trial;
+  }
+}
+
+TEST_P(ChainContract, ForwardDynamicsInvertsInverseDynamics) {
+  const SerialChain& chain = GetParam().chain;
+  SerialChainData<double> data(chain);
+  std::mt19937 rng(kSeed);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = testing::random_configuration(chain, rng);
+    const Eigen::VectorXd dq = testing::random_vector(chain.dof(), 2.0, rng);
+    const Eigen::VectorXd ddq = testing::random_vector(chain.dof(), 5.0, rng);
+    const Eigen::VectorXd tau = inverse_dynamics(chain, data, q, dq, ddq);
+    const Eigen::VectorXd back = forward_dynamics(chain, data, q, dq, tau);
+    EXPECT_LT((back - ddq).norm(), 1e-9 * (1.0 + ddq.norm())) << "seed " << kSeed;
+  }
+}
+
+// 1/2 dq' M dq (composite-rigid-body algorithm) against the sum over bodies of 1/2 v' I v.
+TEST_P(ChainContract, KineticEnergyTwoWays) {
+  const SerialChain& chain = GetParam().chain;
+  SerialChainData<double> data(chain);
+  std::mt19937 rng(kSeed);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = testing::random_configuration(chain, rng);
+    const Eigen::VectorXd dq = testing::random_vector(chain.dof(), 2.0, rng);
+    const double bodies = kinetic_energy(chain, data, q, dq);
+    const Eigen::MatrixXd M = mass_matrix(chain, data, q);
+    EXPECT_NEAR(0.5 * dq.dot(M * dq), bodies, 1e-12 * (1.0 + bodies));
+  }
+}
+
+// g(q) from Newton-Euler against the gradient of the potential energy (central differences).
+TEST_P(ChainContract, GravityIsTheGradientOfPotentialEnergy) {
+  const SerialChain& chain = GetParam().chain;
+  SerialChainData<double> data(chain);
+  std::mt19937 rng(kSeed);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = testing::random_configuration(chain, rng);
+    const Eigen::VectorXd g = gravity_torques(chain, data, q);
+    for (int i = 0; i < chain.dof(); ++i) {
+      const double h = 1e-6;
+      Eigen::VectorXd qp = q, qm = q;
+      qp[i] += h;
+      qm[i] -= h;
+      const double dU = (potential_energy(chain, qp) - potential_energy(chain, qm)) / (2 * h);
+      EXPECT_NEAR(g[i], dU, 1e-6 * (1.0 + g.norm())) << "joint " << i;
+    }
+  }
+}
+
+// Newton-Euler's C(q, dq) dq against the Lagrangian form dM/dt dq - 1/2 d(dq' M dq)/dq built from
+// finite differences of the mass matrix.
+TEST_P(ChainContract, CoriolisMatchesTheLagrangianForm) {
+  const SerialChain& chain = GetParam().chain;
+  SerialChainData<double> data(chain);
+  std::mt19937 rng(kSeed);
+  const int n = chain.dof();
+  const double h = 1e-5;
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = testing::random_configuration(chain, rng);
+    const Eigen::VectorXd dq = testing::random_vector(n, 2.0, rng);
+    const Eigen::VectorXd c = coriolis_torques(chain, data, q, dq);
+    const Eigen::MatrixXd Mp = mass_matrix(chain, data, Eigen::VectorXd(q + h * dq));
+    const Eigen::MatrixXd Mm = mass_matrix(chain, data, Eigen::VectorXd(q - h * dq));
+    Eigen::VectorXd lagrange = (Mp - Mm) / (2 * h) * dq;
+    for (int i = 0; i < n; ++i) {
+      Eigen::VectorXd qp = q, qm = q;
+      qp[i] += h;
+      qm[i] -= h;
+      const double Tp = dq.dot(mass_matrix(chain, data, qp) * dq);
+      const double Tm = dq.dot(mass_matrix(chain, data, qm) * dq);
+      lagrange[i] -= 0.5 * (Tp - Tm) / (2 * h);
+    }
+    EXPECT_LT((c - lagrange).norm(), 1e-6 * (1.0 + c.norm())) << "seed " << kSeed;
+  }
+}
+
+TEST_P(ChainContract, InverseDynamicsRateMatchesFiniteDifferences) {
+  const SerialChain& chain = GetParam().chain;
+  SerialChainData<double> data(chain);
+  std::mt19937 rng(kSeed);
+  const double h = 1e-6;
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = testing::random_configuration(chain, rng);
+    const Eigen::VectorXd dq = testing::random_vector(chain.dof(), 2.0, rng);
+    const Eigen::VectorXd ddq = testing::random_vector(chain.dof(), 5.0, rng);
+    inverse_dynamics_rate(chain, data, q, dq, ddq);
+    const Eigen::VectorXd tau = data.tau, rate = data.tau_rate;
+    const Eigen::VectorXd plus = inverse_dynamics(chain, data, Eigen::VectorXd(q + h * dq),
+                                                  Eigen::VectorXd(dq + h * ddq), ddq);
+    const Eigen::VectorXd minus = inverse_dynamics(chain, data, Eigen::VectorXd(q - h * dq),
+                                                   Eigen::VectorXd(dq - h * ddq), ddq);
+    EXPECT_LT((rate - (plus - minus) / (2 * h)).norm(), 1e-5 * (1.0 + rate.norm()))
+        << "seed " << kSeed;
+    EXPECT_LT((tau - inverse_dynamics(chain, data, q, dq, ddq)).norm(), 1e-12 * (1.0 + tau.norm()));
+  }
+}
+
+// Unforced, frictionless motion under gravity conserves T + U (relative drift < 1e-8 over 2 s).
+TEST_P(ChainContract, EnergyIsConservedInUnforcedMotion) {
+  const SerialChain& chain = GetParam().chain;
+  const int n = chain.dof();
+  SerialChainData<double> data(chain);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd q(n), dq(n);
+  ode::IntegratorOptions options;
+  options.absolute_tolerance = options.relative_tolerance = 1e-12;
+  ode::DenseIntegrator integrator(
+      [&](double, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> dx) {
+        q = x.head(n);
+        dq = x.tail(n);
+        dx.head(n) = dq;
+        dx.tail(n) = forward_dynamics(chain, data, q, dq, zero);
+      },
+      2 * n, options);
+  std::mt19937 rng(kSeed);
+  Eigen::VectorXd x0(2 * n);
+  x0 << testing::random_configuration(chain, rng), testing::random_vector(n, 1.0, rng);
+  const auto energy = [&](const Eigen::VectorXd& x) {
+    const Eigen::VectorXd qq = x.head(n), vv = x.tail(n);
+    return kinetic_energy(chain, data, qq, vv) + potential_energy(chain, qq);
+  };
+  const double e0 = energy(x0);
+  const double scale =
+      kinetic_energy(chain, data, Eigen::VectorXd(x0.head(n)), Eigen::VectorXd(x0.tail(n))) +
+      std::abs(e0) + 1.0;
+  integrator.initialize(0.0, x0);
+  ASSERT_EQ(integrator.run(2.0).status, Status::success);
+  EXPECT_LT(std::abs(energy(integrator.state()) - e0) / scale, 1e-8) << "seed " << kSeed;
+}
+
+TEST_P(ChainContract, SizesAreChecked) {
+  const SerialChain& chain = GetParam().chain;
+  SerialChainData<double> data(chain);
+  const Eigen::VectorXd wrong = Eigen::VectorXd::Zero(chain.dof() + 1);
+  const Eigen::VectorXd right = Eigen::VectorXd::Zero(chain.dof());
+  EXPECT_THROW(inverse_dynamics(chain, data, wrong, right, right), InvalidArgument);
+  EXPECT_THROW(forward_dynamics(chain, data, right, right, wrong), InvalidArgument);
+  try {
+    mass_matrix(chain, data, wrong);
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("expected size " + std::to_string(chain.dof())),
+              std::string::npos);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllChains, ChainContract, ::testing::ValuesIn(testing::all_chains()),
+                         [](const auto& info) { return info.param.name; });
+
+}  // namespace
+}  // namespace mintime::models
