@@ -10,3 +10,4 @@ endfunction()
 
 mintime_benchmark(bench_closed_loop mintime::control)
 mintime_benchmark(bench_reproduce mintime::reproduce)
+mintime_benchmark(bench_dynamics mintime::models)

@@ -53,12 +53,13 @@ SerialChain make_serial_chain(const std::vector<JointSpec>& joints,
     if (std::abs(j.axis.norm() - 1.0) > 1e-9)
       throw InvalidArgument(name + ": expected a unit axis, got norm " +
                             std::to_string(j.axis.norm()));
-    chain.joints.push_back({j.name, j.type, j.rotation, j.translation, j.axis});
+    chain.joints.push_back(
+        {j.name, j.type, j.rotation, j.translation, j.axis, j.axis == Eigen::Vector3d::UnitZ()});
     const BodySpec& b = bodies[i];
     b.inertia.validate(b.name.empty() ? "body " + std::to_string(i) : b.name);
     chain.bodies.push_back(
         {b.name, b.inertia.mass, b.inertia.com, b.inertia.inertia,
-         spatial::spatial_inertia<double>(b.inertia.mass, b.inertia.com, b.inertia.inertia)});
+         spatial::Inertia<double>::from_body(b.inertia.mass, b.inertia.com, b.inertia.inertia)});
   }
   chain.gravity = gravity;
   const int dof = chain.dof();

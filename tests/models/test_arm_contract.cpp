@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mintime/models/arm_derivatives.hpp"
+#include "mintime/models/dynamics_derivatives.hpp"
 #include "mintime/ode/dense_integrator.hpp"
 #include "support/model_factory.hpp"
 #include "support/random_state.hpp"
@@ -83,6 +84,28 @@ TEST_P(ArmContract, LagrangianHessianMatchesDifferencesOfTheGradient) {
     const Eigen::VectorXd numeric = (gradient(zp) - gradient(zm)) / (2 * h);
     EXPECT_LT((numeric - H.col(c)).norm(), 1e-5 * (1.0 + H.norm())) << "column " << c;
   }
+}
+
+// The structured derivatives against differentiating f as a whole (two exact methods).
+TEST_P(ArmContract, StructuredDerivativesEqualWholeFunctionAD) {
+  const ArmDynamics& model = GetParam().model;
+  ArmDerivatives fast(model);
+  DynamicsDerivatives<ArmDynamicsTpl> whole(model);
+  std::mt19937 rng(kSeed + 1);
+  const int nx = model.state_dim(), nu = model.control_dim();
+  const Eigen::VectorXd x = random_state(model, rng), u = testing::random_vector(nu, 5.0, rng);
+  const Eigen::VectorXd lam = testing::random_vector(nx, 1.0, rng);
+  Eigen::VectorXd f1, f2, g1, g2;
+  Eigen::MatrixXd fx1, fu1, fx2, fu2, H1, H2;
+  fast.jacobians(x, u, f1, fx1, fu1);
+  whole.jacobians(x, u, f2, fx2, fu2);
+  EXPECT_LT((f1 - f2).norm(), 1e-12 * (1.0 + f1.norm()));
+  EXPECT_LT((fx1 - fx2).norm(), 1e-10 * (1.0 + fx1.norm()));
+  EXPECT_LT((fu1 - fu2).norm(), 1e-10 * (1.0 + fu1.norm()));
+  fast.lagrangian_hessian(x, u, lam, g1, H1);
+  whole.lagrangian_hessian(x, u, lam, g2, H2);
+  EXPECT_LT((g1 - g2).norm(), 1e-10 * (1.0 + g1.norm()));
+  EXPECT_LT((H1 - H2).norm(), 1e-9 * (1.0 + H1.norm()));
 }
 
 INSTANTIATE_TEST_SUITE_P(AllArms, ArmContract, ::testing::ValuesIn(testing::all_arms()),

@@ -1,12 +1,44 @@
 #pragma once
 
+#include <Eigen/Core>
+#include <memory>
+
 #include "mintime/models/arm_dynamics.hpp"
-#include "mintime/models/dynamics_derivatives.hpp"
 
 namespace mintime::models {
 
-/// Exact Jacobians and Lagrangian Hessians of an ArmDynamics (compiled once in the library).
-using ArmDerivatives = DynamicsDerivatives<ArmDynamicsTpl>;
-extern template class DynamicsDerivatives<ArmDynamicsTpl>;
+/// Exact Jacobians and costate Hessians of an ArmDynamics, faster than differentiating f as a
+/// whole: f's only nonlinear block is the highest derivative a(z), z = (x, u), defined implicitly
+/// by R(z, a) = 0 with dR/da = M_eff (see ArmDynamicsTpl::implicit_residual). So
+///   da/dz = -M_eff^-1 dR/dz           (forward-mode AD through Newton-Euler only),
+///   d2(lam' f)/dz2 = -P' d2(mu' R)/dw2 P,  mu = M_eff^-1 lam_a, w = (m, a), P = dw/dz
+/// (the reduced-Hessian identity; second-order forward mode through Newton-Euler only).
+/// docs/derivations/arm_derivatives.md derives both; the tests check them against finite
+/// differences and against differentiating f directly.
+class ArmDerivatives {
+ public:
+  explicit ArmDerivatives(ArmDynamics model);
+  ~ArmDerivatives();
+  ArmDerivatives(ArmDerivatives&&) noexcept;
+  ArmDerivatives& operator=(ArmDerivatives&&) noexcept;
+
+  const ArmDynamics& model() const;
+  int state_dim() const;
+  int control_dim() const;
+
+  /// f(x, u).
+  void value(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f);
+  /// f, df/dx (nx x nx), df/du (nx x nu).
+  void jacobians(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f,
+                 Eigen::MatrixXd& fx, Eigen::MatrixXd& fu);
+  /// Gradient and Hessian of lam' f with respect to z = (x, u).
+  void lagrangian_hessian(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                          const Eigen::VectorXd& lam, Eigen::VectorXd& gradient,
+                          Eigen::MatrixXd& hessian);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace mintime::models

@@ -149,6 +149,64 @@ class ArmDynamicsTpl {
     dx.segment(n, n) = data.rhs;
   }
 
+  /// The implicit block of f: the highest derivative a (ddq, or dddq in the jerk form) solves
+  ///   R(x, u, a) = R_nl(m, a) - B v = 0,   dR/da = M_eff(q),
+  /// where m = (q, dq) or (q, dq, ddq) is the "mechanical" part of the state, v the variables
+  /// that enter linearly (u, or the currents in the current form) and B = diag(input_gain()).
+  /// R_nl: ID_eff(q, dq, a) (+ N Kt N Ke / R dq in the static form); jerk form:
+  /// d/dt ID_eff along (dq, ddq, a) + R/L ID_eff(q, dq, ddq) + N Kt N Ke / L dq.
+  int mechanical_dim() const { return (form_ == ArmStateForm::voltage_jerk ? 3 : 2) * dof(); }
+  bool linear_in_current() const { return form_ == ArmStateForm::voltage_current; }
+  Eigen::VectorXd input_gain() const {
+    Eigen::VectorXd b(dof());
+    for (int j = 0; j < dof(); ++j) {
+      const DcMotor* m = motors_.empty() ? nullptr : &motors_[j];
+      switch (form_) {
+        case ArmStateForm::torque:
+          b[j] = 1.0;
+          break;
+        case ArmStateForm::voltage_static:
+          b[j] = m->joint_torque_per_amp() / m->resistance;
+          break;
+        case ArmStateForm::voltage_current:
+          b[j] = m->joint_torque_per_amp();
+          break;
+        case ArmStateForm::voltage_jerk:
+          b[j] = m->joint_torque_per_amp() / m->inductance;
+          break;
+      }
+    }
+    return b;
+  }
+  void implicit_residual(Data& data, const VectorX& m, const VectorX& a, VectorX& R) const {
+    const int n = dof();
+    data.q = m.head(n);
+    data.dq = m.segment(n, n);
+    R.resize(n);
+    if (form_ == ArmStateForm::voltage_jerk) {
+      data.ddq = m.tail(n);
+      inverse_dynamics_rate(chain_, data.chain, data.q, data.dq, data.ddq, true, &a);
+      for (int j = 0; j < n; ++j) {
+        const DcMotor& mo = motors_[j];
+        const S J(joint_rotor_inertia(j));
+        R[j] = data.chain.tau_rate[j] + J * a[j] +
+               S(mo.resistance / mo.inductance) * (data.chain.tau[j] + J * data.ddq[j]) +
+               S(mo.joint_torque_per_amp() * mo.joint_back_emf() / mo.inductance) * data.dq[j];
+      }
+      return;
+    }
+    R = inverse_dynamics(chain_, data.chain, data.q, data.dq, a);
+    for (int j = 0; j < n; ++j) {
+      R[j] += S(joint_rotor_inertia(j)) * a[j];
+      if (form_ == ArmStateForm::voltage_static) {
+        const DcMotor& mo = motors_[j];
+        R[j] += S(mo.joint_torque_per_amp() * mo.joint_back_emf() / mo.resistance) * data.dq[j];
+      }
+    }
+  }
+  /// The Cholesky factor of M_eff from the last dynamics() call.
+  const SmallCholesky<S>& effective_mass_factor(const Data& data) const { return data.cholesky; }
+
   /// Motor currents implied by a state (for the voltage forms) [A].
   VectorX currents(Data& data, const VectorX& x, const VectorX& u) const {
     const int n = dof();

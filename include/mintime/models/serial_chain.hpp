@@ -44,13 +44,14 @@ struct SerialChainTpl {
     Matrix3 rotation = Matrix3::Identity();  ///< joint frame axes in the parent body frame
     Vector3 translation = Vector3::Zero();   ///< joint frame origin in the parent body frame [m]
     Vector3 axis = Vector3::UnitZ();         ///< unit axis in the joint frame
+    bool axis_is_z = true;                   ///< axis == (0, 0, 1): the fast path (all DH joints)
   };
   struct Body {
     std::string name;
-    S mass = S(0);                              ///< [kg]
-    Vector3 com = Vector3::Zero();              ///< [m], body frame
-    Matrix3 inertia = Matrix3::Zero();          ///< about the centre of mass [kg m^2], body frame
-    Matrix6 spatial_inertia = Matrix6::Zero();  ///< at the body frame origin
+    S mass = S(0);                        ///< [kg]
+    Vector3 com = Vector3::Zero();        ///< [m], body frame
+    Matrix3 inertia = Matrix3::Zero();    ///< about the centre of mass [kg m^2], body frame
+    spatial::Inertia<S> spatial_inertia;  ///< at the body frame origin
   };
 
   std::vector<Joint> joints;
@@ -67,7 +68,8 @@ struct SerialChainTpl {
     SerialChainTpl<T> out;
     for (const Joint& j : joints)
       out.joints.push_back({j.name, j.type, j.rotation.template cast<T>(),
-                            j.translation.template cast<T>(), j.axis.template cast<T>()});
+                            j.translation.template cast<T>(), j.axis.template cast<T>(),
+                            j.axis_is_z});
     for (const Body& b : bodies)
       out.bodies.push_back({b.name, T(b.mass), b.com.template cast<T>(),
                             b.inertia.template cast<T>(), b.spatial_inertia.template cast<T>()});

@@ -38,7 +38,7 @@ struct SerialChainData {
   std::vector<spatial::Transform<S>> X;     ///< parent -> body i
   std::vector<spatial::Vector6<S>> motion;  ///< motion subspace S_i
   std::vector<spatial::Vector6<S>> v, a, f;
-  std::vector<spatial::Matrix6<S>> Ic;  ///< composite inertias
+  std::vector<spatial::Inertia<S>> Ic;  ///< composite inertias
   MatrixX M;                            ///< mass matrix after mass_matrix()
   VectorX tau;                          ///< after inverse_dynamics()
   VectorX bias;                         ///< C(q, dq) dq + g(q) after forward_dynamics()
@@ -82,15 +82,13 @@ void update_kinematics(const SerialChainTpl<S>& model, SerialChainData<S>& data,
   }
 }
 
-/// tau = M(q) ddq + C(q, dq) dq + g(q) (recursive Newton-Euler); gravity can be left out.
+namespace detail {
+
+/// Newton-Euler with the kinematics of q already in data.
 template <class S>
-const Eigen::Matrix<S, Eigen::Dynamic, 1>& inverse_dynamics(
-    const SerialChainTpl<S>& model, SerialChainData<S>& data,
-    const Eigen::Matrix<S, Eigen::Dynamic, 1>& q, const Eigen::Matrix<S, Eigen::Dynamic, 1>& dq,
-    const Eigen::Matrix<S, Eigen::Dynamic, 1>& ddq, bool with_gravity = true) {
-  detail::require_size(model, "dq", dq);
-  detail::require_size(model, "ddq", ddq);
-  update_kinematics(model, data, q);
+void newton_euler_pass(const SerialChainTpl<S>& model, SerialChainData<S>& data,
+                       const Eigen::Matrix<S, Eigen::Dynamic, 1>& dq,
+                       const Eigen::Matrix<S, Eigen::Dynamic, 1>& ddq, bool with_gravity) {
   const int n = model.dof();
   spatial::Vector6<S> base_acceleration = spatial::Vector6<S>::Zero();
   if (with_gravity) base_acceleration.template tail<3>() = -model.gravity;
@@ -105,25 +103,57 @@ const Eigen::Matrix<S, Eigen::Dynamic, 1>& inverse_dynamics(
                   spatial::cross_motion(data.v[i], vJ);
     }
     const auto& I = model.bodies[i].spatial_inertia;
-    data.f[i] = I * data.a[i] + spatial::cross_force<S>(data.v[i], I * data.v[i]);
+    data.f[i] = I.apply(data.a[i]) + spatial::cross_force<S>(data.v[i], I.apply(data.v[i]));
   }
   for (int i = n - 1; i >= 0; --i) {
     data.tau[i] = data.motion[i].dot(data.f[i]);
     if (i > 0) data.f[i - 1] += data.X[i].apply_transpose_force(data.f[i]);
   }
+}
+
+/// Composite-rigid-body algorithm with the kinematics of q already in data.
+template <class S>
+void composite_rigid_body_pass(const SerialChainTpl<S>& model, SerialChainData<S>& data) {
+  const int n = model.dof();
+  for (int i = 0; i < n; ++i) data.Ic[i] = model.bodies[i].spatial_inertia;
+  for (int i = n - 1; i > 0; --i) data.Ic[i - 1] += data.Ic[i].to_parent(data.X[i]);
+  for (int i = 0; i < n; ++i) {
+    spatial::Vector6<S> F = data.Ic[i].apply(data.motion[i]);
+    data.M(i, i) = data.motion[i].dot(F);
+    for (int j = i; j > 0; --j) {
+      F = data.X[j].apply_transpose_force(F);
+      data.M(i, j - 1) = data.motion[j - 1].dot(F);
+      data.M(j - 1, i) = data.M(i, j - 1);
+    }
+  }
+}
+
+}  // namespace detail
+
+/// tau = M(q) ddq + C(q, dq) dq + g(q) (recursive Newton-Euler); gravity can be left out.
+template <class S>
+const Eigen::Matrix<S, Eigen::Dynamic, 1>& inverse_dynamics(
+    const SerialChainTpl<S>& model, SerialChainData<S>& data,
+    const Eigen::Matrix<S, Eigen::Dynamic, 1>& q, const Eigen::Matrix<S, Eigen::Dynamic, 1>& dq,
+    const Eigen::Matrix<S, Eigen::Dynamic, 1>& ddq, bool with_gravity = true) {
+  detail::require_size(model, "dq", dq);
+  detail::require_size(model, "ddq", ddq);
+  update_kinematics(model, data, q);
+  detail::newton_euler_pass(model, data, dq, ddq, with_gravity);
   return data.tau;
 }
 
 /// tau = inverse_dynamics(q, dq, ddq) and its time derivative along a motion with these velocities
 /// and accelerations and zero jerk: dtau/dt = dID/dq dq + dID/ddq ddq (one extra recursion of
 /// derivatives, docs/derivations/inverse_dynamics_rate.md). Both land in data.tau and
-/// data.tau_rate.
+/// data.tau_rate. With `jerk` the derivative is the full one along a motion with that third
+/// derivative: dtau/dt = dID/dq dq + dID/ddq ddq + M(q) jerk.
 template <class S>
 void inverse_dynamics_rate(const SerialChainTpl<S>& model, SerialChainData<S>& data,
                            const Eigen::Matrix<S, Eigen::Dynamic, 1>& q,
                            const Eigen::Matrix<S, Eigen::Dynamic, 1>& dq,
-                           const Eigen::Matrix<S, Eigen::Dynamic, 1>& ddq,
-                           bool with_gravity = true) {
+                           const Eigen::Matrix<S, Eigen::Dynamic, 1>& ddq, bool with_gravity = true,
+                           const Eigen::Matrix<S, Eigen::Dynamic, 1>* jerk = nullptr) {
   using spatial::cross_force;
   using spatial::cross_motion;
   inverse_dynamics(model, data, q, dq, ddq, with_gravity);  // v, a, X, motion; f is overwritten
@@ -139,10 +169,12 @@ void inverse_dynamics_rate(const SerialChainTpl<S>& model, SerialChainData<S>& d
     data.a_rate[i] = (i == 0 ? spatial::Vector6<S>::Zero() : data.X[i].apply(data.a_rate[i - 1])) -
                      cross_motion<S>(vJ, moved_a) + cross_motion<S>(data.a[i], vJ) +
                      cross_motion<S>(data.v[i], aJ);
+    if (jerk) data.a_rate[i] += data.motion[i] * (*jerk)[i];
     const auto& I = model.bodies[i].spatial_inertia;
-    data.f[i] = I * data.a[i] + cross_force<S>(data.v[i], I * data.v[i]);
-    data.f_rate[i] = I * data.a_rate[i] + cross_force<S>(data.a[i], I * data.v[i]) +
-                     cross_force<S>(data.v[i], I * data.a[i]);
+    const spatial::Vector6<S> Iv = I.apply(data.v[i]);
+    data.f[i] = I.apply(data.a[i]) + cross_force<S>(data.v[i], Iv);
+    data.f_rate[i] = I.apply(data.a_rate[i]) + cross_force<S>(data.a[i], Iv) +
+                     cross_force<S>(data.v[i], I.apply(data.a[i]));
   }
   for (int i = n - 1; i >= 0; --i) {
     data.tau[i] = data.motion[i].dot(data.f[i]);
@@ -163,21 +195,7 @@ const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& mass_matrix(
     const SerialChainTpl<S>& model, SerialChainData<S>& data,
     const Eigen::Matrix<S, Eigen::Dynamic, 1>& q) {
   update_kinematics(model, data, q);
-  const int n = model.dof();
-  for (int i = 0; i < n; ++i) data.Ic[i] = model.bodies[i].spatial_inertia;
-  for (int i = n - 1; i > 0; --i) {
-    const spatial::Matrix6<S> X = data.X[i].matrix();
-    data.Ic[i - 1].noalias() += X.transpose() * data.Ic[i] * X;
-  }
-  for (int i = 0; i < n; ++i) {
-    spatial::Vector6<S> F = data.Ic[i] * data.motion[i];
-    data.M(i, i) = data.motion[i].dot(F);
-    for (int j = i; j > 0; --j) {
-      F = data.X[j].apply_transpose_force(F);
-      data.M(i, j - 1) = data.motion[j - 1].dot(F);
-      data.M(j - 1, i) = data.M(i, j - 1);
-    }
-  }
+  detail::composite_rigid_body_pass(model, data);
   return data.M;
 }
 
@@ -188,9 +206,12 @@ const Eigen::Matrix<S, Eigen::Dynamic, 1>& forward_dynamics(
     const Eigen::Matrix<S, Eigen::Dynamic, 1>& q, const Eigen::Matrix<S, Eigen::Dynamic, 1>& dq,
     const Eigen::Matrix<S, Eigen::Dynamic, 1>& tau) {
   detail::require_size(model, "tau", tau);
+  detail::require_size(model, "dq", dq);
+  update_kinematics(model, data, q);
   data.ddq.setZero();
-  data.bias = inverse_dynamics(model, data, q, dq, data.ddq);
-  mass_matrix(model, data, q);
+  detail::newton_euler_pass(model, data, dq, data.ddq, true);
+  data.bias = data.tau;
+  detail::composite_rigid_body_pass(model, data);
   data.ddq = tau - data.bias;
   if (!data.cholesky.compute(data.M)) {
     data.ddq.setConstant(S(std::numeric_limits<double>::quiet_NaN()));
@@ -231,7 +252,7 @@ S kinetic_energy(const SerialChainTpl<S>& model, SerialChainData<S>& data,
   for (int i = 0; i < model.dof(); ++i) {
     data.v[i] = (i == 0 ? spatial::Vector6<S>::Zero() : data.X[i].apply(data.v[i - 1])) +
                 data.motion[i] * dq[i];
-    energy += S(0.5) * data.v[i].dot(model.bodies[i].spatial_inertia * data.v[i]);
+    energy += S(0.5) * data.v[i].dot(model.bodies[i].spatial_inertia.apply(data.v[i]));
   }
   return energy;
 }

@@ -92,17 +92,50 @@ Vector6<S> cross_force(const Vector6<S>& v, const Vector6<S>& f) {
   return out;
 }
 
-/// Spatial inertia at the body frame origin of a body with mass m, centre of mass c and rotational
-/// inertia Ic about the centre of mass, all in body coordinates.
+/// Spatial inertia at a frame origin in its structured form: mass m, first moment h = m c and
+/// rotational inertia Ibar about the origin. The 6x6 matrix is [Ibar, h^; h^', m 1].
 template <class S>
-Matrix6<S> spatial_inertia(const S& m, const Vector3<S>& c, const Matrix3<S>& Ic) {
-  const Matrix3<S> C = skew(c);
-  Matrix6<S> I;
-  I.template topLeftCorner<3, 3>() = Ic + m * C * C.transpose();
-  I.template topRightCorner<3, 3>() = m * C;
-  I.template bottomLeftCorner<3, 3>() = m * C.transpose();
-  I.template bottomRightCorner<3, 3>() = m * Matrix3<S>::Identity();
-  return I;
-}
+struct Inertia {
+  S m = S(0);
+  Vector3<S> h = Vector3<S>::Zero();
+  Matrix3<S> Ibar = Matrix3<S>::Zero();
+
+  /// A body of mass m, centre of mass c and inertia Ic about the centre of mass.
+  static Inertia from_body(const S& m, const Vector3<S>& c, const Matrix3<S>& Ic) {
+    const Matrix3<S> C = skew(c);
+    return {m, m * c, Ic + m * C * C.transpose()};
+  }
+  /// I v for a motion vector v = (w, v).
+  Vector6<S> apply(const Vector6<S>& v) const {
+    const Vector3<S> w = v.template head<3>(), lin = v.template tail<3>();
+    Vector6<S> out;
+    out.template head<3>() = Ibar * w + h.cross(lin);
+    out.template tail<3>() = m * lin - h.cross(w);
+    return out;
+  }
+  Inertia& operator+=(const Inertia& other) {
+    m += other.m;
+    h += other.h;
+    Ibar += other.Ibar;
+    return *this;
+  }
+  /// X' I X: this inertia, given in B coordinates, seen in A coordinates (X = B_X_A).
+  Inertia to_parent(const Transform<S>& X) const {
+    const Matrix3<S> R = X.E.transpose();
+    const Vector3<S> hr = R * h;
+    const Matrix3<S> rx = skew(X.r), hx = skew(hr);
+    return {m, m * X.r + hr, R * Ibar * X.E - m * rx * rx - rx * hx - hx * rx};
+  }
+  Matrix6<S> matrix() const {
+    Matrix6<S> I;
+    const Matrix3<S> H = skew(h);
+    I << Ibar, H, H.transpose(), m * Matrix3<S>::Identity();
+    return I;
+  }
+  template <class T>
+  Inertia<T> cast() const {
+    return {T(m), h.template cast<T>(), Ibar.template cast<T>()};
+  }
+};
 
 }  // namespace mintime::models::spatial

@@ -1,0 +1,116 @@
+// Rigid-body dynamics: forward dynamics (RNEA + CRBA + Cholesky) and its exact Jacobians by
+// forward-mode AD for 2, 3, 6 and 7 joints; the costate Hessian of paper 001's jerk-form arm.
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "mintime/models/arm_derivatives.hpp"
+#include "mintime/models/presets.hpp"
+
+namespace {
+
+using namespace mintime::models;
+
+SerialChain chain_with(int dof) {
+  switch (dof) {
+    case 2:
+      return pedro_two_link_arm().chain;
+    case 3:
+      return puma600_three_joints(2.25);
+    case 6:
+      return ur5_like();
+    default:
+      return panda_like();
+  }
+}
+
+Eigen::VectorXd random_vector(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::VectorXd v(n);
+  for (auto& x : v) x = unit(rng);
+  return v;
+}
+
+void BM_ForwardDynamics(benchmark::State& state) {
+  const SerialChain chain = chain_with(static_cast<int>(state.range(0)));
+  SerialChainData<double> data(chain);
+  const int n = chain.dof();
+  const Eigen::VectorXd q = random_vector(n, 1), dq = random_vector(n, 2),
+                        tau = random_vector(n, 3);
+  for (auto _ : state) benchmark::DoNotOptimize(forward_dynamics(chain, data, q, dq, tau).data());
+}
+BENCHMARK(BM_ForwardDynamics)->Arg(2)->Arg(3)->Arg(6)->Arg(7);
+
+void BM_InverseDynamics(benchmark::State& state) {
+  const SerialChain chain = chain_with(static_cast<int>(state.range(0)));
+  SerialChainData<double> data(chain);
+  const int n = chain.dof();
+  const Eigen::VectorXd q = random_vector(n, 1), dq = random_vector(n, 2),
+                        ddq = random_vector(n, 3);
+  for (auto _ : state) benchmark::DoNotOptimize(inverse_dynamics(chain, data, q, dq, ddq).data());
+}
+BENCHMARK(BM_InverseDynamics)->Arg(2)->Arg(3)->Arg(6)->Arg(7);
+
+// x' = f(x, tau) with x = (q, dq): value, df/dx and df/du in one AD pass (2n + n directions).
+void BM_ForwardDynamicsJacobian(benchmark::State& state) {
+  const SerialChain chain = chain_with(static_cast<int>(state.range(0)));
+  ArmDerivatives derivatives(ArmDynamics(chain, {}, ArmStateForm::torque));
+  const int n = chain.dof();
+  const Eigen::VectorXd x = random_vector(2 * n, 4), u = random_vector(n, 5);
+  Eigen::VectorXd f;
+  Eigen::MatrixXd fx, fu;
+  for (auto _ : state) {
+    derivatives.jacobians(x, u, f, fx, fu);
+    benchmark::DoNotOptimize(fx.data());
+  }
+}
+BENCHMARK(BM_ForwardDynamicsJacobian)
+    ->Arg(2)
+    ->Arg(3)
+    ->Arg(6)
+    ->Arg(7)
+    ->Unit(benchmark::kMicrosecond);
+
+ArmDynamics pedro(ArmStateForm form) {
+  const auto arm = pedro_two_link_arm();
+  return ArmDynamics(arm.chain, arm.motors, form, true);
+}
+
+void BM_PedroJerkDynamics(benchmark::State& state) {
+  const ArmDynamics model = pedro(ArmStateForm::voltage_jerk);
+  ArmDynamics::Data data(model);
+  const Eigen::VectorXd x = random_vector(6, 6), u = random_vector(2, 7);
+  Eigen::VectorXd dx(6);
+  for (auto _ : state) {
+    model.dynamics(data, x, u, dx);
+    benchmark::DoNotOptimize(dx.data());
+  }
+}
+BENCHMARK(BM_PedroJerkDynamics);
+
+void BM_PedroJerkJacobian(benchmark::State& state) {
+  ArmDerivatives derivatives(pedro(ArmStateForm::voltage_jerk));
+  const Eigen::VectorXd x = random_vector(6, 6), u = random_vector(2, 7);
+  Eigen::VectorXd f;
+  Eigen::MatrixXd fx, fu;
+  for (auto _ : state) {
+    derivatives.jacobians(x, u, f, fx, fu);
+    benchmark::DoNotOptimize(fx.data());
+  }
+}
+BENCHMARK(BM_PedroJerkJacobian)->Unit(benchmark::kMicrosecond);
+
+void BM_PedroJerkLagrangianHessian(benchmark::State& state) {
+  ArmDerivatives derivatives(pedro(ArmStateForm::voltage_jerk));
+  const Eigen::VectorXd x = random_vector(6, 6), u = random_vector(2, 7), lam = random_vector(6, 8);
+  Eigen::VectorXd g;
+  Eigen::MatrixXd H;
+  for (auto _ : state) {
+    derivatives.lagrangian_hessian(x, u, lam, g, H);
+    benchmark::DoNotOptimize(H.data());
+  }
+}
+BENCHMARK(BM_PedroJerkLagrangianHessian)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
