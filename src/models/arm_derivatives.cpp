@@ -1,45 +1,13 @@
 #include "mintime/models/arm_derivatives.hpp"
 
-#include <memory>
-#include <unsupported/Eigen/AutoDiff>
+#include "arm_derivative_engine.hpp"
 
 namespace mintime::models {
-namespace {
-
-constexpr int kMaxFirst = 40;   // mechanical state directions for Jacobians
-constexpr int kMaxSecond = 28;  // (mechanical state, a) directions for Hessians
-
-using First = Eigen::AutoDiffScalar<Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxFirst, 1>>;
-using SecondInner =
-    Eigen::AutoDiffScalar<Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxSecond, 1>>;
-using Second =
-    Eigen::AutoDiffScalar<Eigen::Matrix<SecondInner, Eigen::Dynamic, 1, 0, kMaxSecond, 1>>;
-
-template <class AD>
-AD variable(double value, int directions, int index) {
-  AD a;
-  a.value() = value;
-  a.derivatives() = AD::DerType::Unit(directions, index);
-  return a;
-}
-
-template <class AD>
-AD constant(double value, int directions) {
-  AD a;
-  a.value() = value;
-  a.derivatives() = AD::DerType::Zero(directions);
-  return a;
-}
-
-}  // namespace
 
 struct ArmDerivatives::Impl {
   ArmDynamics model;
   ArmDynamics::Data data;
-  ArmDynamicsTpl<First> first;
-  ArmDynamicsTpl<First>::Data first_data;
-  ArmDynamicsTpl<Second> second;
-  ArmDynamicsTpl<Second>::Data second_data;
+  std::unique_ptr<detail::ArmDerivativeEngine> engine;
   Eigen::VectorXd gain;  // B
   Eigen::MatrixXd A;     // da/dz, n x (nx + nu)
   Eigen::VectorXd f;
@@ -47,15 +15,8 @@ struct ArmDerivatives::Impl {
   explicit Impl(ArmDynamics m)
       : model(std::move(m)),
         data(model),
-        first(model.cast<First>()),
-        first_data(first),
-        second(model.cast<Second>()),
-        second_data(second),
-        gain(model.input_gain()) {
-    if (model.mechanical_dim() > kMaxFirst || model.mechanical_dim() + model.dof() > kMaxSecond)
-      throw InvalidArgument("ArmDerivatives: " + std::to_string(model.dof()) +
-                            " joints exceed the derivative capacity");
-  }
+        engine(detail::make_arm_derivative_engine(model)),
+        gain(model.input_gain()) {}
 
   int n() const { return model.dof(); }
   int nx() const { return model.state_dim(); }
@@ -72,16 +33,11 @@ struct ArmDerivatives::Impl {
     model.dynamics(data, x, u, f);
     const int n = this->n(), nm = this->nm(), nz = nx() + nu();
     const Eigen::VectorXd a = f.segment(a_row(), n);
-    Eigen::Matrix<First, Eigen::Dynamic, 1> m(nm), as(n), R;
-    for (int i = 0; i < nm; ++i) m[i] = variable<First>(x[i], nm, i);
-    for (int j = 0; j < n; ++j) as[j] = constant<First>(a[j], nm);
-    first.implicit_residual(first_data, m, as, R);
+    Eigen::MatrixXd Rm;
+    engine->residual_jacobian(x.head(nm), a, Rm);
     A.setZero(n, nz);
-    for (int r = 0; r < n; ++r) {
-      for (int c = 0; c < nm; ++c)
-        A(r, c) = -(R[r].derivatives().size() ? R[r].derivatives()[c] : 0.0);
-      A(r, linear_index(r)) = gain[r];
-    }
+    A.leftCols(nm) = -Rm;
+    for (int r = 0; r < n; ++r) A(r, linear_index(r)) = gain[r];
     const auto& factor = model.effective_mass_factor(data);
     if (!factor.ok()) {
       A.setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -159,27 +115,8 @@ void ArmDerivatives::lagrangian_hessian(const Eigen::VectorXd& x, const Eigen::V
   Eigen::VectorXd mu = lam.segment(a_row, n);
   m.model.effective_mass_factor(m.data).solve_in_place(mu);
   const Eigen::VectorXd a = f.segment(a_row, n);
-  const SecondInner zero = constant<SecondInner>(0.0, d);
-  Eigen::Matrix<Second, Eigen::Dynamic, 1> ms(nm), as(n), R;
-  const auto seed = [&](double value, int index) {
-    Second s;
-    s.value() = variable<SecondInner>(value, d, index);
-    s.derivatives() =
-        Eigen::Matrix<SecondInner, Eigen::Dynamic, 1, 0, kMaxSecond, 1>::Constant(d, zero);
-    s.derivatives()[index] = constant<SecondInner>(1.0, d);
-    return s;
-  };
-  for (int i = 0; i < nm; ++i) ms[i] = seed(x[i], i);
-  for (int j = 0; j < n; ++j) as[j] = seed(a[j], nm + j);
-  m.second.implicit_residual(m.second_data, ms, as, R);
-  Eigen::MatrixXd W = Eigen::MatrixXd::Zero(d, d);
-  for (int j = 0; j < n; ++j) {
-    const auto& outer = R[j].derivatives();
-    for (int r = 0; r < d && r < outer.size(); ++r) {
-      const auto& inner = outer[r].derivatives();
-      for (int c = 0; c < d && c < inner.size(); ++c) W(r, c) += mu[j] * inner[c];
-    }
-  }
+  Eigen::MatrixXd W;
+  m.engine->residual_hessian(x.head(nm), a, mu, W);
   // P = dw/dz: m is the first nm components of z, a has Jacobian A.
   Eigen::MatrixXd P = Eigen::MatrixXd::Zero(d, nz);
   P.topLeftCorner(nm, nm).setIdentity();
