@@ -5,6 +5,7 @@
 #include <random>
 
 #include "mintime/models/arm_derivatives.hpp"
+#include "mintime/models/dynamics_derivatives.hpp"
 #include "mintime/models/presets.hpp"
 
 namespace {
@@ -52,7 +53,8 @@ void BM_InverseDynamics(benchmark::State& state) {
 }
 BENCHMARK(BM_InverseDynamics)->Arg(2)->Arg(3)->Arg(6)->Arg(7);
 
-// x' = f(x, tau) with x = (q, dq): value, df/dx and df/du in one AD pass (2n + n directions).
+// x' = f(x, tau) with x = (q, dq): value, df/dx and df/du (ArmDerivatives: implicit-function
+// identity with the analytic tangent recursion of Newton-Euler).
 void BM_ForwardDynamicsJacobian(benchmark::State& state) {
   const SerialChain chain = chain_with(static_cast<int>(state.range(0)));
   ArmDerivatives derivatives(ArmDynamics(chain, {}, ArmStateForm::torque));
@@ -71,6 +73,21 @@ BENCHMARK(BM_ForwardDynamicsJacobian)
     ->Arg(6)
     ->Arg(7)
     ->Unit(benchmark::kMicrosecond);
+
+// The same Jacobian by forward-mode AD of the whole of f (the generic engine for user dynamics).
+void BM_ForwardDynamicsJacobianWholeAD(benchmark::State& state) {
+  const SerialChain chain = chain_with(static_cast<int>(state.range(0)));
+  DynamicsDerivatives<ArmDynamicsTpl> derivatives(ArmDynamics(chain, {}, ArmStateForm::torque));
+  const int n = chain.dof();
+  const Eigen::VectorXd x = random_vector(2 * n, 4), u = random_vector(n, 5);
+  Eigen::VectorXd f;
+  Eigen::MatrixXd fx, fu;
+  for (auto _ : state) {
+    derivatives.jacobians(x, u, f, fx, fu);
+    benchmark::DoNotOptimize(fx.data());
+  }
+}
+BENCHMARK(BM_ForwardDynamicsJacobianWholeAD)->Arg(2)->Arg(6)->Unit(benchmark::kMicrosecond);
 
 ArmDynamics pedro(ArmStateForm form) {
   const auto arm = pedro_two_link_arm();

@@ -5,6 +5,7 @@ foreach(source ${examples} ${CMAKE_CURRENT_SOURCE_DIR}/papers/fanni/reproduce_fa
   set(target example_${name})
   add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE mintime::reproduce)
+  target_compile_definitions(${target} PRIVATE MINTIME_EXAMPLE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   if(MINTIME_BUILD_TESTS)
     add_test(NAME example.${name} COMMAND ${target})
     set_tests_properties(example.${name} PROPERTIES LABELS example)

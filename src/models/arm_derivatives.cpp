@@ -1,20 +1,24 @@
 #include "mintime/models/arm_derivatives.hpp"
 
 #include "arm_derivative_engine.hpp"
+#include "mintime/models/inverse_dynamics_derivatives.hpp"
 
 namespace mintime::models {
 
 struct ArmDerivatives::Impl {
   ArmDynamics model;
   ArmDynamics::Data data;
+  SerialChainData<double> chain_data;
   std::unique_ptr<detail::ArmDerivativeEngine> engine;
-  Eigen::VectorXd gain;  // B
-  Eigen::MatrixXd A;     // da/dz, n x (nx + nu)
+  Eigen::MatrixXd Dq, Ddq;  // d ID / d q, d ID / d dq
+  Eigen::VectorXd gain;     // B
+  Eigen::MatrixXd A;        // da/dz, n x (nx + nu)
   Eigen::VectorXd f;
 
   explicit Impl(ArmDynamics m)
       : model(std::move(m)),
         data(model),
+        chain_data(model.chain()),
         engine(detail::make_arm_derivative_engine(model)),
         gain(model.input_gain()) {}
 
@@ -33,10 +37,24 @@ struct ArmDerivatives::Impl {
     model.dynamics(data, x, u, f);
     const int n = this->n(), nm = this->nm(), nz = nx() + nu();
     const Eigen::VectorXd a = f.segment(a_row(), n);
-    Eigen::MatrixXd Rm;
-    engine->residual_jacobian(x.head(nm), a, Rm);
     A.setZero(n, nz);
-    A.leftCols(nm) = -Rm;
+    if (model.form() == ArmStateForm::voltage_jerk) {
+      Eigen::MatrixXd Rm;
+      engine->residual_jacobian(x.head(nm), a, Rm);
+      A.leftCols(nm) = -Rm;
+    } else {
+      // R_nl = ID(q, dq, a) + J a (+ N Kt N Ke / R dq for L = 0): the tangent recursion.
+      inverse_dynamics_derivatives(model.chain(), chain_data, x.head(n), x.segment(n, n), a, Dq,
+                                   Ddq);
+      A.leftCols(n) = -Dq;
+      A.middleCols(n, n) = -Ddq;
+      if (model.form() == ArmStateForm::voltage_static) {
+        for (int j = 0; j < n; ++j) {
+          const DcMotor& motor = model.motors()[j];
+          A(j, n + j) -= motor.joint_torque_per_amp() * motor.joint_back_emf() / motor.resistance;
+        }
+      }
+    }
     for (int r = 0; r < n; ++r) A(r, linear_index(r)) = gain[r];
     const auto& factor = model.effective_mass_factor(data);
     if (!factor.ok()) {

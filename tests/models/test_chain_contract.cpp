@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "mintime/models/inverse_dynamics_derivatives.hpp"
 #include "mintime/models/serial_chain_algorithms.hpp"
 #include "mintime/ode/dense_integrator.hpp"
 #include "support/model_factory.hpp"
@@ -173,6 +174,48 @@ TEST_P(ChainContract, SizesAreChecked) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllChains, ChainContract, ::testing::ValuesIn(testing::all_chains()),
+                         [](const auto& info) { return info.param.name; });
+
+}  // namespace
+}  // namespace mintime::models
+
+namespace mintime::models {
+namespace {
+
+class ChainDerivatives : public ::testing::TestWithParam<testing::NamedChain> {};
+
+// The analytic tangent recursion against central differences of inverse dynamics.
+TEST_P(ChainDerivatives, InverseDynamicsDerivativesMatchCentralDifferences) {
+  const SerialChain& chain = GetParam().chain;
+  SerialChainData<double> data(chain);
+  std::mt19937 rng(testing::kSeed + 7);
+  const int n = chain.dof();
+  const double h = 1e-6;
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::VectorXd q = testing::random_configuration(chain, rng);
+    const Eigen::VectorXd dq = testing::random_vector(n, 2.0, rng);
+    const Eigen::VectorXd ddq = testing::random_vector(n, 5.0, rng);
+    Eigen::MatrixXd Dq, Ddq;
+    inverse_dynamics_derivatives(chain, data, q, dq, ddq, Dq, Ddq);
+    for (int c = 0; c < n; ++c) {
+      Eigen::VectorXd qp = q, qm = q, vp = dq, vm = dq;
+      qp[c] += h;
+      qm[c] -= h;
+      vp[c] += h;
+      vm[c] -= h;
+      const Eigen::VectorXd by_q = (Eigen::VectorXd(inverse_dynamics(chain, data, qp, dq, ddq)) -
+                                    Eigen::VectorXd(inverse_dynamics(chain, data, qm, dq, ddq))) /
+                                   (2 * h);
+      const Eigen::VectorXd by_dq = (Eigen::VectorXd(inverse_dynamics(chain, data, q, vp, ddq)) -
+                                     Eigen::VectorXd(inverse_dynamics(chain, data, q, vm, ddq))) /
+                                    (2 * h);
+      EXPECT_LT((by_q - Dq.col(c)).norm(), 1e-6 * (1.0 + Dq.norm())) << "q column " << c;
+      EXPECT_LT((by_dq - Ddq.col(c)).norm(), 1e-6 * (1.0 + Ddq.norm())) << "dq column " << c;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllChains, ChainDerivatives, ::testing::ValuesIn(testing::all_chains()),
                          [](const auto& info) { return info.param.name; });
 
 }  // namespace
