@@ -4,15 +4,12 @@
 #include <cmath>
 
 #include "mintime/core/error.hpp"
+#include "rigid_pose.hpp"
 
 namespace mintime::models {
 namespace {
 
-struct Pose {
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();
-  Pose then(const Pose& next) const { return {R * next.R, p + R * next.p}; }
-};
+using Pose = detail::RigidPose;
 
 Pose rot_z(double t) {
   return {Eigen::AngleAxisd(t, Eigen::Vector3d::UnitZ()).toRotationMatrix(),

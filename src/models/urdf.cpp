@@ -6,15 +6,12 @@
 #include <sstream>
 
 #include "mintime/core/error.hpp"
+#include "rigid_pose.hpp"
 
 namespace mintime::models {
 namespace {
 
-struct Pose {
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();
-  Pose then(const Pose& next) const { return {R * next.R, p + R * next.p}; }
-};
+using Pose = detail::RigidPose;
 
 Pose to_pose(const urdf::Pose& pose) {
   const auto& q = pose.rotation;
