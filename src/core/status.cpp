@@ -18,6 +18,8 @@ std::string_view to_string(Status status) {
       return "not_converged";
     case Status::numerical_failure:
       return "numerical_failure";
+    case Status::mesh_limit:
+      return "mesh_limit";
   }
   return "unknown";
 }

@@ -13,6 +13,7 @@ enum class Status {
   not_settled,          ///< the response left the tolerance band after the last simulated instant
   not_converged,        ///< an iterative method stopped without meeting its tolerance
   numerical_failure,    ///< NaN or infinity appeared
+  mesh_limit,           ///< a collocation mesh would need more nodes than allowed
 };
 
 /// Stable lower-case name of a status, e.g. "not_settled".

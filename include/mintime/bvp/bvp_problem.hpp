@@ -1,0 +1,38 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+
+namespace mintime::bvp {
+
+using ConstVectorRef = const Eigen::Ref<const Eigen::VectorXd>&;
+
+/// A two-point boundary value problem with unknown parameters:
+///   dy/dt = f(t, y, p) on [a, b],   bc(y(a), y(b), p) = 0  (state_dim + parameter_dim equations).
+/// Problem-agnostic: free final time enters by scaling time to [0, 1] (dy/ds = T f) with T a
+/// parameter. Jacobians are analytic (the caller's; use AD to write them).
+struct BvpProblem {
+  int state_dim = 0;
+  int parameter_dim = 0;
+  /// f(t, y, p) written into `f` (sized state_dim).
+  std::function<void(double t, ConstVectorRef y, ConstVectorRef p, Eigen::Ref<Eigen::VectorXd> f)>
+      rhs;
+  /// df/dy (state_dim square) and df/dp (state_dim x parameter_dim).
+  std::function<void(double t, ConstVectorRef y, ConstVectorRef p,
+                     Eigen::Ref<Eigen::MatrixXd> df_dy, Eigen::Ref<Eigen::MatrixXd> df_dp)>
+      rhs_jacobian;
+  /// bc(ya, yb, p) written into `residual` (state_dim + parameter_dim).
+  std::function<void(ConstVectorRef ya, ConstVectorRef yb, ConstVectorRef p,
+                     Eigen::Ref<Eigen::VectorXd> residual)>
+      boundary;
+  /// d bc / d ya, d bc / d yb, d bc / d p.
+  std::function<void(ConstVectorRef ya, ConstVectorRef yb, ConstVectorRef p,
+                     Eigen::Ref<Eigen::MatrixXd> d_ya, Eigen::Ref<Eigen::MatrixXd> d_yb,
+                     Eigen::Ref<Eigen::MatrixXd> d_p)>
+      boundary_jacobian;
+
+  /// Throws InvalidArgument for non-positive sizes or missing functions.
+  void validate() const;
+};
+
+}  // namespace mintime::bvp

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mintime/bvp/bvp_problem.hpp"
+#include "mintime/core/status.hpp"
+#include "mintime/core/trajectory.hpp"
+
+namespace mintime::bvp {
+
+/// Settings of the collocation solver (the bvp4c / scipy solve_bvp algorithm class).
+struct CollocationOptions {
+  /// Bound on the RMS of the relative residual of the C1 cubic solution, r / (1 + |f|), on every
+  /// interval [-]. Must be in (0, 1) and not below 100 machine epsilons.
+  double tolerance = 1e-6;
+  double bc_tolerance = 1e-9;      ///< bound on |bc| at the solution [bc units]
+  int max_nodes = 10000;           ///< mesh size cap
+  int max_newton_iterations = 10;  ///< per mesh
+  int max_mesh_iterations = 40;    ///< refinement passes
+  bool coarsen = true;             ///< merge pairs of intervals far below the tolerance, once
+};
+
+/// One pass over a mesh: Newton on the collocation equations, then the residual check.
+struct BvpIterationLog {
+  int nodes;
+  int newton_iterations;
+  bool newton_converged;
+  double max_rms_residual;  ///< after the Newton solve (NaN when it failed)
+  double bc_residual;
+};
+
+struct BvpSolution {
+  Status status = Status::not_converged;
+  std::string message;
+  std::vector<double> mesh;       ///< nodes a = t_0 < ... < t_N = b
+  Eigen::MatrixXd y;              ///< state_dim x nodes
+  Eigen::MatrixXd yp;             ///< f at the nodes
+  Eigen::VectorXd p;              ///< parameters
+  Eigen::VectorXd rms_residuals;  ///< per interval
+  double max_rms_residual = 0.0;
+  double bc_residual = 0.0;
+  int newton_iterations = 0;     ///< in total
+  int jacobian_evaluations = 0;  ///< sparse factorisations
+  std::vector<BvpIterationLog> log;
+
+  /// The C1 cubic solution as a Trajectory (states and rates; no controls).
+  Trajectory trajectory() const;
+};
+
+/// Solves the BVP from an initial mesh and guess (y_guess: state_dim x mesh.size()).
+///
+/// Three-stage Lobatto IIIa collocation (fourth order) with the C1 cubic interpolant, damped
+/// Newton with an affine-invariant line search reusing one sparse LU factorisation (Eigen
+/// SparseLU: the almost block-diagonal Jacobian costs time linear in the mesh), error control on
+/// the residual of the continuous solution at Lobatto points, node insertion where it is too large
+/// and, once converged, coarsening where it is far below the tolerance. Always returns the last
+/// iterate; the status says whether it is a solution.
+BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen::MatrixXd y_guess,
+                      Eigen::VectorXd p_guess, const CollocationOptions& options = {});
+
+}  // namespace mintime::bvp

@@ -1,0 +1,361 @@
+#include "mintime/bvp/collocation_solver.hpp"
+
+#include <Eigen/SparseLU>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "mintime/core/error.hpp"
+#include "mintime/core/hermite.hpp"
+
+namespace mintime::bvp {
+
+void BvpProblem::validate() const {
+  if (state_dim <= 0) throw InvalidArgument("BvpProblem.state_dim: expected > 0");
+  if (parameter_dim < 0) throw InvalidArgument("BvpProblem.parameter_dim: expected >= 0");
+  if (!rhs || !rhs_jacobian || !boundary || !boundary_jacobian)
+    throw InvalidArgument(
+        "BvpProblem: rhs, rhs_jacobian, boundary and boundary_jacobian are all required");
+}
+
+Trajectory BvpSolution::trajectory() const {
+  Trajectory out(static_cast<int>(y.rows()), 0);
+  out.reserve(mesh.size());
+  const Eigen::VectorXd none(0);
+  for (std::size_t i = 0; i < mesh.size(); ++i) out.append(mesh[i], y.col(i), yp.col(i), none);
+  return out;
+}
+
+namespace {
+
+using Sparse = Eigen::SparseMatrix<double>;
+
+/// The collocation equations on one mesh: residuals, Jacobian, error estimates.
+class Collocation {
+ public:
+  Collocation(const BvpProblem& problem, const std::vector<double>& mesh)
+      : P(problem),
+        t(mesh),
+        n(problem.state_dim),
+        k(problem.parameter_dim),
+        m(static_cast<int>(mesh.size())) {}
+
+  int unknowns() const { return n * m + k; }
+
+  void unpack(const Eigen::VectorXd& z, Eigen::MatrixXd& y, Eigen::VectorXd& p) const {
+    y = Eigen::Map<const Eigen::MatrixXd>(z.data(), n, m);
+    p = z.tail(k);
+  }
+  Eigen::VectorXd pack(const Eigen::MatrixXd& y, const Eigen::VectorXd& p) const {
+    Eigen::VectorXd z(unknowns());
+    z.head(n * m) = Eigen::Map<const Eigen::VectorXd>(y.data(), n * m);
+    z.tail(k) = p;
+    return z;
+  }
+
+  /// f at the nodes, the midpoints' y and f, collocation residuals and bc residual in F.
+  void residuals(const Eigen::MatrixXd& y, const Eigen::VectorXd& p, Eigen::VectorXd& F) {
+    f.resize(n, m);
+    for (int i = 0; i < m; ++i) P.rhs(t[i], y.col(i), p, f.col(i));
+    y_mid.resize(n, m - 1);
+    f_mid.resize(n, m - 1);
+    F.resize(unknowns());
+    for (int i = 0; i + 1 < m; ++i) {
+      const double h = t[i + 1] - t[i];
+      y_mid.col(i) = 0.5 * (y.col(i) + y.col(i + 1)) - h / 8.0 * (f.col(i + 1) - f.col(i));
+      P.rhs(t[i] + 0.5 * h, y_mid.col(i), p, f_mid.col(i));
+      F.segment(i * n, n) =
+          y.col(i + 1) - y.col(i) - h / 6.0 * (f.col(i) + 4.0 * f_mid.col(i) + f.col(i + 1));
+    }
+    Eigen::VectorXd bc(n + k);
+    P.boundary(y.col(0), y.col(m - 1), p, bc);
+    F.tail(n + k) = bc;
+  }
+
+  /// Sparse Jacobian of residuals() at the same point (call residuals() first).
+  Sparse jacobian(const Eigen::MatrixXd& y, const Eigen::VectorXd& p) {
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(
+        static_cast<std::size_t>((m - 1) * (2 * n * n + n * k) + (n + k) * (2 * n + k)));
+    std::vector<Eigen::MatrixXd> J(m, Eigen::MatrixXd(n, n)), Jp(m, Eigen::MatrixXd(n, k));
+    for (int i = 0; i < m; ++i) P.rhs_jacobian(t[i], y.col(i), p, J[i], Jp[i]);
+    Eigen::MatrixXd Jm(n, n), Jpm(n, k);
+    const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+    const auto add = [&](int row, int col, const Eigen::MatrixXd& block) {
+      for (int c = 0; c < block.cols(); ++c)
+        for (int r = 0; r < block.rows(); ++r)
+          if (block(r, c) != 0.0) entries.emplace_back(row + r, col + c, block(r, c));
+    };
+    for (int i = 0; i + 1 < m; ++i) {
+      const double h = t[i + 1] - t[i];
+      P.rhs_jacobian(t[i] + 0.5 * h, y_mid.col(i), p, Jm, Jpm);
+      add(i * n, i * n, -I - h / 6.0 * (J[i] + 4.0 * Jm * (0.5 * I + h / 8.0 * J[i])));
+      add(i * n, (i + 1) * n, I - h / 6.0 * (4.0 * Jm * (0.5 * I - h / 8.0 * J[i + 1]) + J[i + 1]));
+      if (k > 0) {
+        const Eigen::MatrixXd dymid_dp = -h / 8.0 * (Jp[i + 1] - Jp[i]);
+        add(i * n, n * m, -h / 6.0 * (Jp[i] + 4.0 * (Jm * dymid_dp + Jpm) + Jp[i + 1]));
+      }
+    }
+    Eigen::MatrixXd Ba(n + k, n), Bb(n + k, n), Bp(n + k, k);
+    P.boundary_jacobian(y.col(0), y.col(m - 1), p, Ba, Bb, Bp);
+    const int bc_row = (m - 1) * n;
+    add(bc_row, 0, Ba);
+    add(bc_row, (m - 1) * n, Bb);
+    if (k > 0) add(bc_row, n * m, Bp);
+    Sparse A(unknowns(), unknowns());
+    A.setFromTriplets(entries.begin(), entries.end());
+    return A;
+  }
+
+  /// Converged on this mesh: collocation residuals small against the local tolerance.
+  bool newton_converged(const Eigen::VectorXd& F, double tolerance, double bc_tolerance) const {
+    for (int i = 0; i + 1 < m; ++i) {
+      const double h = t[i + 1] - t[i];
+      const double tol = 2.0 / 3.0 * h * 5e-2 * tolerance;
+      for (int r = 0; r < n; ++r)
+        if (!(std::abs(F[i * n + r]) < tol * (1.0 + std::abs(f_mid(r, i))))) return false;
+    }
+    return F.tail(n + k).cwiseAbs().maxCoeff() < bc_tolerance;
+  }
+
+  /// RMS of the relative residual of the cubic on each interval (5-point Lobatto quadrature).
+  Eigen::VectorXd rms_residuals(const Eigen::MatrixXd& y, const Eigen::VectorXd& p) {
+    Eigen::VectorXd out(m - 1);
+    Eigen::VectorXd f1(n), f2(n);
+    for (int i = 0; i + 1 < m; ++i) {
+      const HermiteSegment seg{t[i], t[i + 1]};
+      const double h = seg.length(), mid = t[i] + 0.5 * h, s = 0.5 * h * std::sqrt(3.0 / 7.0);
+      const auto residual_at = [&](double x, Eigen::VectorXd& fx) {
+        const Eigen::VectorXd yx = seg.value(x, y.col(i), f.col(i), y.col(i + 1), f.col(i + 1));
+        const Eigen::VectorXd dyx =
+            seg.derivative(x, y.col(i), f.col(i), y.col(i + 1), f.col(i + 1));
+        P.rhs(x, yx, p, fx);
+        return ((dyx - fx).array() / (1.0 + fx.array().abs())).matrix().squaredNorm();
+      };
+      const Eigen::VectorXd dmid =
+          seg.derivative(mid, y.col(i), f.col(i), y.col(i + 1), f.col(i + 1));
+      const double r_mid = ((dmid - f_mid.col(i)).array() / (1.0 + f_mid.col(i).array().abs()))
+                               .matrix()
+                               .squaredNorm();
+      const double r1 = residual_at(mid + s, f1), r2 = residual_at(mid - s, f2);
+      out[i] = std::sqrt(0.5 * (32.0 / 45.0 * r_mid + 49.0 / 90.0 * (r1 + r2)));
+    }
+    return out;
+  }
+
+  const Eigen::MatrixXd& node_rates() const { return f; }
+
+ private:
+  const BvpProblem& P;
+  const std::vector<double>& t;
+  int n, k, m;
+  Eigen::MatrixXd f, y_mid, f_mid;
+};
+
+struct NewtonOutcome {
+  bool converged = false;
+  bool singular = false;
+  int iterations = 0;
+  int factorisations = 0;
+};
+
+/// Damped Newton with the affine-invariant test of Deuflhard, as in solve_bvp: the step from one
+/// factorisation is judged by the size of the next Newton correction computed with it.
+NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
+                     const CollocationOptions& options) {
+  constexpr double sigma = 0.2, tau = 0.5;
+  constexpr int trials = 4;
+  NewtonOutcome out;
+  Eigen::VectorXd z = c.pack(y, p), F;
+  c.residuals(y, p, F);
+  Eigen::SparseLU<Sparse> lu;
+  for (; out.iterations < options.max_newton_iterations; ++out.iterations) {
+    if (c.newton_converged(F, options.tolerance, options.bc_tolerance)) {
+      out.converged = true;
+      break;
+    }
+    Sparse J = c.jacobian(y, p);
+    lu.compute(J);
+    ++out.factorisations;
+    if (lu.info() != Eigen::Success) {
+      out.singular = true;
+      return out;
+    }
+    const Eigen::VectorXd step = lu.solve(-F);
+    if (!step.allFinite()) {
+      out.singular = true;
+      return out;
+    }
+    const double cost = step.squaredNorm();
+    double alpha = 1.0;
+    Eigen::VectorXd z_new;
+    for (int trial = 0; trial <= trials; ++trial) {
+      z_new = z + alpha * step;
+      c.unpack(z_new, y, p);
+      c.residuals(y, p, F);
+      const Eigen::VectorXd next = lu.solve(-F);
+      if (F.allFinite() && next.squaredNorm() < (1.0 - 2.0 * alpha * sigma) * cost) break;
+      if (trial < trials) alpha *= tau;
+    }
+    z = z_new;
+  }
+  if (!out.converged)
+    out.converged = c.newton_converged(F, options.tolerance, options.bc_tolerance);
+  return out;
+}
+
+void validate(const BvpProblem& problem, const std::vector<double>& mesh, const Eigen::MatrixXd& y,
+              const Eigen::VectorXd& p, const CollocationOptions& options) {
+  problem.validate();
+  if (mesh.size() < 2) throw InvalidArgument("solve_bvp mesh: expected at least 2 nodes");
+  for (std::size_t i = 0; i < mesh.size(); ++i) {
+    check::finite("solve_bvp mesh", mesh[i]);
+    if (i > 0 && !(mesh[i] > mesh[i - 1]))
+      throw InvalidArgument("solve_bvp mesh: expected strictly increasing nodes (node " +
+                            std::to_string(i) + ")");
+  }
+  check::size("solve_bvp y_guess rows (state_dim)", problem.state_dim, y.rows());
+  check::size("solve_bvp y_guess columns (mesh nodes)", static_cast<long>(mesh.size()), y.cols());
+  check::size("solve_bvp p_guess (parameter_dim)", problem.parameter_dim, p.size());
+  if (!y.allFinite() || !p.allFinite())
+    throw InvalidArgument("solve_bvp guess: expected finite values");
+  const double eps = std::numeric_limits<double>::epsilon();
+  if (!(options.tolerance >= 100.0 * eps && options.tolerance < 1.0))
+    throw InvalidArgument("CollocationOptions.tolerance: expected in [100 eps, 1) = [" +
+                          std::to_string(100.0 * eps) + ", 1), got " +
+                          std::to_string(options.tolerance) +
+                          " (a tolerance below that cannot be reached in double precision)");
+  check::positive("CollocationOptions.bc_tolerance", options.bc_tolerance);
+  if (options.max_nodes < static_cast<int>(mesh.size()))
+    throw InvalidArgument("CollocationOptions.max_nodes: expected >= the initial mesh size");
+  if (options.max_newton_iterations <= 0 || options.max_mesh_iterations <= 0)
+    throw InvalidArgument("CollocationOptions: iteration limits must be > 0");
+}
+
+/// Nodes to insert: one midpoint where the residual exceeds the tolerance, two (thirds) where it
+/// exceeds 100 tolerances. Returns the new mesh and the guess interpolated on it.
+void refine(const std::vector<double>& mesh, const Eigen::MatrixXd& y, const Eigen::MatrixXd& f,
+            const Eigen::VectorXd& rms, double tolerance, std::vector<double>& new_mesh,
+            Eigen::MatrixXd& new_y) {
+  new_mesh.clear();
+  std::vector<Eigen::VectorXd> columns;
+  for (std::size_t i = 0; i + 1 < mesh.size(); ++i) {
+    new_mesh.push_back(mesh[i]);
+    columns.push_back(y.col(i));
+    const HermiteSegment seg{mesh[i], mesh[i + 1]};
+    const int extra = rms[i] >= 100.0 * tolerance ? 2 : rms[i] > tolerance ? 1 : 0;
+    for (int e = 1; e <= extra; ++e) {
+      const double x = mesh[i] + seg.length() * e / (extra + 1);
+      new_mesh.push_back(x);
+      columns.push_back(seg.value(x, y.col(i), f.col(i), y.col(i + 1), f.col(i + 1)));
+    }
+  }
+  new_mesh.push_back(mesh.back());
+  columns.push_back(y.col(y.cols() - 1));
+  new_y.resize(y.rows(), static_cast<Eigen::Index>(columns.size()));
+  for (std::size_t i = 0; i < columns.size(); ++i) new_y.col(i) = columns[i];
+}
+
+/// Removes every node shared by two intervals that are both below tolerance / 1000.
+bool coarsen(std::vector<double>& mesh, Eigen::MatrixXd& y, const Eigen::VectorXd& rms,
+             double tolerance) {
+  std::vector<int> keep;
+  keep.push_back(0);
+  bool removed = false;
+  for (std::size_t i = 1; i + 1 < mesh.size(); ++i) {
+    const bool quiet = rms[i - 1] < 1e-3 * tolerance && rms[i] < 1e-3 * tolerance;
+    if (quiet && keep.back() == static_cast<int>(i) - 1) {
+      removed = true;  // drop node i; the next node is kept, so removals never touch
+      continue;
+    }
+    keep.push_back(static_cast<int>(i));
+  }
+  keep.push_back(static_cast<int>(mesh.size()) - 1);
+  if (!removed || keep.size() < 3) return false;
+  std::vector<double> new_mesh;
+  Eigen::MatrixXd new_y(y.rows(), static_cast<Eigen::Index>(keep.size()));
+  for (std::size_t j = 0; j < keep.size(); ++j) {
+    new_mesh.push_back(mesh[keep[j]]);
+    new_y.col(j) = y.col(keep[j]);
+  }
+  mesh = std::move(new_mesh);
+  y = std::move(new_y);
+  return true;
+}
+
+}  // namespace
+
+BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen::MatrixXd y,
+                      Eigen::VectorXd p, const CollocationOptions& options) {
+  validate(problem, mesh, y, p, options);
+  BvpSolution s;
+  bool coarsened = false;
+  for (int pass = 0; pass < options.max_mesh_iterations; ++pass) {
+    Collocation c(problem, mesh);
+    const NewtonOutcome newton_outcome = newton(c, y, p, options);
+    s.newton_iterations += newton_outcome.iterations;
+    s.jacobian_evaluations += newton_outcome.factorisations;
+    Eigen::VectorXd F;
+    c.residuals(y, p, F);
+    s.mesh = mesh;
+    s.y = y;
+    s.yp = c.node_rates();
+    s.p = p;
+    s.bc_residual = F.tail(problem.state_dim + problem.parameter_dim).cwiseAbs().maxCoeff();
+    s.rms_residuals = c.rms_residuals(y, p);
+    s.max_rms_residual = s.rms_residuals.allFinite() ? s.rms_residuals.maxCoeff()
+                                                     : std::numeric_limits<double>::quiet_NaN();
+    s.log.push_back({static_cast<int>(mesh.size()), newton_outcome.iterations,
+                     newton_outcome.converged, s.max_rms_residual, s.bc_residual});
+    if (newton_outcome.singular || !y.allFinite() || !p.allFinite()) {
+      s.status = Status::numerical_failure;
+      s.message =
+          "the collocation Jacobian is singular or the iterate is not finite on a mesh of " +
+          std::to_string(mesh.size()) + " nodes";
+      return s;
+    }
+    if (!newton_outcome.converged) {
+      // Newton failed on this mesh: refine everywhere the residual is large and try again.
+      if (!(s.max_rms_residual > options.tolerance)) {
+        s.status = Status::not_converged;
+        s.message = "Newton's method did not converge on a mesh of " + std::to_string(mesh.size()) +
+                    " nodes";
+        return s;
+      }
+    } else if (s.max_rms_residual <= options.tolerance && s.bc_residual <= options.bc_tolerance) {
+      if (options.coarsen && !coarsened && coarsen(mesh, y, s.rms_residuals, options.tolerance)) {
+        coarsened = true;
+        continue;
+      }
+      s.status = Status::success;
+      std::ostringstream message;
+      message.precision(3);
+      message << "converged: max RMS residual " << s.max_rms_residual << " on " << mesh.size()
+              << " nodes";
+      s.message = message.str();
+      return s;
+    }
+    std::vector<double> new_mesh;
+    Eigen::MatrixXd new_y;
+    refine(mesh, y, s.yp, s.rms_residuals, options.tolerance, new_mesh, new_y);
+    if (static_cast<int>(new_mesh.size()) > options.max_nodes) {
+      s.status = Status::mesh_limit;
+      s.message = "the tolerance needs more than max_nodes = " + std::to_string(options.max_nodes) +
+                  " nodes (last mesh " + std::to_string(mesh.size()) + ")";
+      return s;
+    }
+    if (new_mesh.size() == mesh.size()) {  // nothing to refine yet not converged
+      s.status = Status::not_converged;
+      s.message = "the boundary conditions are not met to bc_tolerance";
+      return s;
+    }
+    mesh = std::move(new_mesh);
+    y = std::move(new_y);
+  }
+  s.status = Status::max_iterations;
+  s.message = "mesh refinement did not finish in max_mesh_iterations = " +
+              std::to_string(options.max_mesh_iterations) + " passes";
+  return s;
+}
+
+}  // namespace mintime::bvp

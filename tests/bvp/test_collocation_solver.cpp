@@ -1,0 +1,228 @@
+#include <gtest/gtest.h>
+
+#include <boost/math/tools/roots.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "mintime/bvp/collocation_solver.hpp"
+#include "mintime/core/error.hpp"
+
+namespace mintime::bvp {
+namespace {
+
+using Vec = Eigen::VectorXd;
+using Mat = Eigen::MatrixXd;
+
+std::vector<double> uniform_mesh(double a, double b, int nodes) {
+  std::vector<double> mesh(nodes);
+  for (int i = 0; i < nodes; ++i) mesh[i] = a + (b - a) * i / (nodes - 1);
+  return mesh;
+}
+
+// y'' = -y, y(0) = 0, y(pi/2) = 1: y = sin t.
+BvpProblem harmonic() {
+  BvpProblem P;
+  P.state_dim = 2;
+  P.rhs = [](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Vec> f) { f << y[1], -y[0]; };
+  P.rhs_jacobian = [](double, ConstVectorRef, ConstVectorRef, Eigen::Ref<Mat> J, Eigen::Ref<Mat>) {
+    J << 0, 1, -1, 0;
+  };
+  P.boundary = [](ConstVectorRef ya, ConstVectorRef yb, ConstVectorRef, Eigen::Ref<Vec> r) {
+    r << ya[0], yb[0] - 1.0;
+  };
+  P.boundary_jacobian = [](ConstVectorRef, ConstVectorRef, ConstVectorRef, Eigen::Ref<Mat> A,
+                           Eigen::Ref<Mat> B, Eigen::Ref<Mat>) {
+    A << 1, 0, 0, 0;
+    B << 0, 0, 1, 0;
+  };
+  return P;
+}
+
+double max_error_sin(const BvpSolution& s) {
+  const Trajectory tr = s.trajectory();
+  double worst = 0.0;
+  for (double t = 0.0; t <= std::numbers::pi / 2; t += 0.001)
+    worst = std::max(worst, std::abs(tr.state(t)[0] - std::sin(t)));
+  return worst;
+}
+
+TEST(CollocationSolver, LinearProblemWithKnownSolution) {
+  const auto mesh = uniform_mesh(0.0, std::numbers::pi / 2, 5);
+  const BvpSolution s = solve_bvp(harmonic(), mesh, Mat::Zero(2, 5), Vec(0));
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  EXPECT_LE(s.max_rms_residual, 1e-6);
+  EXPECT_LT(max_error_sin(s), 1e-6);
+  EXPECT_FALSE(s.log.empty());
+}
+
+// Fourth order: on a fixed uniform mesh, halving h divides the error by about 16.
+TEST(CollocationSolver, FourthOrderUnderMeshHalving) {
+  CollocationOptions fixed;
+  fixed.tolerance = 0.5;  // accept the first mesh: no refinement
+  fixed.coarsen = false;
+  std::vector<double> errors;
+  for (int nodes : {9, 17, 33}) {
+    const BvpSolution s = solve_bvp(harmonic(), uniform_mesh(0.0, std::numbers::pi / 2, nodes),
+                                    Mat::Zero(2, nodes), Vec(0), fixed);
+    ASSERT_EQ(s.status, Status::success);
+    ASSERT_EQ(s.mesh.size(), static_cast<std::size_t>(nodes));
+    double worst = 0.0;
+    for (int i = 0; i < nodes; ++i)
+      worst = std::max(worst, std::abs(s.y(0, i) - std::sin(s.mesh[i])));
+    errors.push_back(worst);
+  }
+  EXPECT_NEAR(std::log2(errors[0] / errors[1]), 4.0, 0.3);
+  EXPECT_NEAR(std::log2(errors[1] / errors[2]), 4.0, 0.3);
+}
+
+// Bratu's problem y'' + exp(y) = 0, y(0) = y(1) = 0, lower branch:
+// y = -2 ln(cosh((x - 1/2) theta / 2) / cosh(theta / 4)) with theta = sqrt(2) cosh(theta / 4).
+TEST(CollocationSolver, NonlinearBratuProblem) {
+  BvpProblem P;
+  P.state_dim = 2;
+  P.rhs = [](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Vec> f) {
+    f << y[1], -std::exp(y[0]);
+  };
+  P.rhs_jacobian = [](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Mat> J,
+                      Eigen::Ref<Mat>) { J << 0, 1, -std::exp(y[0]), 0; };
+  P.boundary = [](ConstVectorRef ya, ConstVectorRef yb, ConstVectorRef, Eigen::Ref<Vec> r) {
+    r << ya[0], yb[0];
+  };
+  P.boundary_jacobian = [](ConstVectorRef, ConstVectorRef, ConstVectorRef, Eigen::Ref<Mat> A,
+                           Eigen::Ref<Mat> B, Eigen::Ref<Mat>) {
+    A << 1, 0, 0, 0;
+    B << 0, 0, 1, 0;
+  };
+  const auto theta_equation = [](double th) { return th - std::sqrt(2.0) * std::cosh(th / 4.0); };
+  std::uintmax_t it = 100;
+  const auto root = boost::math::tools::bisect(theta_equation, 0.0, 4.0,
+                                               boost::math::tools::eps_tolerance<double>(50), it);
+  const double theta = 0.5 * (root.first + root.second);
+  const auto exact = [&](double x) {
+    return -2.0 * std::log(std::cosh((x - 0.5) * theta / 2.0) / std::cosh(theta / 4.0));
+  };
+  const BvpSolution s = solve_bvp(P, uniform_mesh(0.0, 1.0, 5), Mat::Zero(2, 5), Vec(0));
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  const Trajectory tr = s.trajectory();
+  for (double x = 0.0; x <= 1.0; x += 0.01) EXPECT_NEAR(tr.state(x)[0], exact(x), 1e-6) << x;
+}
+
+// Unknown parameter: y'' + k^2 y = 0, y(0) = 0, y'(0) = k, y(1) = 0 has k = pi near a guess of 3.
+TEST(CollocationSolver, UnknownParameterEigenvalue) {
+  BvpProblem P;
+  P.state_dim = 2;
+  P.parameter_dim = 1;
+  P.rhs = [](double, ConstVectorRef y, ConstVectorRef p, Eigen::Ref<Vec> f) {
+    f << y[1], -p[0] * p[0] * y[0];
+  };
+  P.rhs_jacobian = [](double, ConstVectorRef y, ConstVectorRef p, Eigen::Ref<Mat> J,
+                      Eigen::Ref<Mat> Jp) {
+    J << 0, 1, -p[0] * p[0], 0;
+    Jp << 0, -2 * p[0] * y[0];
+  };
+  P.boundary = [](ConstVectorRef ya, ConstVectorRef yb, ConstVectorRef p, Eigen::Ref<Vec> r) {
+    r << ya[0], ya[1] - p[0], yb[0];
+  };
+  P.boundary_jacobian = [](ConstVectorRef, ConstVectorRef, ConstVectorRef, Eigen::Ref<Mat> A,
+                           Eigen::Ref<Mat> B, Eigen::Ref<Mat> Bp) {
+    A << 1, 0, 0, 1, 0, 0;
+    B << 0, 0, 0, 0, 1, 0;
+    Bp << 0, -1, 0;
+  };
+  const auto mesh = uniform_mesh(0.0, 1.0, 6);
+  Mat guess(2, 6);
+  for (int i = 0; i < 6; ++i)
+    guess.col(i) << std::sin(3.0 * mesh[i]), 3.0 * std::cos(3.0 * mesh[i]);
+  const BvpSolution s = solve_bvp(P, mesh, guess, Vec::Constant(1, 3.0));
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  EXPECT_NEAR(s.p[0], std::numbers::pi, 1e-7);
+}
+
+// Free final time by time scaling: dx/ds = T v, dv/ds = T (u = 1), from rest at 0 to x(1) = 2 with
+// v(1) = 2 gives T = 2 (x = t^2 / 2).
+TEST(CollocationSolver, FreeFinalTimeByScaling) {
+  BvpProblem P;
+  P.state_dim = 2;
+  P.parameter_dim = 1;
+  P.rhs = [](double, ConstVectorRef y, ConstVectorRef p, Eigen::Ref<Vec> f) {
+    f << p[0] * y[1], p[0];
+  };
+  P.rhs_jacobian = [](double, ConstVectorRef y, ConstVectorRef p, Eigen::Ref<Mat> J,
+                      Eigen::Ref<Mat> Jp) {
+    J << 0, p[0], 0, 0;
+    Jp << y[1], 1;
+  };
+  P.boundary = [](ConstVectorRef ya, ConstVectorRef yb, ConstVectorRef, Eigen::Ref<Vec> r) {
+    r << ya[0], ya[1], yb[0] - 2.0;
+  };
+  P.boundary_jacobian = [](ConstVectorRef, ConstVectorRef, ConstVectorRef, Eigen::Ref<Mat> A,
+                           Eigen::Ref<Mat> B, Eigen::Ref<Mat> Bp) {
+    A << 1, 0, 0, 1, 0, 0;
+    B << 0, 0, 0, 0, 1, 0;
+    Bp.setZero();
+  };
+  const BvpSolution s =
+      solve_bvp(P, uniform_mesh(0.0, 1.0, 4), Mat::Ones(2, 4), Vec::Constant(1, 1.0));
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  EXPECT_NEAR(s.p[0], 2.0, 1e-9);
+}
+
+// A boundary layer needs many nodes: refinement places them, and the cap is reported as such.
+TEST(CollocationSolver, RefinesBoundaryLayersAndReportsTheNodeCap) {
+  const double eps = 1e-3;  // eps y'' = y, y(0) = 1, y(1) = 0: a layer of width sqrt(eps) at 0
+  BvpProblem P;
+  P.state_dim = 2;
+  P.rhs = [eps](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Vec> f) {
+    f << y[1], y[0] / eps;
+  };
+  P.rhs_jacobian = [eps](double, ConstVectorRef, ConstVectorRef, Eigen::Ref<Mat> J,
+                         Eigen::Ref<Mat>) { J << 0, 1, 1 / eps, 0; };
+  P.boundary = [](ConstVectorRef ya, ConstVectorRef yb, ConstVectorRef, Eigen::Ref<Vec> r) {
+    r << ya[0] - 1.0, yb[0];
+  };
+  P.boundary_jacobian = [](ConstVectorRef, ConstVectorRef, ConstVectorRef, Eigen::Ref<Mat> A,
+                           Eigen::Ref<Mat> B, Eigen::Ref<Mat>) {
+    A << 1, 0, 0, 0;
+    B << 0, 0, 1, 0;
+  };
+  const BvpSolution s = solve_bvp(P, uniform_mesh(0.0, 1.0, 5), Mat::Zero(2, 5), Vec(0));
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  const double k = 1 / std::sqrt(eps);
+  const Trajectory tr = s.trajectory();
+  for (double x = 0.0; x <= 1.0; x += 0.01)
+    EXPECT_NEAR(tr.state(x)[0], std::sinh(k * (1 - x)) / std::sinh(k), 1e-5) << x;
+  // Nodes cluster in the layer.
+  int in_layer = 0;
+  for (double t : s.mesh) in_layer += t < 0.2;
+  EXPECT_GT(in_layer, static_cast<int>(s.mesh.size()) / 2);
+  EXPECT_LT(s.mesh.size(), 400u);
+  CollocationOptions capped;
+  capped.max_nodes = 12;
+  const BvpSolution failed =
+      solve_bvp(P, uniform_mesh(0.0, 1.0, 5), Mat::Zero(2, 5), Vec(0), capped);
+  EXPECT_EQ(failed.status, Status::mesh_limit);
+  EXPECT_EQ(failed.y.cols(), static_cast<Eigen::Index>(failed.mesh.size()));  // the last iterate
+  EXPECT_NE(failed.message.find("max_nodes"), std::string::npos);
+}
+
+TEST(CollocationSolver, RejectsBadInput) {
+  const auto mesh = uniform_mesh(0.0, 1.0, 5);
+  EXPECT_THROW(solve_bvp(harmonic(), mesh, Mat::Zero(3, 5), Vec(0)), InvalidArgument);
+  EXPECT_THROW(solve_bvp(harmonic(), mesh, Mat::Zero(2, 4), Vec(0)), InvalidArgument);
+  EXPECT_THROW(solve_bvp(harmonic(), {0.0, 0.5, 0.5, 1.0}, Mat::Zero(2, 4), Vec(0)),
+               InvalidArgument);
+  CollocationOptions bad;
+  bad.tolerance = 1e-17;  // unreachable in double precision
+  EXPECT_THROW(solve_bvp(harmonic(), mesh, Mat::Zero(2, 5), Vec(0), bad), InvalidArgument);
+  bad.tolerance = std::nan("");
+  EXPECT_THROW(solve_bvp(harmonic(), mesh, Mat::Zero(2, 5), Vec(0), bad), InvalidArgument);
+  Mat nan_guess = Mat::Zero(2, 5);
+  nan_guess(0, 2) = std::nan("");
+  EXPECT_THROW(solve_bvp(harmonic(), mesh, nan_guess, Vec(0)), InvalidArgument);
+  BvpProblem incomplete = harmonic();
+  incomplete.boundary_jacobian = nullptr;
+  EXPECT_THROW(solve_bvp(incomplete, mesh, Mat::Zero(2, 5), Vec(0)), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace mintime::bvp
