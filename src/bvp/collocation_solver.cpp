@@ -78,7 +78,12 @@ class Collocation {
     entries.reserve(
         static_cast<std::size_t>((m - 1) * (2 * n * n + n * k) + (n + k) * (2 * n + k)));
     std::vector<Eigen::MatrixXd> J(m, Eigen::MatrixXd(n, n)), Jp(m, Eigen::MatrixXd(n, k));
-    for (int i = 0; i < m; ++i) P.rhs_jacobian(t[i], y.col(i), p, J[i], Jp[i]);
+    // Callbacks may write only the non-zeros: hand them zeroed buffers.
+    for (int i = 0; i < m; ++i) {
+      J[i].setZero();
+      Jp[i].setZero();
+      P.rhs_jacobian(t[i], y.col(i), p, J[i], Jp[i]);
+    }
     Eigen::MatrixXd Jm(n, n), Jpm(n, k);
     const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
     const auto add = [&](int row, int col, const Eigen::MatrixXd& block) {
@@ -88,6 +93,8 @@ class Collocation {
     };
     for (int i = 0; i + 1 < m; ++i) {
       const double h = t[i + 1] - t[i];
+      Jm.setZero();
+      Jpm.setZero();
       P.rhs_jacobian(t[i] + 0.5 * h, y_mid.col(i), p, Jm, Jpm);
       add(i * n, i * n, -I - h / 6.0 * (J[i] + 4.0 * Jm * (0.5 * I + h / 8.0 * J[i])));
       add(i * n, (i + 1) * n, I - h / 6.0 * (4.0 * Jm * (0.5 * I - h / 8.0 * J[i + 1]) + J[i + 1]));
@@ -96,7 +103,8 @@ class Collocation {
         add(i * n, n * m, -h / 6.0 * (Jp[i] + 4.0 * (Jm * dymid_dp + Jpm) + Jp[i + 1]));
       }
     }
-    Eigen::MatrixXd Ba(n + k, n), Bb(n + k, n), Bp(n + k, k);
+    Eigen::MatrixXd Ba = Eigen::MatrixXd::Zero(n + k, n), Bb = Eigen::MatrixXd::Zero(n + k, n),
+                    Bp = Eigen::MatrixXd::Zero(n + k, k);
     P.boundary_jacobian(y.col(0), y.col(m - 1), p, Ba, Bb, Bp);
     const int bc_row = (m - 1) * n;
     add(bc_row, 0, Ba);
@@ -307,7 +315,8 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
                                                      : std::numeric_limits<double>::quiet_NaN();
     s.log.push_back({static_cast<int>(mesh.size()), newton_outcome.iterations,
                      newton_outcome.converged, s.max_rms_residual, s.bc_residual});
-    if (newton_outcome.singular || !y.allFinite() || !p.allFinite()) {
+    if (newton_outcome.singular || !y.allFinite() || !p.allFinite() ||
+        !s.rms_residuals.allFinite()) {
       s.status = Status::numerical_failure;
       s.message =
           "the collocation Jacobian is singular or the iterate is not finite on a mesh of " +
@@ -323,7 +332,9 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
         return s;
       }
     } else if (s.max_rms_residual <= options.tolerance && s.bc_residual <= options.bc_tolerance) {
-      if (options.coarsen && !coarsened && coarsen(mesh, y, s.rms_residuals, options.tolerance)) {
+      const bool last_pass = pass + 1 == options.max_mesh_iterations;
+      if (options.coarsen && !coarsened && !last_pass &&
+          coarsen(mesh, y, s.rms_residuals, options.tolerance)) {
         coarsened = true;
         continue;
       }

@@ -13,6 +13,9 @@ void validate(const models::ControlledSystem& plant, const FeedbackLaw& law,
               const Eigen::Ref<const Eigen::VectorXd>& x0, const SimulationOptions& options) {
   check::size("simulate x0", plant.state_dim(), x0.size());
   check::size("simulate law input_dim", plant.input_dim(), law.input_dim());
+  if (plant.output_dim() < law.required_outputs())
+    throw InvalidArgument("simulate: the law reads " + std::to_string(law.required_outputs()) +
+                          " outputs, the plant has " + std::to_string(plant.output_dim()));
   for (int i = 0; i < x0.size(); ++i) check::finite("simulate x0", x0[i]);
   check::positive("SimulationOptions.duration [s]", options.duration);
   check::non_negative("SimulationOptions.sampling_period [s]", options.sampling_period);
@@ -53,7 +56,8 @@ class Loop {
   /// Advances the law's mode while its switching function says the mode is over.
   long settle_modes(double t, const Eigen::Ref<const Eigen::VectorXd>& x, long budget) {
     long switches = 0;
-    while (switches <= budget && law_.mode_switch(t, output(x)) <= 0.0) {
+    while (switches <= budget &&
+           law_.mode_switch(t, output(x)) <= 0.0) {  // budget + 1 flags excess
       law_.advance_mode();
       ++switches;
     }
@@ -93,6 +97,11 @@ void run_continuous(const models::ControlledSystem& plant, Loop& loop, Eigen::Ve
 
   double t = 0.0;
   result.mode_switches += loop.settle_modes(t, x, options.max_mode_switches);
+  if (result.mode_switches > options.max_mode_switches) {
+    result.status = Status::max_iterations;
+    result.message = stopped_at("too many mode switches (chattering law?)", t);
+    return;
+  }
   loop.record(t, x, loop.feedback(t, x));
   while (t < options.duration) {
     integrator.initialize(t, x);

@@ -47,11 +47,13 @@ OptimalPolePd optimal_pole_pd(const models::FlexibleArm& arm) {
     };
     const double lo = std::sqrt(c / 3.0), hi = std::sqrt(c);
     // F -> +inf at lo and F(hi) = 5c - w^2 < 0 when b1^2 > 4 b0^2; keep the largest root p.
+    // Cells geometric in p - lo: the root approaches lo as P/Z grows (sqrt(c) = 2 pi Z is fixed).
     constexpr int cells = 400;
     double best = -1.0;
     double b = hi, fb = F(hi);
-    for (int i = cells - 1; i > 0 && best < 0.0; --i) {
-      const double a = lo + (hi - lo) * i / cells, fa = F(a);
+    for (int i = cells - 1; i >= 0 && best < 0.0; --i) {
+      const double a = lo + (hi - lo) * std::pow(1e-12, 1.0 - static_cast<double>(i) / cells),
+                   fa = F(a);
       if ((fa < 0.0) != (fb < 0.0)) {
         std::uintmax_t iterations = 200;
         auto root = boost::math::tools::toms748_solve(

@@ -2,7 +2,7 @@
 
 // The AD part of ArmDerivatives, for one choice of derivative scalars. Fixed derivative sizes are
 // several times faster than run-time sizes, so common sizes get their own engines, each compiled in
-// its own file (arm_derivative_engines_*.cpp).
+// its own file (arm_derivative_engine_*.cpp).
 
 #include <Eigen/Core>
 #include <memory>
@@ -106,7 +106,7 @@ using FixedEngine = ArmDerivativeEngineImpl<
 /// An engine with fixed sizes (nm, nm + n) when one is compiled in, else with run-time sizes.
 std::unique_ptr<ArmDerivativeEngine> make_arm_derivative_engine(const ArmDynamics& model);
 
-// One factory per compiled size pair (defined in arm_derivative_engines_*.cpp).
+// One factory per compiled size pair (defined in arm_derivative_engine_*.cpp).
 std::unique_ptr<ArmDerivativeEngine> make_engine_4_6(const ArmDynamics& model);
 std::unique_ptr<ArmDerivativeEngine> make_engine_6_8(const ArmDynamics& model);
 std::unique_ptr<ArmDerivativeEngine> make_engine_6_9(const ArmDynamics& model);

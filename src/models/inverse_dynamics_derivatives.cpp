@@ -17,7 +17,7 @@ void apply_columns(const spatial::Transform<double>& X, const Matrix6X& in, Matr
 void inverse_dynamics_derivatives(const SerialChain& model, SerialChainData<double>& data,
                                   const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
                                   const Eigen::VectorXd& ddq, Eigen::MatrixXd& dtau_dq,
-                                  Eigen::MatrixXd& dtau_ddq, bool with_gravity) {
+                                  Eigen::MatrixXd& dtau_dv, bool with_gravity) {
   inverse_dynamics(model, data, q, dq, ddq, with_gravity);  // values: X, S, v, a, f (totals)
   const int n = model.dof(), nd = 2 * n;
   // Columns 0..n-1: directions q_j; n..2n-1: directions dq_j.
@@ -51,12 +51,12 @@ void inverse_dynamics_derivatives(const SerialChain& model, SerialChainData<doub
     }
   }
   dtau_dq.resize(n, n);
-  dtau_ddq.resize(n, n);
+  dtau_dv.resize(n, n);
   for (int i = n - 1; i >= 0; --i) {
     const Vector6<double>& S = data.motion[i];
     for (int c = 0; c < n; ++c) {
       dtau_dq(i, c) = S.dot(df[i].col(c));
-      dtau_ddq(i, c) = S.dot(df[i].col(n + c));
+      dtau_dv(i, c) = S.dot(df[i].col(n + c));
     }
     if (i == 0) break;
     const auto& X = data.X[i];

@@ -205,6 +205,17 @@ TEST(CollocationSolver, RefinesBoundaryLayersAndReportsTheNodeCap) {
   EXPECT_NE(failed.message.find("max_nodes"), std::string::npos);
 }
 
+// A converged solution stays a success even when the pass budget leaves no room to coarsen.
+TEST(CollocationSolver, ConvergedOnTheLastPassIsASuccess) {
+  const auto mesh = uniform_mesh(0.0, std::numbers::pi / 2, 400);
+  Mat exact(2, 400);
+  for (int i = 0; i < 400; ++i) exact.col(i) << std::sin(mesh[i]), std::cos(mesh[i]);
+  CollocationOptions one_pass;
+  one_pass.max_mesh_iterations = 1;
+  const BvpSolution s = solve_bvp(harmonic(), mesh, exact, Vec(0), one_pass);
+  EXPECT_EQ(s.status, Status::success) << s.message;
+}
+
 TEST(CollocationSolver, RejectsBadInput) {
   const auto mesh = uniform_mesh(0.0, 1.0, 5);
   EXPECT_THROW(solve_bvp(harmonic(), mesh, Mat::Zero(3, 5), Vec(0)), InvalidArgument);

@@ -146,6 +146,9 @@ TEST(ClosedLoop, RejectsMisuse) {
   EXPECT_THROW(simulate(plant, law, Eigen::Vector2d(1, 0), options(1.0, 2.0)), InvalidArgument);
   EXPECT_THROW(simulate(plant, law, Eigen::Vector2d(std::nan(""), 0), options(1.0)),
                InvalidArgument);
+  // A PD law reads angle and rate: a plant that measures the angle only is refused.
+  const models::LinearSystem angle_only(plant.A(), plant.B(), Eigen::MatrixXd{{1.0, 0.0}});
+  EXPECT_THROW(simulate(angle_only, law, Eigen::Vector2d(1, 0), options(1.0)), InvalidArgument);
   SimulationOptions bad = options(1.0);
   bad.integrator.absolute_tolerance = -1.0;
   EXPECT_THROW(simulate(plant, law, Eigen::Vector2d(1, 0), bad), InvalidArgument);

@@ -95,6 +95,17 @@ TEST(OptimalPolePd, TriplePoleWhenTheRatioExceedsFour) {
   expect_local_optimum(arm, r);
 }
 
+TEST(OptimalPolePd, LargePoleToZeroRatios) {
+  for (double ratio : {10.0, 30.0, 100.0}) {
+    const auto arm = models::FlexibleArm::from_data({0.151, 92.9 * ratio, 92.9, 15.0});
+    const OptimalPolePd r = optimal_pole_pd(arm);
+    const double triple = r.poles[3].real();
+    for (int i = 1; i < 4; ++i)
+      EXPECT_NEAR(r.poles[i].real(), triple, 1e-3 * std::abs(triple)) << ratio;
+    EXPECT_LE(r.poles[0].real(), triple) << ratio;
+  }
+}
+
 TEST(OptimalPolePd, BothBranchesMeetAtRatioFour) {
   // P/Z = sqrt(5) gives b1^2/b0^2 = 4 where the closed form's double pairs become a quadruple root.
   const double Z = 90.0;

@@ -16,6 +16,7 @@ class BangBangThenPd final : public FeedbackLaw {
   BangBangThenPd(ocp::BangBangSchedule schedule, double handover, SaturatedPd pd);
 
   void reset() override;
+  int required_outputs() const override { return (has_pd_ ? 2 : 0); }
   void control(double t, const Eigen::Ref<const Eigen::VectorXd>& y,
                Eigen::Ref<Eigen::VectorXd> u) const override;
   /// Time to the next switch of the schedule or to the handover: the schedule's switches are

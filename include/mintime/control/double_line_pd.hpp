@@ -13,6 +13,7 @@ class DoubleLinePd final : public FeedbackLaw {
   DoubleLinePd(double k, double rho1, double rho2, ocp::PhasePoint midpoint, double y1_0,
                double bound);
   void reset() override { second_half_ = false; }
+  int required_outputs() const override { return 2; }
   void control(double t, const Eigen::Ref<const Eigen::VectorXd>& y,
                Eigen::Ref<Eigen::VectorXd> u) const override;
   double mode_switch(double t, const Eigen::Ref<const Eigen::VectorXd>& y) const override;

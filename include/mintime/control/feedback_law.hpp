@@ -15,6 +15,8 @@ class FeedbackLaw {
  public:
   virtual ~FeedbackLaw() = default;
   virtual int input_dim() const { return 1; }
+  /// Outputs the law reads (y1, y2, ...): the plant must provide at least these.
+  virtual int required_outputs() const { return 0; }
   /// Back to the first mode, before a new simulation.
   virtual void reset() {}
   virtual void control(double t, const Eigen::Ref<const Eigen::VectorXd>& y,

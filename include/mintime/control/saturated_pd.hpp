@@ -19,6 +19,7 @@ struct PdGains {
 class SaturatedPd final : public FeedbackLaw {
  public:
   SaturatedPd(PdGains gains, double bound, double y1_ref = 0.0, double y2_ref = 0.0);
+  int required_outputs() const override { return 2; }
   void control(double t, const Eigen::Ref<const Eigen::VectorXd>& y,
                Eigen::Ref<Eigen::VectorXd> u) const override;
   double value(double y1, double y2) const;

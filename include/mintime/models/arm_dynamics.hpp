@@ -58,8 +58,10 @@ class ArmDynamicsTpl {
         reflected_(reflected_rotor_inertia) {
     const int n = chain_.dof();
     if (form_ == ArmStateForm::torque) {
-      if (!motors_.empty() && static_cast<int>(motors_.size()) != n)
+      if (!motors_.empty()) {
         check::size("ArmDynamics motors", n, static_cast<long>(motors_.size()));
+        for (int j = 0; j < n; ++j) motors_[j].validate("motor " + std::to_string(j + 1));
+      }
       lower_ = -chain_.limits.effort;
       upper_ = chain_.limits.effort;
     } else {

@@ -71,8 +71,15 @@ void update_kinematics(const SerialChainTpl<S>& model, SerialChainData<S>& data,
     T motion;
     spatial::Vector6<S>& s = data.motion[i];
     if (joint.type == JointType::revolute) {
-      motion =
-          T::from_pose(spatial::axis_rotation<S>(joint.axis, q[i]), spatial::Vector3<S>::Zero());
+      if (joint.axis_is_z) {  // Rz(q)' directly instead of Rodrigues' formula
+        using std::cos;
+        using std::sin;
+        const S c = cos(q[i]), sn = sin(q[i]);
+        motion.E << c, sn, S(0), -sn, c, S(0), S(0), S(0), S(1);
+      } else {
+        motion =
+            T::from_pose(spatial::axis_rotation<S>(joint.axis, q[i]), spatial::Vector3<S>::Zero());
+      }
       s << joint.axis, spatial::Vector3<S>::Zero();
     } else {
       motion = T::from_pose(spatial::Matrix3<S>::Identity(), joint.axis * q[i]);

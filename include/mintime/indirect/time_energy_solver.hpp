@@ -1,0 +1,68 @@
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "mintime/bvp/collocation_solver.hpp"
+#include "mintime/ocp/time_energy_problem.hpp"
+
+namespace mintime::indirect {
+
+/// One step of the energy-perturbation continuation.
+struct ContinuationStep {
+  double eps;
+  bool accepted;
+  double final_time;  ///< [s], of this attempt
+  int nodes;
+  double max_rms_residual;
+  std::string message;
+};
+
+struct ContinuationOptions {
+  double eps_start = 10.0;    ///< first eps (large: smooth, unsaturated controls)
+  double eps_end = 0.002;     ///< last eps asked for
+  double first_factor = 0.5;  ///< eps_(k+1) = factor eps_k; adapted: squared after a success (down
+                              ///< to min_factor), square-rooted after a failure
+  double min_factor = 0.05;
+  double max_factor = 0.98;  ///< continuation stops when a retry would need a larger factor
+  int max_steps = 200;
+  double final_time_guess = 1.0;  ///< [s], for the first BVP
+  int initial_nodes = 41;
+  bvp::CollocationOptions collocation{};
+  /// Called after every attempt (eps, T, nodes, residual); empty for quiet.
+  std::function<void(const ContinuationStep&)> progress;
+};
+
+struct IndirectSolution {
+  Status status = Status::not_converged;
+  std::string message;
+  double eps = 0.0;           ///< the smallest eps solved
+  double final_time = 0.0;    ///< T at that eps [s]
+  std::vector<double> time;   ///< physical time at the mesh nodes [s]
+  Eigen::MatrixXd states;     ///< nx x nodes
+  Eigen::MatrixXd costates;   ///< nx x nodes
+  Eigen::MatrixXd controls;   ///< nu x nodes (the minimiser of H)
+  Eigen::MatrixXd switching;  ///< sigma = fu' lam, nu x nodes
+  std::vector<ContinuationStep> log;
+  bvp::BvpSolution bvp;  ///< the last accepted BVP solution (scaled time s in [0, 1])
+};
+
+/// Pontryagin's conditions of a TimeEnergyProblem as a BVP in s = t / T in [0, 1]:
+///   y = (x, lam), dy/ds = T (f(x, u*), -fx' lam), u* = argmin H, x(0) = x0, x(1) = xf, H(1) = 0.
+/// With fixed_time > 0 the final time is that value instead (no parameter, no H(1) = 0): the
+/// minimum-energy problem used to start the continuation from zero costates.
+bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics,
+                                           const ocp::TimeEnergyProblem& problem, double eps,
+                                           double fixed_time = 0.0);
+
+/// Energy-perturbation continuation eps_start -> eps_end (paper 001), each step started from the
+/// previous solution. No costate guess is needed: the first step solves the fixed-time
+/// (T = final_time_guess) problem from states interpolated linearly and zero costates, whose
+/// solution then starts the free-time problem. Returns the last accepted solution with its
+/// continuation log; status success only when eps_end was reached.
+IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
+                                   const ocp::TimeEnergyProblem& problem,
+                                   const ContinuationOptions& options = {});
+
+}  // namespace mintime::indirect

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include "mintime/ocp/dynamics_interface.hpp"
+
+namespace mintime::ocp {
+
+/// Rest-to-rest (or any fixed-end) transfer in free final time T minimising
+///   J = integral of 1 + (eps / 2) u' W u dt   (paper 001, eq 16; eps -> 0 is minimum time)
+/// for a control-affine system x' = a(x) + B(x) u with box bounds lower <= u <= upper.
+///
+/// Pontryagin (costates lam with lam' = -dH/dx, H = 1 + (eps/2) u'Wu + lam' f): H is minimised over
+/// the box by u_j = clamp(-sigma_j / (eps W_j), lower_j, upper_j) with the switching function
+/// sigma = B' lam = fu' lam; at eps = 0 it is bang-bang (docs/derivations/pmp_time_energy.md).
+struct TimeEnergyProblem {
+  Eigen::VectorXd initial_state;
+  Eigen::VectorXd final_state;
+  Eigen::VectorXd control_lower;
+  Eigen::VectorXd control_upper;
+  Eigen::VectorXd weights;  ///< W (diagonal, > 0); empty means all ones
+
+  /// Throws InvalidArgument for size mismatches, NaN, lower >= upper, non-positive weights.
+  void validate(int state_dim, int control_dim) const;
+  Eigen::VectorXd weight_vector(int control_dim) const;
+};
+
+/// The minimiser of H over the box and d u / d sigma (diagonal; 0 where saturated).
+struct ControlLaw {
+  Eigen::VectorXd u;
+  Eigen::VectorXd du_dsigma;
+};
+ControlLaw minimise_hamiltonian(const Eigen::VectorXd& sigma, double eps,
+                                const Eigen::VectorXd& weights, const Eigen::VectorXd& lower,
+                                const Eigen::VectorXd& upper);
+
+/// H = 1 + (eps/2) u'Wu + lam' f.
+double hamiltonian(double eps, const Eigen::VectorXd& weights, const Eigen::VectorXd& u,
+                   const Eigen::VectorXd& lam, const Eigen::VectorXd& f);
+
+}  // namespace mintime::ocp

@@ -1,0 +1,235 @@
+#include "mintime/indirect/time_energy_solver.hpp"
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "mintime/core/error.hpp"
+
+namespace mintime::indirect {
+namespace {
+
+/// Evaluates the PMP right-hand side and its Jacobian at one point.
+class PmpPoint {
+ public:
+  PmpPoint(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergyProblem& problem, double eps)
+      : dyn(dynamics),
+        nx(dynamics.state_dim()),
+        nu(dynamics.control_dim()),
+        eps(eps),
+        W(problem.weight_vector(nu)),
+        lower(problem.control_lower),
+        upper(problem.control_upper) {}
+
+  /// u*, f, fx, fu at (x, lam).
+  void evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& lam) {
+    // The system is control-affine: fu does not depend on u, so evaluate it once at u = 0.
+    dyn.jacobians(x, Eigen::VectorXd::Zero(nu), f, fx, fu);
+    sigma = fu.transpose() * lam;
+    law = ocp::minimise_hamiltonian(sigma, eps, W, lower, upper);
+    dyn.jacobians(x, law.u, f, fx, fu);
+  }
+
+  ocp::DifferentiableDynamics& dyn;
+  int nx, nu;
+  double eps;
+  Eigen::VectorXd W, lower, upper;
+  Eigen::VectorXd f, sigma;
+  Eigen::MatrixXd fx, fu;
+  ocp::ControlLaw law;
+};
+
+}  // namespace
+
+bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics,
+                                           const ocp::TimeEnergyProblem& problem, double eps,
+                                           double fixed_time) {
+  const int nx = dynamics.state_dim(), nu = dynamics.control_dim();
+  problem.validate(nx, nu);
+  check::positive("eps (energy perturbation)", eps);
+  auto point = std::make_shared<PmpPoint>(dynamics, problem, eps);
+  check::non_negative("fixed_time [s]", fixed_time);
+  const bool free_time = fixed_time == 0.0;
+  bvp::BvpProblem P;
+  P.state_dim = 2 * nx;
+  P.parameter_dim = free_time ? 1 : 0;
+  const auto final_time = [free_time, fixed_time](bvp::ConstVectorRef p) {
+    return free_time ? p[0] : fixed_time;
+  };
+  P.rhs = [point, nx, final_time](double, bvp::ConstVectorRef y, bvp::ConstVectorRef p,
+                                  Eigen::Ref<Eigen::VectorXd> dy) {
+    const Eigen::VectorXd x = y.head(nx), lam = y.tail(nx);
+    point->evaluate(x, lam);
+    const double T = final_time(p);
+    dy.head(nx) = T * point->f;
+    dy.tail(nx) = -T * (point->fx.transpose() * lam);
+  };
+  P.rhs_jacobian = [point, nx, nu, final_time, free_time](
+                       double, bvp::ConstVectorRef y, bvp::ConstVectorRef p,
+                       Eigen::Ref<Eigen::MatrixXd> J, Eigen::Ref<Eigen::MatrixXd> Jp) {
+    const Eigen::VectorXd x = y.head(nx), lam = y.tail(nx);
+    point->evaluate(x, lam);
+    Eigen::VectorXd gradient;
+    Eigen::MatrixXd H;  // Hessian of lam' f over (x, u)
+    point->dyn.lagrangian_hessian(x, point->law.u, lam, gradient, H);
+    const Eigen::MatrixXd Hxx = H.topLeftCorner(nx, nx), Hxu = H.topRightCorner(nx, nu);
+    const Eigen::MatrixXd Hux = H.bottomLeftCorner(nu, nx);
+    const auto D = point->law.du_dsigma.asDiagonal();
+    const Eigen::MatrixXd du_dx = D * Hux;  // sigma = fu' lam depends on x
+    const Eigen::MatrixXd du_dlam = D * point->fu.transpose();
+    const double T = final_time(p);
+    J.topLeftCorner(nx, nx) = T * (point->fx + point->fu * du_dx);
+    J.topRightCorner(nx, nx) = T * (point->fu * du_dlam);
+    J.bottomLeftCorner(nx, nx) = -T * (Hxx + Hxu * du_dx);
+    J.bottomRightCorner(nx, nx) = -T * (point->fx.transpose() + Hxu * du_dlam);
+    if (free_time) {
+      Jp.col(0).head(nx) = point->f;
+      Jp.col(0).tail(nx) = -(point->fx.transpose() * lam);
+    }
+  };
+  const Eigen::VectorXd x0 = problem.initial_state, xf = problem.final_state;
+  P.boundary = [point, nx, x0, xf, free_time](bvp::ConstVectorRef ya, bvp::ConstVectorRef yb,
+                                              bvp::ConstVectorRef, Eigen::Ref<Eigen::VectorXd> r) {
+    r.head(nx) = ya.head(nx) - x0;
+    r.segment(nx, nx) = yb.head(nx) - xf;
+    if (!free_time) return;
+    const Eigen::VectorXd x = yb.head(nx), lam = yb.tail(nx);
+    point->evaluate(x, lam);
+    r[2 * nx] = ocp::hamiltonian(point->eps, point->W, point->law.u, lam, point->f);
+  };
+  P.boundary_jacobian = [point, nx, free_time](bvp::ConstVectorRef, bvp::ConstVectorRef yb,
+                                               bvp::ConstVectorRef, Eigen::Ref<Eigen::MatrixXd> A,
+                                               Eigen::Ref<Eigen::MatrixXd> B,
+                                               Eigen::Ref<Eigen::MatrixXd> Bp) {
+    A.setZero();
+    B.setZero();
+    Bp.setZero();
+    A.topLeftCorner(nx, nx).setIdentity();
+    B.block(nx, 0, nx, nx).setIdentity();
+    if (!free_time) return;
+    const Eigen::VectorXd x = yb.head(nx), lam = yb.tail(nx);
+    point->evaluate(x, lam);
+    // Envelope theorem: dH/du = 0 (or u saturated and fixed) at the minimiser.
+    B.row(2 * nx).head(nx) = (point->fx.transpose() * lam).transpose();
+    B.row(2 * nx).tail(nx) = point->f.transpose();
+  };
+  return P;
+}
+
+IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
+                                   const ocp::TimeEnergyProblem& problem,
+                                   const ContinuationOptions& options) {
+  const int nx = dynamics.state_dim(), nu = dynamics.control_dim();
+  problem.validate(nx, nu);
+  check::positive("ContinuationOptions.eps_start", options.eps_start);
+  check::positive("ContinuationOptions.eps_end", options.eps_end);
+  if (!(options.eps_end <= options.eps_start))
+    throw InvalidArgument("ContinuationOptions: expected eps_end <= eps_start");
+  if (!(options.first_factor > 0.0 && options.first_factor < 1.0) ||
+      !(options.min_factor > 0.0 && options.min_factor <= options.first_factor) ||
+      !(options.max_factor < 1.0 && options.max_factor >= options.first_factor))
+    throw InvalidArgument(
+        "ContinuationOptions: expected 0 < min_factor <= first_factor <= max_factor < 1");
+  check::positive("ContinuationOptions.final_time_guess [s]", options.final_time_guess);
+  if (options.initial_nodes < 3)
+    throw InvalidArgument("ContinuationOptions.initial_nodes: expected >= 3");
+
+  IndirectSolution out;
+  if ((problem.final_state - problem.initial_state).norm() == 0.0) {
+    out.status = Status::success;
+    out.message = "the target equals the start: T = 0";
+    return out;
+  }
+  // First guess: straight line in the states, zero costates.
+  std::vector<double> mesh(options.initial_nodes);
+  Eigen::MatrixXd y = Eigen::MatrixXd::Zero(2 * nx, options.initial_nodes);
+  for (int i = 0; i < options.initial_nodes; ++i) {
+    mesh[i] = static_cast<double>(i) / (options.initial_nodes - 1);
+    y.col(i).head(nx) =
+        problem.initial_state + mesh[i] * (problem.final_state - problem.initial_state);
+  }
+  Eigen::VectorXd p = Eigen::VectorXd::Constant(1, options.final_time_guess);
+  {
+    // Fixed-time start: states pinned at both ends make the zero-costate guess well posed.
+    const bvp::BvpProblem fixed =
+        pmp_boundary_value_problem(dynamics, problem, options.eps_start, options.final_time_guess);
+    const bvp::BvpSolution start =
+        bvp::solve_bvp(fixed, mesh, y, Eigen::VectorXd(0), options.collocation);
+    out.log.push_back({options.eps_start, start.status == Status::success, options.final_time_guess,
+                       static_cast<int>(start.mesh.size()), start.max_rms_residual,
+                       "fixed-time start: " + start.message});
+    if (options.progress) options.progress(out.log.back());
+    if (start.status == Status::success) {
+      mesh = start.mesh;
+      y = start.y;
+    }
+  }
+
+  double eps = options.eps_start, factor = options.first_factor;
+  bool have_solution = false;
+  for (int step = 0; step < options.max_steps; ++step) {
+    const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, eps);
+    const bvp::BvpSolution s =
+        have_solution ? bvp::solve_bvp(P, out.bvp.mesh, out.bvp.y, out.bvp.p, options.collocation)
+                      : bvp::solve_bvp(P, mesh, y, p, options.collocation);
+    const bool ok = s.status == Status::success && s.p[0] > 0.0;
+    const ContinuationStep record{eps,
+                                  ok,
+                                  s.p.size() ? s.p[0] : 0.0,
+                                  static_cast<int>(s.mesh.size()),
+                                  s.max_rms_residual,
+                                  s.message};
+    out.log.push_back(record);
+    if (options.progress) options.progress(record);
+    if (ok) {
+      have_solution = true;
+      out.bvp = s;
+      out.eps = eps;
+      out.final_time = s.p[0];
+      if (eps <= options.eps_end) break;
+      factor = std::max(options.min_factor, factor * factor);
+      eps = std::max(options.eps_end, eps * factor);
+    } else {
+      if (!have_solution) {
+        out.status = s.status == Status::success ? Status::not_converged : s.status;
+        out.message = "the first BVP (eps = " + std::to_string(eps) + ") failed: " + s.message +
+                      (s.status == Status::success ? " (T <= 0)" : "");
+        out.bvp = s;
+        return out;
+      }
+      factor = std::sqrt(factor);
+      if (factor > options.max_factor) break;
+      eps = std::max(options.eps_end, out.eps * factor);
+    }
+  }
+  // Physical time and controls along the last accepted solution.
+  PmpPoint point(dynamics, problem, out.eps);
+  const int m = static_cast<int>(out.bvp.mesh.size());
+  out.time.resize(m);
+  out.states = out.bvp.y.topRows(nx);
+  out.costates = out.bvp.y.bottomRows(nx);
+  out.controls.resize(nu, m);
+  out.switching.resize(nu, m);
+  for (int i = 0; i < m; ++i) {
+    out.time[i] = out.final_time * out.bvp.mesh[i];
+    point.evaluate(out.states.col(i), out.costates.col(i));
+    out.controls.col(i) = point.law.u;
+    out.switching.col(i) = point.sigma;
+  }
+  std::ostringstream message;
+  message.precision(4);
+  if (out.eps <= options.eps_end) {
+    out.status = Status::success;
+    message << "reached eps = " << out.eps << ": T = " << out.final_time << " s on " << m
+            << " nodes";
+  } else {
+    out.status = Status::not_converged;
+    message << "continuation stalled at eps = " << out.eps << " (T = " << out.final_time
+            << " s): the next step failed even with factor " << options.max_factor
+            << "; last attempt: " << out.log.back().message;
+  }
+  out.message = message.str();
+  return out;
+}
+
+}  // namespace mintime::indirect

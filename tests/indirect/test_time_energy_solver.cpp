@@ -1,0 +1,103 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mintime/core/error.hpp"
+#include "mintime/indirect/time_energy_solver.hpp"
+
+namespace mintime::indirect {
+namespace {
+
+// x1' = x2, x2' = u: linear, so the Hessian of lam' f is zero.
+class DoubleIntegrator final : public ocp::DifferentiableDynamics {
+ public:
+  int state_dim() const override { return 2; }
+  int control_dim() const override { return 1; }
+  void jacobians(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f,
+                 Eigen::MatrixXd& fx, Eigen::MatrixXd& fu) override {
+    f = Eigen::Vector2d(x[1], u[0]);
+    fx = Eigen::Matrix2d{{0, 1}, {0, 0}};
+    fu = Eigen::Vector2d(0, 1);
+  }
+  void lagrangian_hessian(const Eigen::VectorXd&, const Eigen::VectorXd&,
+                          const Eigen::VectorXd& lam, Eigen::VectorXd& g,
+                          Eigen::MatrixXd& H) override {
+    g = Eigen::Vector3d(0, lam[0], lam[1]);
+    H = Eigen::Matrix3d::Zero();
+  }
+};
+
+ocp::TimeEnergyProblem unit_move() {
+  return {Eigen::Vector2d(0, 0),
+          Eigen::Vector2d(1, 0),
+          Eigen::VectorXd::Constant(1, -1.0),
+          Eigen::VectorXd::Constant(1, 1.0),
+          {}};
+}
+
+// As eps -> 0 the time-energy optimum tends to the bang-bang minimum time 2 sqrt(d / a) = 2 s,
+// from above and monotonically; the control approaches +-1 with one switch at T/2.
+TEST(TimeEnergySolver, DoubleIntegratorApproachesTheMinimumTime) {
+  DoubleIntegrator dynamics;
+  ContinuationOptions options;
+  options.eps_start = 1.0;
+  options.eps_end = 1e-4;
+  options.final_time_guess = 3.0;
+  const IndirectSolution s = solve_time_energy(dynamics, unit_move(), options);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  EXPECT_NEAR(s.final_time, 2.0, 2e-3);
+  EXPECT_GE(s.final_time, 2.0);
+  double previous = 1e9;
+  for (const auto& step : s.log) {
+    if (!step.accepted) continue;
+    EXPECT_LT(step.final_time, previous + 1e-12) << "eps " << step.eps;
+    previous = step.final_time;
+  }
+  // Bang-bang shape: saturated at the start and the end, switching near T/2.
+  EXPECT_NEAR(s.controls(0, 0), 1.0, 1e-6);
+  EXPECT_NEAR(s.controls(0, s.controls.cols() - 1), -1.0, 1e-6);
+  // H = 0 along the whole solution (autonomous problem, free final time).
+  const Eigen::VectorXd W = Eigen::VectorXd::Ones(1);
+  for (Eigen::Index i = 0; i < s.states.cols(); ++i) {
+    const Eigen::Vector2d f(s.states(1, i), s.controls(0, i));
+    EXPECT_NEAR(ocp::hamiltonian(s.eps, W, s.controls.col(i), s.costates.col(i), f), 0.0, 1e-6);
+  }
+}
+
+// The eps = 1 problem has a closed form when the bounds are not active: u linear in t, and H = 0
+// gives T; check T against the unconstrained solution of min T + 1/2 int u^2 for a unit move.
+TEST(TimeEnergySolver, UnconstrainedEnergyTimeClosedForm) {
+  DoubleIntegrator dynamics;
+  auto problem = unit_move();
+  problem.control_lower[0] = -100.0;
+  problem.control_upper[0] = 100.0;
+  ContinuationOptions options;
+  options.eps_start = options.eps_end = 1.0;
+  options.final_time_guess = 2.0;
+  const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  // Rest-to-rest minimum energy for fixed T costs 12 d^2 / T^3; J(T) = T + 6 / T^3 is stationary at
+  // T^4 = 18.
+  EXPECT_NEAR(s.final_time, std::pow(18.0, 0.25), 1e-6);
+}
+
+TEST(TimeEnergySolver, TargetEqualToStartAndBadInput) {
+  DoubleIntegrator dynamics;
+  auto same = unit_move();
+  same.final_state = same.initial_state;
+  const IndirectSolution s = solve_time_energy(dynamics, same);
+  EXPECT_EQ(s.status, Status::success);
+  EXPECT_EQ(s.final_time, 0.0);
+  auto bad = unit_move();
+  bad.control_lower[0] = 2.0;  // min >= max
+  EXPECT_THROW(solve_time_energy(dynamics, bad), InvalidArgument);
+  auto nan = unit_move();
+  nan.final_state[0] = std::nan("");
+  EXPECT_THROW(solve_time_energy(dynamics, nan), InvalidArgument);
+  ContinuationOptions wrong;
+  wrong.eps_end = 20.0;  // above eps_start
+  EXPECT_THROW(solve_time_energy(dynamics, unit_move(), wrong), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace mintime::indirect
