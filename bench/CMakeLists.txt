@@ -6,6 +6,7 @@ function(mintime_benchmark name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN} benchmark::benchmark_main)
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endfunction()
 
 mintime_benchmark(bench_closed_loop mintime::control)

@@ -5,31 +5,13 @@
 #include <cmath>
 
 #include "mintime/bvp/collocation_solver.hpp"
+#include "support/bvp_examples.hpp"
 
 namespace {
 
 using namespace mintime::bvp;
 using Vec = Eigen::VectorXd;
 using Mat = Eigen::MatrixXd;
-
-BvpProblem bratu() {
-  BvpProblem P;
-  P.state_dim = 2;
-  P.rhs = [](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Vec> f) {
-    f << y[1], -std::exp(y[0]);
-  };
-  P.rhs_jacobian = [](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Mat> J,
-                      Eigen::Ref<Mat>) { J << 0, 1, -std::exp(y[0]), 0; };
-  P.boundary = [](ConstVectorRef ya, ConstVectorRef yb, ConstVectorRef, Eigen::Ref<Vec> r) {
-    r << ya[0], yb[0];
-  };
-  P.boundary_jacobian = [](ConstVectorRef, ConstVectorRef, ConstVectorRef, Eigen::Ref<Mat> A,
-                           Eigen::Ref<Mat> B, Eigen::Ref<Mat>) {
-    A << 1, 0, 0, 0;
-    B << 0, 0, 1, 0;
-  };
-  return P;
-}
 
 void BM_BratuFixedMesh(benchmark::State& state) {
   const int nodes = static_cast<int>(state.range(0));
@@ -39,7 +21,7 @@ void BM_BratuFixedMesh(benchmark::State& state) {
   options.tolerance = 0.5;  // one pass, no refinement
   options.coarsen = false;
   options.max_nodes = nodes;
-  const BvpProblem problem = bratu();
+  const BvpProblem problem = mintime::testing::bratu_problem();
   int iterations = 0;
   for (auto _ : state) {
     const BvpSolution s = solve_bvp(problem, mesh, Mat::Zero(2, nodes), Vec(0), options);

@@ -53,11 +53,11 @@ void BM_InverseDynamics(benchmark::State& state) {
 }
 BENCHMARK(BM_InverseDynamics)->Arg(2)->Arg(3)->Arg(6)->Arg(7);
 
-// x' = f(x, tau) with x = (q, dq): value, df/dx and df/du (ArmDerivatives: implicit-function
-// identity with the analytic tangent recursion of Newton-Euler).
-void BM_ForwardDynamicsJacobian(benchmark::State& state) {
+/// Jacobian of x' = f(x, tau), x = (q, dq), with a given derivative engine.
+template <class Engine>
+void jacobian_benchmark(benchmark::State& state) {
   const SerialChain chain = chain_with(static_cast<int>(state.range(0)));
-  ArmDerivatives derivatives(ArmDynamics(chain, {}, ArmStateForm::torque));
+  Engine derivatives(ArmDynamics(chain, {}, ArmStateForm::torque));
   const int n = chain.dof();
   const Eigen::VectorXd x = random_vector(2 * n, 4), u = random_vector(n, 5);
   Eigen::VectorXd f;
@@ -67,6 +67,11 @@ void BM_ForwardDynamicsJacobian(benchmark::State& state) {
     benchmark::DoNotOptimize(fx.data());
   }
 }
+
+// ArmDerivatives: implicit-function identity with the analytic tangent recursion of Newton-Euler.
+void BM_ForwardDynamicsJacobian(benchmark::State& state) {
+  jacobian_benchmark<ArmDerivatives>(state);
+}
 BENCHMARK(BM_ForwardDynamicsJacobian)
     ->Arg(2)
     ->Arg(3)
@@ -74,18 +79,9 @@ BENCHMARK(BM_ForwardDynamicsJacobian)
     ->Arg(7)
     ->Unit(benchmark::kMicrosecond);
 
-// The same Jacobian by forward-mode AD of the whole of f (the generic engine for user dynamics).
+// Forward-mode AD of the whole of f (the generic engine for user dynamics).
 void BM_ForwardDynamicsJacobianWholeAD(benchmark::State& state) {
-  const SerialChain chain = chain_with(static_cast<int>(state.range(0)));
-  DynamicsDerivatives<ArmDynamicsTpl> derivatives(ArmDynamics(chain, {}, ArmStateForm::torque));
-  const int n = chain.dof();
-  const Eigen::VectorXd x = random_vector(2 * n, 4), u = random_vector(n, 5);
-  Eigen::VectorXd f;
-  Eigen::MatrixXd fx, fu;
-  for (auto _ : state) {
-    derivatives.jacobians(x, u, f, fx, fu);
-    benchmark::DoNotOptimize(fx.data());
-  }
+  jacobian_benchmark<DynamicsDerivatives<ArmDynamicsTpl>>(state);
 }
 BENCHMARK(BM_ForwardDynamicsJacobianWholeAD)->Arg(2)->Arg(6)->Unit(benchmark::kMicrosecond);
 

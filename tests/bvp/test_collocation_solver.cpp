@@ -6,6 +6,7 @@
 
 #include "mintime/bvp/collocation_solver.hpp"
 #include "mintime/core/error.hpp"
+#include "support/bvp_examples.hpp"
 
 namespace mintime::bvp {
 namespace {
@@ -78,21 +79,7 @@ TEST(CollocationSolver, FourthOrderUnderMeshHalving) {
 // Bratu's problem y'' + exp(y) = 0, y(0) = y(1) = 0, lower branch:
 // y = -2 ln(cosh((x - 1/2) theta / 2) / cosh(theta / 4)) with theta = sqrt(2) cosh(theta / 4).
 TEST(CollocationSolver, NonlinearBratuProblem) {
-  BvpProblem P;
-  P.state_dim = 2;
-  P.rhs = [](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Vec> f) {
-    f << y[1], -std::exp(y[0]);
-  };
-  P.rhs_jacobian = [](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Mat> J,
-                      Eigen::Ref<Mat>) { J << 0, 1, -std::exp(y[0]), 0; };
-  P.boundary = [](ConstVectorRef ya, ConstVectorRef yb, ConstVectorRef, Eigen::Ref<Vec> r) {
-    r << ya[0], yb[0];
-  };
-  P.boundary_jacobian = [](ConstVectorRef, ConstVectorRef, ConstVectorRef, Eigen::Ref<Mat> A,
-                           Eigen::Ref<Mat> B, Eigen::Ref<Mat>) {
-    A << 1, 0, 0, 0;
-    B << 0, 0, 1, 0;
-  };
+  const BvpProblem P = testing::bratu_problem();
   const auto theta_equation = [](double th) { return th - std::sqrt(2.0) * std::cosh(th / 4.0); };
   std::uintmax_t it = 100;
   const auto root = boost::math::tools::bisect(theta_equation, 0.0, 4.0,
