@@ -37,7 +37,7 @@ target_link_libraries(mintime_models PUBLIC mintime::core PRIVATE urdfdom::urdfd
 mintime_module(ocp)
 target_link_libraries(mintime_ocp PUBLIC mintime::models PRIVATE Boost::boost)
 mintime_module(indirect)
-target_link_libraries(mintime_indirect PUBLIC mintime::ocp mintime::bvp)
+target_link_libraries(mintime_indirect PUBLIC mintime::ocp mintime::bvp PRIVATE mintime::ode)
 mintime_module(control)
 target_link_libraries(mintime_control PUBLIC mintime::models mintime::ocp mintime::ode
                       PRIVATE NLopt::nlopt Boost::boost)

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "mintime/core/error.hpp"
+#include "mintime/indirect/solution_checks.hpp"
 #include "mintime/indirect/time_energy_solver.hpp"
 
 namespace mintime::indirect {
@@ -62,6 +63,23 @@ TEST(TimeEnergySolver, DoubleIntegratorApproachesTheMinimumTime) {
     const Eigen::Vector2d f(s.states(1, i), s.controls(0, i));
     EXPECT_NEAR(ocp::hamiltonian(s.eps, W, s.controls.col(i), s.costates.col(i), f), 0.0, 1e-6);
   }
+}
+
+// Every solution checks itself: the computed control, integrated forward, reaches the target;
+// H = 0 along the solution; the controls satisfy the minimum condition against the costates.
+TEST(TimeEnergySolver, SolutionsPassTheirChecks) {
+  DoubleIntegrator dynamics;
+  ContinuationOptions options;
+  options.eps_start = 1.0;
+  options.eps_end = 1e-2;
+  options.final_time_guess = 3.0;
+  const auto problem = unit_move();
+  const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  const SolutionChecks checks = check_solution(dynamics, problem, s);
+  EXPECT_LT(checks.final_state_error, 1e-6);
+  EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
+  EXPECT_LT(checks.max_minimum_condition_violation, 1e-12);
 }
 
 // The eps = 1 problem has a closed form when the bounds are not active: u linear in t, and H = 0

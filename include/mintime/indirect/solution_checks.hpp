@@ -1,0 +1,23 @@
+#pragma once
+
+#include "mintime/indirect/time_energy_solver.hpp"
+
+namespace mintime::indirect {
+
+/// Independent checks of an indirect solution, for users as well as tests.
+struct SolutionChecks {
+  /// max_i |x_i(T) - xf_i| after integrating x' = f(x, u(t)) from x0 with the computed control
+  /// (u(t) from the dense solution's states and costates) by the adaptive integrator at 1e-12.
+  double final_state_error;
+  /// max |H| over the mesh nodes and interval midpoints (0 for free final time).
+  double max_abs_hamiltonian;
+  /// Largest violation of the minimum condition at the nodes: |eps W u + sigma| where u is
+  /// strictly inside the bounds, and the wrong-sign part of eps W u + sigma where u is on a bound.
+  double max_minimum_condition_violation;
+};
+
+SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
+                              const ocp::TimeEnergyProblem& problem,
+                              const IndirectSolution& solution);
+
+}  // namespace mintime::indirect

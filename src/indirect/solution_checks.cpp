@@ -1,0 +1,90 @@
+#include "mintime/indirect/solution_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mintime/core/error.hpp"
+#include "mintime/ode/dense_integrator.hpp"
+
+namespace mintime::indirect {
+namespace {
+
+/// u* and f at the dense solution's scaled time s.
+struct Evaluator {
+  ocp::DifferentiableDynamics& dyn;
+  const ocp::TimeEnergyProblem& problem;
+  const Trajectory trajectory;  // of y = (x, lam) in s
+  double eps;
+  Eigen::VectorXd W, f;
+  Eigen::MatrixXd fx, fu;
+
+  ocp::ControlLaw control_at(const Eigen::VectorXd& x, const Eigen::VectorXd& lam) {
+    dyn.jacobians(x, Eigen::VectorXd::Zero(dyn.control_dim()), f, fx, fu);
+    return ocp::minimise_hamiltonian(fu.transpose() * lam, eps, W, problem.control_lower,
+                                     problem.control_upper);
+  }
+};
+
+}  // namespace
+
+SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
+                              const ocp::TimeEnergyProblem& problem, const IndirectSolution& s) {
+  const int nx = dynamics.state_dim(), nu = dynamics.control_dim();
+  problem.validate(nx, nu);
+  if (s.bvp.mesh.size() < 2 || !(s.final_time > 0.0))
+    throw InvalidArgument("check_solution: the solution has no trajectory to check");
+  Evaluator e{dynamics, problem, s.bvp.trajectory(), s.eps, problem.weight_vector(nu), {}, {}, {}};
+  const double T = s.final_time;
+
+  // Forward integration with the open-loop control read off the solution.
+  ode::IntegratorOptions options;
+  options.absolute_tolerance = options.relative_tolerance = 1e-12;
+  Eigen::VectorXd u(nu);
+  ode::DenseIntegrator integrator(
+      [&](double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> dx) {
+        const Eigen::VectorXd y = e.trajectory.state(std::clamp(t / T, 0.0, 1.0));
+        u = e.control_at(y.head(nx), y.tail(nx)).u;
+        Eigen::VectorXd f;
+        Eigen::MatrixXd fx, fu;
+        dynamics.jacobians(Eigen::VectorXd(x), u, f, fx, fu);
+        dx = f;
+      },
+      nx, options);
+  integrator.initialize(0.0, problem.initial_state);
+  integrator.run(T);
+  SolutionChecks checks{};
+  checks.final_state_error =
+      (Eigen::VectorXd(integrator.state()) - problem.final_state).cwiseAbs().maxCoeff();
+
+  // H and the minimum condition at the nodes and midpoints.
+  std::vector<double> points;
+  for (std::size_t i = 0; i < s.bvp.mesh.size(); ++i) {
+    points.push_back(s.bvp.mesh[i]);
+    if (i + 1 < s.bvp.mesh.size()) points.push_back(0.5 * (s.bvp.mesh[i] + s.bvp.mesh[i + 1]));
+  }
+  for (double p : points) {
+    const Eigen::VectorXd y = e.trajectory.state(p);
+    const Eigen::VectorXd x = y.head(nx), lam = y.tail(nx);
+    const ocp::ControlLaw law = e.control_at(x, lam);
+    const Eigen::VectorXd sigma = e.fu.transpose() * lam;
+    Eigen::VectorXd f;
+    Eigen::MatrixXd fx, fu;
+    dynamics.jacobians(x, law.u, f, fx, fu);
+    checks.max_abs_hamiltonian =
+        std::max(checks.max_abs_hamiltonian, std::abs(ocp::hamiltonian(s.eps, e.W, law.u, lam, f)));
+  }
+  for (Eigen::Index i = 0; i < s.controls.cols(); ++i) {
+    for (int j = 0; j < nu; ++j) {
+      const double uj = s.controls(j, i), g = s.eps * e.W[j] * uj + s.switching(j, i);
+      double violation = std::abs(g);
+      if (uj <= problem.control_lower[j])
+        violation = std::max(0.0, -g);  // dH/du >= 0 at the lower bound
+      if (uj >= problem.control_upper[j]) violation = std::max(0.0, g);  // <= 0 at the upper bound
+      checks.max_minimum_condition_violation =
+          std::max(checks.max_minimum_condition_violation, violation);
+    }
+  }
+  return checks;
+}
+
+}  // namespace mintime::indirect
