@@ -323,15 +323,9 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
           std::to_string(mesh.size()) + " nodes";
       return s;
     }
-    if (!newton_outcome.converged) {
-      // Newton failed on this mesh: refine everywhere the residual is large and try again.
-      if (!(s.max_rms_residual > options.tolerance)) {
-        s.status = Status::not_converged;
-        s.message = "Newton's method did not converge on a mesh of " + std::to_string(mesh.size()) +
-                    " nodes";
-        return s;
-      }
-    } else if (s.max_rms_residual <= options.tolerance && s.bc_residual <= options.bc_tolerance) {
+    // As in solve_bvp: the residual of the continuous solution decides, not Newton's own stopping
+    // test (which can stall at round-off or at the kinks of saturated controls).
+    if (s.max_rms_residual <= options.tolerance && s.bc_residual <= options.bc_tolerance) {
       const bool last_pass = pass + 1 == options.max_mesh_iterations;
       if (options.coarsen && !coarsened && !last_pass &&
           coarsen(mesh, y, s.rms_residuals, options.tolerance)) {
@@ -346,6 +340,12 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
       s.message = message.str();
       return s;
     }
+    if (!(s.max_rms_residual > options.tolerance)) {  // residual fine, boundary conditions not met
+      s.status = Status::not_converged;
+      s.message = "the boundary conditions are not met to bc_tolerance (|bc| = " +
+                  std::to_string(s.bc_residual) + ")";
+      return s;
+    }
     std::vector<double> new_mesh;
     Eigen::MatrixXd new_y;
     refine(mesh, y, s.yp, s.rms_residuals, options.tolerance, new_mesh, new_y);
@@ -353,11 +353,6 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
       s.status = Status::mesh_limit;
       s.message = "the tolerance needs more than max_nodes = " + std::to_string(options.max_nodes) +
                   " nodes (last mesh " + std::to_string(mesh.size()) + ")";
-      return s;
-    }
-    if (new_mesh.size() == mesh.size()) {  // nothing to refine yet not converged
-      s.status = Status::not_converged;
-      s.message = "the boundary conditions are not met to bc_tolerance";
       return s;
     }
     mesh = std::move(new_mesh);
