@@ -244,9 +244,11 @@ class ArmDynamicsTpl {
   template <class T>
   friend class ArmDynamicsTpl;
 
-  /// data.rhs <- M_eff(q)^-1 data.rhs (NaN when M_eff is not positive definite).
+  /// data.rhs <- M_eff(q)^-1 data.rhs (NaN when M_eff is not positive definite). Every caller has
+  /// just run a Newton-Euler pass at data.q, so the joint transforms are reused, not recomputed.
   void solve_effective(Data& data) const {
-    data.M = mass_matrix(chain_, data.chain, data.q);
+    detail::composite_rigid_body_pass(chain_, data.chain);
+    data.M = data.chain.M;
     for (int j = 0; j < dof(); ++j) data.M(j, j) += S(joint_rotor_inertia(j));
     if (!data.cholesky.compute(data.M)) {
       data.rhs.setConstant(S(std::numeric_limits<double>::quiet_NaN()));
