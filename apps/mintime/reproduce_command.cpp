@@ -4,8 +4,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "mintime/io/atomic_file.hpp"
 #include "mintime/reproduce/fanni.hpp"
@@ -22,6 +24,27 @@ struct ReproduceArguments {
   bool no_tuning = false;
   bool quiet = false;
 };
+
+using Reproducer = std::function<reproduce::Reproduction(const ReproduceArguments&)>;
+
+/// The papers `reproduce` knows, by the name users type.
+const std::map<std::string, Reproducer>& reproducers() {
+  static const std::map<std::string, Reproducer> table{
+      {"fanni",
+       [](const ReproduceArguments& args) {
+         reproduce::FanniSettings settings;
+         settings.tune_gains = !args.no_tuning;
+         return reproduce::reproduce_fanni(settings);
+       }},
+  };
+  return table;
+}
+
+std::vector<std::string> paper_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, reproducer] : reproducers()) names.push_back(name);
+  return names;
+}
 
 std::string script_dir() {
   if (const char* env = std::getenv("MINTIME_SCRIPT_DIR")) return env;
@@ -47,9 +70,7 @@ bool plot(const std::string& paper, const std::string& dir, bool quiet) {
 }
 
 int run(const ReproduceArguments& args) {
-  reproduce::FanniSettings settings;
-  settings.tune_gains = !args.no_tuning;
-  const reproduce::Reproduction reproduction = reproduce::reproduce_fanni(settings);
+  const reproduce::Reproduction reproduction = reproducers().at(args.paper)(args);
   if (!args.quiet) {
     std::cout << reproduction.title << "\n\n" << io::records_to_text(reproduction.records);
   }
@@ -78,11 +99,14 @@ int run(const ReproduceArguments& args) {
 std::function<int()> add_reproduce_command(CLI::App& app) {
   auto args = std::make_shared<ReproduceArguments>();
   CLI::App* sub = app.add_subcommand("reproduce", "Print a paper's published numbers beside ours");
-  sub->add_option("paper", args->paper, "Which paper")->required()->check(CLI::IsMember({"fanni"}));
+  sub->add_option("paper", args->paper, "Which paper")
+      ->required()
+      ->check(CLI::IsMember(paper_names()));
   sub->add_option("--json", args->json, "Also write the records as JSON to this file");
   sub->add_option("--out", args->out, "Directory for CSV, records and figures (results/<paper>)");
   sub->add_flag("--no-plots", args->no_plots, "Do not draw the figures");
-  sub->add_flag("--no-tuning", args->no_tuning, "Skip the settling-time optimisations");
+  sub->add_flag("--no-tuning", args->no_tuning,
+                "Skip the optional optimisations (fanni: settling-time tuning)");
   sub->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
   return [sub, args]() { return sub->parsed() ? run(*args) : -1; };
 }
