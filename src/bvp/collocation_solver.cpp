@@ -1,6 +1,7 @@
 #include "mintime/bvp/collocation_solver.hpp"
 
 #include <Eigen/SparseLU>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -72,12 +73,15 @@ class Collocation {
     F.tail(n + k) = bc;
   }
 
-  /// Sparse Jacobian of residuals() at the same point (call residuals() first).
-  Sparse jacobian(const Eigen::MatrixXd& y, const Eigen::VectorXd& p) {
-    std::vector<Eigen::Triplet<double>> entries;
+  /// Sparse Jacobian of residuals() at the same point (call residuals() first). Every entry of
+  /// every block is stored, zero or not, so the pattern is the same on every call for this mesh
+  /// and the LU's symbolic analysis is done once per mesh.
+  const Sparse& jacobian(const Eigen::MatrixXd& y, const Eigen::VectorXd& p) {
+    entries.clear();
     entries.reserve(
         static_cast<std::size_t>((m - 1) * (2 * n * n + n * k) + (n + k) * (2 * n + k)));
-    std::vector<Eigen::MatrixXd> J(m, Eigen::MatrixXd(n, n)), Jp(m, Eigen::MatrixXd(n, k));
+    J.resize(m, Eigen::MatrixXd(n, n));
+    Jp.resize(m, Eigen::MatrixXd(n, k));
     // Callbacks may write only the non-zeros: hand them zeroed buffers.
     for (int i = 0; i < m; ++i) {
       J[i].setZero();
@@ -88,8 +92,7 @@ class Collocation {
     const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
     const auto add = [&](int row, int col, const Eigen::MatrixXd& block) {
       for (int c = 0; c < block.cols(); ++c)
-        for (int r = 0; r < block.rows(); ++r)
-          if (block(r, c) != 0.0) entries.emplace_back(row + r, col + c, block(r, c));
+        for (int r = 0; r < block.rows(); ++r) entries.emplace_back(row + r, col + c, block(r, c));
     };
     for (int i = 0; i + 1 < m; ++i) {
       const double h = t[i + 1] - t[i];
@@ -110,7 +113,7 @@ class Collocation {
     add(bc_row, 0, Ba);
     add(bc_row, (m - 1) * n, Bb);
     if (k > 0) add(bc_row, n * m, Bp);
-    Sparse A(unknowns(), unknowns());
+    A.resize(unknowns(), unknowns());
     A.setFromTriplets(entries.begin(), entries.end());
     return A;
   }
@@ -158,6 +161,9 @@ class Collocation {
   const std::vector<double>& t;
   int n, k, m;
   Eigen::MatrixXd f, y_mid, f_mid;
+  std::vector<Eigen::Triplet<double>> entries;
+  std::vector<Eigen::MatrixXd> J, Jp;  // rhs Jacobians at the nodes
+  Sparse A;
 };
 
 struct NewtonOutcome {
@@ -168,44 +174,61 @@ struct NewtonOutcome {
 };
 
 /// Damped Newton with the affine-invariant test of Deuflhard, as in solve_bvp: the step from one
-/// factorisation is judged by the size of the next Newton correction computed with it.
+/// factorisation is judged by the size of the next Newton correction computed with it. After a
+/// full step that correction is the next step and the factorisation is kept (simplified Newton, as
+/// in BVP_SOLVER and solve_bvp); a damped step asks for a new Jacobian.
 NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
                      const CollocationOptions& options) {
   constexpr double sigma = 0.2, tau = 0.5;
   constexpr int trials = 4;
+  constexpr double kReuseContraction = 0.01;  // squared: |next step| < 0.1 |step|
   NewtonOutcome out;
-  Eigen::VectorXd z = c.pack(y, p), F;
+  Eigen::VectorXd z = c.pack(y, p), F, step, next, z_new;
   c.residuals(y, p, F);
   Eigen::SparseLU<Sparse> lu;
+  bool analysed = false, recompute = true;
+  double cost = 0.0;
   for (; out.iterations < options.max_newton_iterations; ++out.iterations) {
     if (c.newton_converged(F, options.tolerance, options.bc_tolerance)) {
       out.converged = true;
       break;
     }
-    Sparse J = c.jacobian(y, p);
-    lu.compute(J);
-    ++out.factorisations;
-    if (lu.info() != Eigen::Success) {
-      out.singular = true;
-      return out;
+    if (recompute) {
+      const Sparse& J = c.jacobian(y, p);
+      if (!analysed) {
+        lu.analyzePattern(J);
+        analysed = true;
+      }
+      lu.factorize(J);
+      ++out.factorisations;
+      if (lu.info() != Eigen::Success) {
+        out.singular = true;
+        return out;
+      }
+      step = lu.solve(-F);
+      if (!step.allFinite()) {
+        out.singular = true;
+        return out;
+      }
+      cost = step.squaredNorm();
     }
-    const Eigen::VectorXd step = lu.solve(-F);
-    if (!step.allFinite()) {
-      out.singular = true;
-      return out;
-    }
-    const double cost = step.squaredNorm();
     double alpha = 1.0;
-    Eigen::VectorXd z_new;
     for (int trial = 0; trial <= trials; ++trial) {
       z_new = z + alpha * step;
       c.unpack(z_new, y, p);
       c.residuals(y, p, F);
-      const Eigen::VectorXd next = lu.solve(-F);
+      next = lu.solve(-F);
       if (F.allFinite() && next.squaredNorm() < (1.0 - 2.0 * alpha * sigma) * cost) break;
       if (trial < trials) alpha *= tau;
     }
     z = z_new;
+    // Keep the factorisation only while it contracts fast; a slow linear rate costs more
+    // residual evaluations than a new Jacobian saves.
+    recompute = alpha != 1.0 || !(next.squaredNorm() < kReuseContraction * cost);
+    if (!recompute) {
+      step = next;
+      cost = step.squaredNorm();
+    }
   }
   if (!out.converged)
     out.converged = c.newton_converged(F, options.tolerance, options.bc_tolerance);

@@ -21,13 +21,16 @@ class PmpPoint {
         lower(problem.control_lower),
         upper(problem.control_upper) {}
 
-  /// u*, f, fx, fu at (x, lam).
-  void evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& lam) {
-    // The system is control-affine: fu does not depend on u, so evaluate it once at u = 0.
-    dyn.jacobians(x, Eigen::VectorXd::Zero(nu), f, fx, fu);
+  /// u*, f, fx, fu at (x, lam); with second_order also the Hessian of lam' f over (x, u).
+  void evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& lam, bool second_order = false) {
+    // The system is control-affine: fu does not depend on u, so u* comes first.
+    dyn.input_matrix(x, fu);
     sigma = fu.transpose() * lam;
     law = ocp::minimise_hamiltonian(sigma, eps, W, lower, upper);
-    dyn.jacobians(x, law.u, f, fx, fu);
+    if (second_order)
+      dyn.second_order(x, law.u, lam, f, fx, fu, gradient, H);
+    else
+      dyn.jacobians(x, law.u, f, fx, fu);
   }
 
   ocp::DifferentiableDynamics& dyn;
@@ -37,6 +40,8 @@ class PmpPoint {
   Eigen::VectorXd f, sigma;
   Eigen::MatrixXd fx, fu;
   ocp::ControlLaw law;
+  Eigen::VectorXd gradient;
+  Eigen::MatrixXd H;  ///< Hessian of lam' f over (x, u)
 };
 
 }  // namespace
@@ -68,10 +73,8 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
                        double, bvp::ConstVectorRef y, bvp::ConstVectorRef p,
                        Eigen::Ref<Eigen::MatrixXd> J, Eigen::Ref<Eigen::MatrixXd> Jp) {
     const Eigen::VectorXd x = y.head(nx), lam = y.tail(nx);
-    point->evaluate(x, lam);
-    Eigen::VectorXd gradient;
-    Eigen::MatrixXd H;  // Hessian of lam' f over (x, u)
-    point->dyn.lagrangian_hessian(x, point->law.u, lam, gradient, H);
+    point->evaluate(x, lam, true);
+    const Eigen::MatrixXd& H = point->H;
     const Eigen::MatrixXd Hxx = H.topLeftCorner(nx, nx), Hxu = H.topRightCorner(nx, nu);
     const Eigen::MatrixXd Hux = H.bottomLeftCorner(nu, nx);
     const auto D = point->law.du_dsigma.asDiagonal();

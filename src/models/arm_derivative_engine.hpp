@@ -9,6 +9,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "mintime/models/arm_dynamics.hpp"
+#include "mintime/models/inverse_dynamics_derivatives.hpp"
 
 namespace mintime::models::detail {
 
@@ -48,8 +49,11 @@ class ArmDerivativeEngineImpl final : public ArmDerivativeEngine {
         first_data_(first_),
         second_(model.cast<Second>()),
         second_data_(second_),
+        tangent_chain_(model.chain().template cast<Inner>()),
+        tangent_data_(tangent_chain_),
         n_(model.dof()),
-        nm_(model.mechanical_dim()) {}
+        nm_(model.mechanical_dim()),
+        jerk_form_(model.form() == ArmStateForm::voltage_jerk) {}
 
   void residual_jacobian(const Eigen::VectorXd& m, const Eigen::VectorXd& a,
                          Eigen::MatrixXd& jacobian) override {
@@ -65,6 +69,43 @@ class ArmDerivativeEngineImpl final : public ArmDerivativeEngine {
 
   void residual_hessian(const Eigen::VectorXd& m, const Eigen::VectorXd& a,
                         const Eigen::VectorXd& mu, Eigen::MatrixXd& hessian) override {
+    if (jerk_form_)
+      nested_residual_hessian(m, a, mu, hessian);
+    else
+      tangent_residual_hessian(m, a, mu, hessian);
+  }
+
+ private:
+  /// Outside the jerk form R_nl = ID(q, dq, a) + terms linear in (dq, a), so the Hessian of mu'
+  /// R_nl is that of mu' ID: one AD pass over the analytic first-order tangent recursion gives the
+  /// rows of q and dq exactly; ID is linear in a, so the a rows follow by symmetry with a zero a-a
+  /// block.
+  void tangent_residual_hessian(const Eigen::VectorXd& m, const Eigen::VectorXd& a,
+                                const Eigen::VectorXd& mu, Eigen::MatrixXd& hessian) {
+    const int n = n_, d = 3 * n;
+    Eigen::Matrix<Inner, Eigen::Dynamic, 1> q(n), dq(n), as(n);
+    for (int j = 0; j < n; ++j) {
+      q[j] = ad_variable<Inner>(m[j], d, j);
+      dq[j] = ad_variable<Inner>(m[n + j], d, n + j);
+      as[j] = ad_variable<Inner>(a[j], d, 2 * n + j);
+    }
+    inverse_dynamics_derivatives(tangent_chain_, tangent_data_, tangents_, q, dq, as, dtau_dq_,
+                                 dtau_dv_);
+    hessian.setZero(d, d);
+    for (int r = 0; r < n; ++r) {
+      Inner gq = ad_constant<Inner>(0.0, d), gv = ad_constant<Inner>(0.0, d);
+      for (int j = 0; j < n; ++j) {
+        gq += mu[j] * dtau_dq_(j, r);
+        gv += mu[j] * dtau_dv_(j, r);
+      }
+      hessian.row(r) = gq.derivatives().transpose();
+      hessian.row(n + r) = gv.derivatives().transpose();
+    }
+    hessian.bottomLeftCorner(n, 2 * n) = hessian.topRightCorner(2 * n, n).transpose();
+  }
+
+  void nested_residual_hessian(const Eigen::VectorXd& m, const Eigen::VectorXd& a,
+                               const Eigen::VectorXd& mu, Eigen::MatrixXd& hessian) {
     const int d = nm_ + n_;
     const Inner zero = ad_constant<Inner>(0.0, d);
     const auto seed = [&](double value, int index) {
@@ -89,12 +130,16 @@ class ArmDerivativeEngineImpl final : public ArmDerivativeEngine {
     }
   }
 
- private:
   ArmDynamicsTpl<First> first_;
   typename ArmDynamicsTpl<First>::Data first_data_;
   ArmDynamicsTpl<Second> second_;
   typename ArmDynamicsTpl<Second>::Data second_data_;
+  SerialChainTpl<Inner> tangent_chain_;
+  SerialChainData<Inner> tangent_data_;
+  InverseDynamicsTangents<Inner> tangents_;
+  Eigen::Matrix<Inner, Eigen::Dynamic, Eigen::Dynamic> dtau_dq_, dtau_dv_;
   int n_, nm_;
+  bool jerk_form_;
 };
 
 template <int NM, int D>

@@ -9,6 +9,7 @@ struct ArmDerivatives::Impl {
   ArmDynamics model;
   ArmDynamics::Data data;
   SerialChainData<double> chain_data;
+  InverseDynamicsTangents<double> tangents;
   std::unique_ptr<detail::ArmDerivativeEngine> engine;
   Eigen::MatrixXd Dq, Ddq;  // d ID / d q, d ID / d dq
   Eigen::VectorXd gain;     // B
@@ -44,8 +45,8 @@ struct ArmDerivatives::Impl {
       A.leftCols(nm) = -Rm;
     } else {
       // R_nl = ID(q, dq, a) + J a (+ N Kt N Ke / R dq for L = 0): the tangent recursion.
-      inverse_dynamics_derivatives(model.chain(), chain_data, x.head(n), x.segment(n, n), a, Dq,
-                                   Ddq);
+      inverse_dynamics_derivatives(model.chain(), chain_data, tangents, x.head(n), x.segment(n, n),
+                                   a, Dq, Ddq);
       A.leftCols(n) = -Dq;
       A.middleCols(n, n) = -Ddq;
       if (model.form() == ArmStateForm::voltage_static) {
@@ -116,13 +117,44 @@ void ArmDerivatives::jacobians(const Eigen::VectorXd& x, const Eigen::VectorXd& 
   }
 }
 
+void ArmDerivatives::input_matrix(const Eigen::VectorXd& x, Eigen::MatrixXd& fu) {
+  Impl& m = *impl_;
+  check::size("ArmDerivatives x", m.nx(), x.size());
+  const int n = m.n();
+  fu.setZero(m.nx(), m.nu());
+  if (m.model.linear_in_current()) {
+    for (int j = 0; j < n; ++j) fu(2 * n + j, j) = 1.0 / m.model.motors()[j].inductance;
+    return;
+  }
+  m.model.dynamics(m.data, x, Eigen::VectorXd::Zero(m.nu()), m.f);  // factorises M_eff at x
+  const auto& factor = m.model.effective_mass_factor(m.data);
+  if (!factor.ok()) {
+    fu.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  Eigen::VectorXd column(n);
+  for (int j = 0; j < n; ++j) {
+    column.setZero();
+    column[j] = m.gain[j];
+    factor.solve_in_place(column);
+    fu.block(m.a_row(), j, n, 1) = column;
+  }
+}
+
 void ArmDerivatives::lagrangian_hessian(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                                         const Eigen::VectorXd& lam, Eigen::VectorXd& gradient,
                                         Eigen::MatrixXd& hessian) {
-  Impl& m = *impl_;
-  check::size("ArmDerivatives lam", m.nx(), lam.size());
   Eigen::VectorXd f;
   Eigen::MatrixXd fx, fu;
+  second_order(x, u, lam, f, fx, fu, gradient, hessian);
+}
+
+void ArmDerivatives::second_order(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                                  const Eigen::VectorXd& lam, Eigen::VectorXd& f,
+                                  Eigen::MatrixXd& fx, Eigen::MatrixXd& fu,
+                                  Eigen::VectorXd& gradient, Eigen::MatrixXd& hessian) {
+  Impl& m = *impl_;
+  check::size("ArmDerivatives lam", m.nx(), lam.size());
   jacobians(x, u, f, fx, fu);
   const int n = m.n(), nx = m.nx(), nu = m.nu(), nm = m.nm(), nz = nx + nu, d = nm + n;
   gradient.resize(nz);

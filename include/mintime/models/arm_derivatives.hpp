@@ -35,6 +35,12 @@ class ArmDerivatives {
   void lagrangian_hessian(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                           const Eigen::VectorXd& lam, Eigen::VectorXd& gradient,
                           Eigen::MatrixXd& hessian);
+  /// df/du (independent of u): constant in the current form, else M_eff^-1 B in the a rows.
+  void input_matrix(const Eigen::VectorXd& x, Eigen::MatrixXd& fu);
+  /// jacobians() and lagrangian_hessian() from one model pass.
+  void second_order(const Eigen::VectorXd& x, const Eigen::VectorXd& u, const Eigen::VectorXd& lam,
+                    Eigen::VectorXd& f, Eigen::MatrixXd& fx, Eigen::MatrixXd& fu,
+                    Eigen::VectorXd& gradient, Eigen::MatrixXd& hessian);
 
  private:
   struct Impl;

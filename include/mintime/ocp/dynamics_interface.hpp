@@ -5,9 +5,9 @@
 
 namespace mintime::ocp {
 
-/// What the optimal-control solvers need from x' = f(x, u): values, first derivatives and the
-/// Hessian of lam' f (the costate equations' derivative). Implementations hold workspaces, so an
-/// instance is not shared between threads.
+/// What the optimal-control solvers need from a control-affine x' = f(x, u) = a(x) + B(x) u:
+/// values, first derivatives and the Hessian of lam' f (the costate equations' derivative).
+/// Implementations hold workspaces, so an instance is not shared between threads.
 class DifferentiableDynamics {
  public:
   virtual ~DifferentiableDynamics() = default;
@@ -19,10 +19,25 @@ class DifferentiableDynamics {
   virtual void lagrangian_hessian(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                                   const Eigen::VectorXd& lam, Eigen::VectorXd& gradient,
                                   Eigen::MatrixXd& hessian) = 0;
+  /// B(x) = df/du, which does not depend on u. The default evaluates every Jacobian at u = 0;
+  /// models override it when B is cheaper on its own (the minimiser of H needs it first).
+  virtual void input_matrix(const Eigen::VectorXd& x, Eigen::MatrixXd& fu) {
+    Eigen::VectorXd f;
+    Eigen::MatrixXd fx;
+    jacobians(x, Eigen::VectorXd::Zero(control_dim()), f, fx, fu);
+  }
+  /// jacobians() and lagrangian_hessian() at one point; models override it to share one pass.
+  virtual void second_order(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                            const Eigen::VectorXd& lam, Eigen::VectorXd& f, Eigen::MatrixXd& fx,
+                            Eigen::MatrixXd& fu, Eigen::VectorXd& gradient,
+                            Eigen::MatrixXd& hessian) {
+    jacobians(x, u, f, fx, fu);
+    lagrangian_hessian(x, u, lam, gradient, hessian);
+  }
 };
 
-/// Adapts any derivative engine with the same three member functions (ArmDerivatives,
-/// DynamicsDerivatives<ModelTpl>).
+/// Adapts any derivative engine with jacobians() and lagrangian_hessian() (ArmDerivatives,
+/// DynamicsDerivatives<ModelTpl>), and its input_matrix() and second_order() where it has them.
 template <class Engine>
 class DynamicsAdapter final : public DifferentiableDynamics {
  public:
@@ -37,6 +52,20 @@ class DynamicsAdapter final : public DifferentiableDynamics {
                           const Eigen::VectorXd& lam, Eigen::VectorXd& gradient,
                           Eigen::MatrixXd& hessian) override {
     engine_.lagrangian_hessian(x, u, lam, gradient, hessian);
+  }
+  void input_matrix(const Eigen::VectorXd& x, Eigen::MatrixXd& fu) override {
+    if constexpr (requires { engine_.input_matrix(x, fu); })
+      engine_.input_matrix(x, fu);
+    else
+      DifferentiableDynamics::input_matrix(x, fu);
+  }
+  void second_order(const Eigen::VectorXd& x, const Eigen::VectorXd& u, const Eigen::VectorXd& lam,
+                    Eigen::VectorXd& f, Eigen::MatrixXd& fx, Eigen::MatrixXd& fu,
+                    Eigen::VectorXd& gradient, Eigen::MatrixXd& hessian) override {
+    if constexpr (requires { engine_.second_order(x, u, lam, f, fx, fu, gradient, hessian); })
+      engine_.second_order(x, u, lam, f, fx, fu, gradient, hessian);
+    else
+      DifferentiableDynamics::second_order(x, u, lam, f, fx, fu, gradient, hessian);
   }
 
  private:
