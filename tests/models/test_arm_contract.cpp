@@ -108,6 +108,28 @@ TEST_P(ArmContract, StructuredDerivativesEqualWholeFunctionAD) {
   EXPECT_LT((H1 - H2).norm(), 1e-9 * (1.0 + H1.norm()));
 }
 
+// The shortcuts the optimal-control layer takes: B(x) alone, and everything from one pass.
+TEST_P(ArmContract, InputMatrixAndSecondOrderEqualTheSeparateCalls) {
+  const ArmDynamics& model = GetParam().model;
+  ArmDerivatives derivatives(model);
+  std::mt19937 rng(kSeed + 2);
+  const int nx = model.state_dim(), nu = model.control_dim();
+  const Eigen::VectorXd x = random_state(model, rng), u = testing::random_vector(nu, 5.0, rng);
+  const Eigen::VectorXd lam = testing::random_vector(nx, 1.0, rng);
+  Eigen::VectorXd f, f2, g, g2;
+  Eigen::MatrixXd fx, fu, fx2, fu2, B, H, H2;
+  derivatives.jacobians(x, u, f, fx, fu);
+  derivatives.lagrangian_hessian(x, u, lam, g, H);
+  derivatives.input_matrix(x, B);
+  EXPECT_LT((B - fu).norm(), 1e-12 * (1.0 + fu.norm()));
+  derivatives.second_order(x, u, lam, f2, fx2, fu2, g2, H2);
+  EXPECT_EQ((f2 - f).norm(), 0.0);
+  EXPECT_EQ((fx2 - fx).norm(), 0.0);
+  EXPECT_EQ((fu2 - fu).norm(), 0.0);
+  EXPECT_EQ((g2 - g).norm(), 0.0);
+  EXPECT_EQ((H2 - H).norm(), 0.0);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllArms, ArmContract, ::testing::ValuesIn(testing::all_arms()),
                          [](const auto& info) { return info.param.name; });
 
