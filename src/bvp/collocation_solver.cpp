@@ -169,66 +169,65 @@ class Collocation {
 struct NewtonOutcome {
   bool converged = false;
   bool singular = false;
+  bool no_descent = false;  ///< the damped step found no decrease: Newton diverges from here
   int iterations = 0;
   int factorisations = 0;
 };
 
 /// Damped Newton with the affine-invariant test of Deuflhard, as in solve_bvp: the step from one
-/// factorisation is judged by the size of the next Newton correction computed with it. After a
-/// full step that correction is the next step and the factorisation is kept (simplified Newton, as
-/// in BVP_SOLVER and solve_bvp); a damped step asks for a new Jacobian.
+/// factorisation is judged by the size of the next Newton correction computed with it. A new
+/// Jacobian every iteration: keeping it after full steps (BVP_SOLVER, solve_bvp) let the iterates
+/// of paper 001's continuation wander off (T -> 0.3 s from 16 s) where full Newton converges.
 NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
                      const CollocationOptions& options) {
   constexpr double sigma = 0.2, tau = 0.5;
   constexpr int trials = 4;
-  constexpr double kReuseContraction = 0.01;  // squared: |next step| < 0.1 |step|
   NewtonOutcome out;
   Eigen::VectorXd z = c.pack(y, p), F, step, next, z_new;
   c.residuals(y, p, F);
   Eigen::SparseLU<Sparse> lu;
-  bool analysed = false, recompute = true;
-  double cost = 0.0;
+  bool analysed = false;
   for (; out.iterations < options.max_newton_iterations; ++out.iterations) {
     if (c.newton_converged(F, options.tolerance, options.bc_tolerance)) {
       out.converged = true;
       break;
     }
-    if (recompute) {
-      const Sparse& J = c.jacobian(y, p);
-      if (!analysed) {
-        lu.analyzePattern(J);
-        analysed = true;
-      }
-      lu.factorize(J);
-      ++out.factorisations;
-      if (lu.info() != Eigen::Success) {
-        out.singular = true;
-        return out;
-      }
-      step = lu.solve(-F);
-      if (!step.allFinite()) {
-        out.singular = true;
-        return out;
-      }
-      cost = step.squaredNorm();
+    const Sparse& J = c.jacobian(y, p);
+    if (!analysed) {
+      lu.analyzePattern(J);
+      analysed = true;
     }
+    lu.factorize(J);
+    ++out.factorisations;
+    if (lu.info() != Eigen::Success) {
+      out.singular = true;
+      return out;
+    }
+    step = lu.solve(-F);
+    if (!step.allFinite()) {
+      out.singular = true;
+      return out;
+    }
+    const double cost = step.squaredNorm();
     double alpha = 1.0;
-    for (int trial = 0; trial <= trials; ++trial) {
+    bool descent = false;
+    for (int trial = 0; trial <= trials && !descent; ++trial) {
       z_new = z + alpha * step;
       c.unpack(z_new, y, p);
       c.residuals(y, p, F);
       next = lu.solve(-F);
-      if (F.allFinite() && next.squaredNorm() < (1.0 - 2.0 * alpha * sigma) * cost) break;
-      if (trial < trials) alpha *= tau;
+      descent = F.allFinite() && next.squaredNorm() < (1.0 - 2.0 * alpha * sigma) * cost;
+      if (!descent) alpha *= tau;
+    }
+    if (!descent) {
+      // solve_bvp takes the smallest step anyway; from a poor guess that walks the iterate far
+      // away and refinement then spends thousands of nodes on it. Stop at the last good iterate.
+      c.unpack(z, y, p);
+      c.residuals(y, p, F);
+      out.no_descent = true;
+      return out;
     }
     z = z_new;
-    // Keep the factorisation only while it contracts fast; a slow linear rate costs more
-    // residual evaluations than a new Jacobian saves.
-    recompute = alpha != 1.0 || !(next.squaredNorm() < kReuseContraction * cost);
-    if (!recompute) {
-      step = next;
-      cost = step.squaredNorm();
-    }
   }
   if (!out.converged)
     out.converged = c.newton_converged(F, options.tolerance, options.bc_tolerance);
@@ -316,6 +315,8 @@ bool coarsen(std::vector<double>& mesh, Eigen::MatrixXd& y, const Eigen::VectorX
 
 }  // namespace
 
+constexpr double kFarResidual = 1.0;  // relative RMS residual: the iterate is no approximation
+
 BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen::MatrixXd y,
                       Eigen::VectorXd p, const CollocationOptions& options) {
   validate(problem, mesh, y, p, options);
@@ -344,6 +345,15 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
       s.message =
           "the collocation Jacobian is singular or the iterate is not finite on a mesh of " +
           std::to_string(mesh.size()) + " nodes";
+      return s;
+    }
+    // No descent on this mesh and a residual of order one: the guess is not near a solution and
+    // refining would only spend nodes on it. A stalled iterate with a smaller residual goes on to
+    // the residual test and refinement like any other.
+    if (newton_outcome.no_descent && !(s.max_rms_residual <= kFarResidual)) {
+      s.status = Status::not_converged;
+      s.message = "Newton found no descent direction on a mesh of " + std::to_string(mesh.size()) +
+                  " nodes (the guess is too far from a solution)";
       return s;
     }
     // As in solve_bvp: the residual of the continuous solution decides, not Newton's own stopping

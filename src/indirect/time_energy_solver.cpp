@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <sstream>
+#include <utility>
 
 #include "mintime/core/error.hpp"
 
@@ -119,15 +121,11 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
   return P;
 }
 
-IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
-                                   const ocp::TimeEnergyProblem& problem,
-                                   const ContinuationOptions& options) {
-  const int nx = dynamics.state_dim(), nu = dynamics.control_dim();
-  problem.validate(nx, nu);
+namespace {
+
+void validate_continuation(const ContinuationOptions& options) {
   check::positive("ContinuationOptions.eps_start", options.eps_start);
   check::positive("ContinuationOptions.eps_end", options.eps_end);
-  if (!(options.eps_end <= options.eps_start))
-    throw InvalidArgument("ContinuationOptions: expected eps_end <= eps_start");
   if (!(options.first_factor > 0.0 && options.first_factor < 1.0) ||
       !(options.min_factor > 0.0 && options.min_factor <= options.first_factor) ||
       !(options.max_factor < 1.0 && options.max_factor >= options.first_factor))
@@ -136,13 +134,152 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
   check::positive("ContinuationOptions.final_time_guess [s]", options.final_time_guess);
   if (options.initial_nodes < 3)
     throw InvalidArgument("ContinuationOptions.initial_nodes: expected >= 3");
+}
+
+/// Physical time, states, costates, controls and switching functions of out.bvp at out.eps.
+void fill_from_bvp(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergyProblem& problem,
+                   IndirectSolution& out) {
+  const int nx = dynamics.state_dim(), nu = dynamics.control_dim();
+  PmpPoint point(dynamics, problem, out.eps);
+  const int m = static_cast<int>(out.bvp.mesh.size());
+  out.time.resize(m);
+  out.states = out.bvp.y.topRows(nx);
+  out.costates = out.bvp.y.bottomRows(nx);
+  out.controls.resize(nu, m);
+  out.switching.resize(nu, m);
+  for (int i = 0; i < m; ++i) {
+    out.time[i] = out.final_time * out.bvp.mesh[i];
+    point.evaluate(out.states.col(i), out.costates.col(i));
+    out.controls.col(i) = point.law.u;
+    out.switching.col(i) = point.sigma;
+  }
+}
+
+/// Linear extrapolation in log eps through the last two solutions, on the current one's mesh:
+/// costates change by orders of magnitude along the continuation, so the previous solution alone
+/// is often outside Newton's region of convergence for the next eps.
+void secant_predictor(const std::pair<double, bvp::BvpSolution>& previous, double eps_now,
+                      const bvp::BvpSolution& now, double eps_next, Eigen::MatrixXd& y,
+                      Eigen::VectorXd& p) {
+  const double span = std::log(eps_now / previous.first);
+  if (!(std::abs(span) > 0.0)) return;
+  const double r = std::log(eps_next / eps_now) / span;
+  const Trajectory before = previous.second.trajectory();
+  for (std::size_t i = 0; i < now.mesh.size(); ++i)
+    y.col(i) = now.y.col(i) + r * (now.y.col(i) - before.state(now.mesh[i]));
+  p = now.p + r * (now.p - previous.second.p);
+  if (!(p[0] > 0.0) || !y.allFinite()) {  // extrapolated too far: fall back to the plain guess
+    y = now.y;
+    p = now.p;
+  }
+}
+
+bool trivial_transfer(const ocp::TimeEnergyProblem& problem, IndirectSolution& out) {
+  if ((problem.final_state - problem.initial_state).norm() != 0.0) return false;
+  out.status = Status::success;
+  out.message = "the target equals the start: T = 0";
+  return true;
+}
+
+}  // namespace
+
+IndirectSolution solve_from_guess(ocp::DifferentiableDynamics& dynamics,
+                                  const ocp::TimeEnergyProblem& problem, double eps,
+                                  const bvp::BvpSolution& guess,
+                                  const bvp::CollocationOptions& collocation) {
+  problem.validate(dynamics.state_dim(), dynamics.control_dim());
+  IndirectSolution out;
+  if (trivial_transfer(problem, out)) return out;
+  if (guess.mesh.size() < 2 || guess.y.rows() != 2 * dynamics.state_dim() || guess.p.size() != 1)
+    throw InvalidArgument(
+        "solve_from_guess: expected a free-time PMP solution (2 nx rows, one parameter T)");
+  const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, eps);
+  out.bvp = bvp::solve_bvp(P, guess.mesh, guess.y, guess.p, collocation);
+  const bool ok = out.bvp.status == Status::success && out.bvp.p[0] > 0.0;
+  out.eps = eps;
+  out.final_time = out.bvp.p[0];
+  out.log.push_back({eps, ok, out.final_time, static_cast<int>(out.bvp.mesh.size()),
+                     out.bvp.max_rms_residual, out.bvp.message});
+  out.status = ok ? Status::success
+                  : (out.bvp.status == Status::success ? Status::not_converged : out.bvp.status);
+  out.message = ok ? out.bvp.message : "the BVP from the guess failed: " + out.bvp.message;
+  if (out.bvp.status == Status::success && !ok) out.message += " (T <= 0)";
+  fill_from_bvp(dynamics, problem, out);
+  return out;
+}
+
+IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
+                                      const ocp::TimeEnergyProblem& problem,
+                                      const IndirectSolution& from,
+                                      const ContinuationOptions& options) {
+  problem.validate(dynamics.state_dim(), dynamics.control_dim());
+  validate_continuation(options);
+  IndirectSolution out = from;
+  if (from.bvp.mesh.empty()) {
+    if (trivial_transfer(problem, out)) return out;
+    throw InvalidArgument("continue_time_energy: the starting solution has no BVP solution");
+  }
+  double factor = options.first_factor;
+  double eps = std::max(options.eps_end, from.eps * factor);
+  // The solution before out.bvp, for the secant predictor in log eps.
+  std::optional<std::pair<double, bvp::BvpSolution>> previous;
+  for (int step = 0; step < options.max_steps && out.eps > options.eps_end; ++step) {
+    const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, eps);
+    Eigen::MatrixXd y_guess = out.bvp.y;
+    Eigen::VectorXd p_guess = out.bvp.p;
+    if (previous) secant_predictor(*previous, out.eps, out.bvp, eps, y_guess, p_guess);
+    const bvp::BvpSolution s =
+        bvp::solve_bvp(P, out.bvp.mesh, y_guess, p_guess, options.collocation);
+    const bool ok = s.status == Status::success && s.p[0] > 0.0;
+    const ContinuationStep record{eps,
+                                  ok,
+                                  s.p.size() ? s.p[0] : 0.0,
+                                  static_cast<int>(s.mesh.size()),
+                                  s.max_rms_residual,
+                                  s.message};
+    out.log.push_back(record);
+    if (options.progress) options.progress(record);
+    if (ok) {
+      previous.emplace(out.eps, std::move(out.bvp));
+      out.bvp = s;
+      out.eps = eps;
+      out.final_time = s.p[0];
+      factor = std::max(options.min_factor, factor * factor);
+    } else {
+      factor = std::sqrt(factor);
+      if (factor > options.max_factor) break;
+    }
+    eps = std::max(options.eps_end, out.eps * factor);
+  }
+  fill_from_bvp(dynamics, problem, out);
+  const int m = static_cast<int>(out.bvp.mesh.size());
+  std::ostringstream message;
+  message.precision(4);
+  if (out.eps <= options.eps_end) {
+    out.status = Status::success;
+    message << "reached eps = " << out.eps << ": T = " << out.final_time << " s on " << m
+            << " nodes";
+  } else {
+    out.status = Status::not_converged;
+    message << "continuation stalled at eps = " << out.eps << " (T = " << out.final_time
+            << " s): the next step failed even with factor " << options.max_factor
+            << "; last attempt: " << out.log.back().message;
+  }
+  out.message = message.str();
+  return out;
+}
+
+IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
+                                   const ocp::TimeEnergyProblem& problem,
+                                   const ContinuationOptions& options) {
+  const int nx = dynamics.state_dim();
+  problem.validate(nx, dynamics.control_dim());
+  validate_continuation(options);
+  if (!(options.eps_end <= options.eps_start))
+    throw InvalidArgument("ContinuationOptions: expected eps_end <= eps_start");
 
   IndirectSolution out;
-  if ((problem.final_state - problem.initial_state).norm() == 0.0) {
-    out.status = Status::success;
-    out.message = "the target equals the start: T = 0";
-    return out;
-  }
+  if (trivial_transfer(problem, out)) return out;
   // First guess: straight line in the states, zero costates.
   std::vector<double> mesh(options.initial_nodes);
   Eigen::MatrixXd y = Eigen::MatrixXd::Zero(2 * nx, options.initial_nodes);
@@ -167,72 +304,22 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
       y = start.y;
     }
   }
-
-  double eps = options.eps_start, factor = options.first_factor;
-  bool have_solution = false;
-  for (int step = 0; step < options.max_steps; ++step) {
-    const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, eps);
-    const bvp::BvpSolution s =
-        have_solution ? bvp::solve_bvp(P, out.bvp.mesh, out.bvp.y, out.bvp.p, options.collocation)
-                      : bvp::solve_bvp(P, mesh, y, p, options.collocation);
-    const bool ok = s.status == Status::success && s.p[0] > 0.0;
-    const ContinuationStep record{eps,
-                                  ok,
-                                  s.p.size() ? s.p[0] : 0.0,
-                                  static_cast<int>(s.mesh.size()),
-                                  s.max_rms_residual,
-                                  s.message};
-    out.log.push_back(record);
-    if (options.progress) options.progress(record);
-    if (ok) {
-      have_solution = true;
-      out.bvp = s;
-      out.eps = eps;
-      out.final_time = s.p[0];
-      if (eps <= options.eps_end) break;
-      factor = std::max(options.min_factor, factor * factor);
-      eps = std::max(options.eps_end, eps * factor);
-    } else {
-      if (!have_solution) {
-        out.status = s.status == Status::success ? Status::not_converged : s.status;
-        out.message = "the first BVP (eps = " + std::to_string(eps) + ") failed: " + s.message +
-                      (s.status == Status::success ? " (T <= 0)" : "");
-        out.bvp = s;
-        return out;
-      }
-      factor = std::sqrt(factor);
-      if (factor > options.max_factor) break;
-      eps = std::max(options.eps_end, out.eps * factor);
-    }
+  const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, options.eps_start);
+  const bvp::BvpSolution s = bvp::solve_bvp(P, mesh, y, p, options.collocation);
+  const bool ok = s.status == Status::success && s.p[0] > 0.0;
+  out.log.push_back({options.eps_start, ok, s.p.size() ? s.p[0] : 0.0,
+                     static_cast<int>(s.mesh.size()), s.max_rms_residual, s.message});
+  if (options.progress) options.progress(out.log.back());
+  out.bvp = s;
+  out.eps = options.eps_start;
+  out.final_time = s.p[0];
+  if (!ok) {
+    out.status = s.status == Status::success ? Status::not_converged : s.status;
+    out.message = "the first BVP (eps = " + std::to_string(options.eps_start) +
+                  ") failed: " + s.message + (s.status == Status::success ? " (T <= 0)" : "");
+    return out;
   }
-  // Physical time and controls along the last accepted solution.
-  PmpPoint point(dynamics, problem, out.eps);
-  const int m = static_cast<int>(out.bvp.mesh.size());
-  out.time.resize(m);
-  out.states = out.bvp.y.topRows(nx);
-  out.costates = out.bvp.y.bottomRows(nx);
-  out.controls.resize(nu, m);
-  out.switching.resize(nu, m);
-  for (int i = 0; i < m; ++i) {
-    out.time[i] = out.final_time * out.bvp.mesh[i];
-    point.evaluate(out.states.col(i), out.costates.col(i));
-    out.controls.col(i) = point.law.u;
-    out.switching.col(i) = point.sigma;
-  }
-  std::ostringstream message;
-  message.precision(4);
-  if (out.eps <= options.eps_end) {
-    out.status = Status::success;
-    message << "reached eps = " << out.eps << ": T = " << out.final_time << " s on " << m
-            << " nodes";
-  } else {
-    out.status = Status::not_converged;
-    message << "continuation stalled at eps = " << out.eps << " (T = " << out.final_time
-            << " s): the next step failed even with factor " << options.max_factor
-            << "; last attempt: " << out.log.back().message;
-  }
-  out.message = message.str();
-  return out;
+  return continue_time_energy(dynamics, problem, out, options);
 }
 
 }  // namespace mintime::indirect

@@ -99,6 +99,52 @@ TEST(TimeEnergySolver, UnconstrainedEnergyTimeClosedForm) {
   EXPECT_NEAR(s.final_time, std::pow(18.0, 0.25), 1e-6);
 }
 
+// Continuing an earlier solution reaches the same optimum as one continuation all the way.
+TEST(TimeEnergySolver, ContinuingFromASolutionEqualsOneContinuation) {
+  DoubleIntegrator dynamics;
+  ContinuationOptions options;
+  options.eps_start = 1.0;
+  options.eps_end = 1e-3;
+  options.final_time_guess = 3.0;
+  const IndirectSolution whole = solve_time_energy(dynamics, unit_move(), options);
+  ASSERT_EQ(whole.status, Status::success) << whole.message;
+  options.eps_end = 0.1;
+  const IndirectSolution first = solve_time_energy(dynamics, unit_move(), options);
+  ASSERT_EQ(first.status, Status::success) << first.message;
+  options.eps_end = 1e-3;
+  const IndirectSolution rest = continue_time_energy(dynamics, unit_move(), first, options);
+  ASSERT_EQ(rest.status, Status::success) << rest.message;
+  EXPECT_EQ(rest.eps, 1e-3);
+  EXPECT_GT(rest.log.size(), first.log.size());
+  EXPECT_NEAR(rest.final_time, whole.final_time, 1e-7);
+}
+
+// A warm start from the solution for another bound: the bang-bang limit is T = 2 sqrt(d / U), so
+// with eps small T scales close to 1 / sqrt(U); the warm-started solve must equal a fresh one.
+TEST(TimeEnergySolver, WarmStartForAnotherBoundEqualsAFreshSolve) {
+  DoubleIntegrator dynamics;
+  ContinuationOptions options;
+  options.eps_start = 1.0;
+  options.eps_end = 1e-3;
+  options.final_time_guess = 3.0;
+  const IndirectSolution base = solve_time_energy(dynamics, unit_move(), options);
+  ASSERT_EQ(base.status, Status::success) << base.message;
+  auto stronger = unit_move();
+  stronger.control_lower[0] = -1.2;
+  stronger.control_upper[0] = 1.2;
+  const IndirectSolution warm = solve_from_guess(dynamics, stronger, 1e-3, base.bvp);
+  ASSERT_EQ(warm.status, Status::success) << warm.message;
+  const IndirectSolution fresh = solve_time_energy(dynamics, stronger, options);
+  ASSERT_EQ(fresh.status, Status::success) << fresh.message;
+  EXPECT_NEAR(warm.final_time, fresh.final_time, 1e-7);
+  EXPECT_NEAR(warm.final_time, 2.0 / std::sqrt(1.2), 3e-3);
+  EXPECT_EQ(warm.controls.cols(), static_cast<Eigen::Index>(warm.time.size()));
+  EXPECT_LT(check_solution(dynamics, stronger, warm).final_state_error, 1e-6);
+  bvp::BvpSolution not_free_time = base.bvp;
+  not_free_time.p.resize(0);
+  EXPECT_THROW(solve_from_guess(dynamics, stronger, 1e-3, not_free_time), InvalidArgument);
+}
+
 TEST(TimeEnergySolver, TargetEqualToStartAndBadInput) {
   DoubleIntegrator dynamics;
   auto same = unit_move();

@@ -65,4 +65,19 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
                                    const ocp::TimeEnergyProblem& problem,
                                    const ContinuationOptions& options = {});
 
+/// The continuation from an earlier solution `from` (at from.eps) down to options.eps_end, each
+/// step started from the previous one (options.eps_start and the start options are not used).
+/// The log continues from's log; status success only when eps_end was reached.
+IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
+                                      const ocp::TimeEnergyProblem& problem,
+                                      const IndirectSolution& from,
+                                      const ContinuationOptions& options = {});
+
+/// One free-time BVP at eps started from an earlier PMP solution (its mesh, y and T): the warm
+/// start of parameter studies (another bound, target or model) without a new continuation.
+IndirectSolution solve_from_guess(ocp::DifferentiableDynamics& dynamics,
+                                  const ocp::TimeEnergyProblem& problem, double eps,
+                                  const bvp::BvpSolution& guess,
+                                  const bvp::CollocationOptions& collocation = {});
+
 }  // namespace mintime::indirect
