@@ -44,7 +44,7 @@ target_link_libraries(mintime_control PUBLIC mintime::models mintime::ocp mintim
 mintime_module(io)
 target_link_libraries(mintime_io PUBLIC mintime::core PRIVATE nlohmann_json::nlohmann_json)
 mintime_module(reproduce)
-target_link_libraries(mintime_reproduce PUBLIC mintime::control mintime::io)
+target_link_libraries(mintime_reproduce PUBLIC mintime::control mintime::io mintime::indirect)
 
 if(MINTIME_BUILD_APPS)
   find_package(CLI11 REQUIRED)

@@ -40,13 +40,17 @@ class Responses:
         return os.path.isfile(self.path(name))
 
     def __getitem__(self, name):
+        return self.table(name, COLUMNS)
+
+    def table(self, name, columns):
+        """The CSV `name`, checked to have at least these columns."""
         if name not in self._cache:
             path = self.path(name)
             if not self.has(name):
                 raise MissingCsv(path)
             data = np.atleast_1d(np.genfromtxt(path, delimiter=",", names=True))
-            if data.dtype.names is None or not set(COLUMNS) <= set(data.dtype.names):
-                raise ValueError(f"{path}: expected the header {','.join(COLUMNS)}")
+            if data.dtype.names is None or not set(columns) <= set(data.dtype.names):
+                raise ValueError(f"{path}: expected the columns {','.join(columns)}")
             self._cache[name] = data
         return self._cache[name]
 
@@ -181,7 +185,79 @@ def fanni(responses):
     return figs.written
 
 
-PAPERS = {"fanni": fanni}
+PEDRO_COLUMNS = ("t", "q1", "q2", "dq1", "dq2", "ddq1", "ddq2", "u1", "u2", "sigma1", "sigma2")
+
+
+def pedro(responses):
+    """Pedro, Mthethwa, Nyandoro: Figs 2-5 (angles, velocities and accelerations, voltages,
+    costates and switching functions) of the solution matching the published T*, and T*(eps)."""
+    written = []
+    name = "solution_matched" if responses.has("solution_matched") else "solution_12V"
+    data = responses.table(name, PEDRO_COLUMNS)
+    bound = np.max(np.abs(np.concatenate([data["u1"], data["u2"]])))
+    t = data["t"]
+    label = "Pedro et al."
+
+    def save(fig, filename):
+        fig.tight_layout()
+        fig.savefig(os.path.join(responses.directory, filename), dpi=DPI)
+        plt.close(fig)
+        written.append(filename)
+
+    def joints(ax, column, unit, scale=1.0):
+        for j, style in ((1, "C0"), (2, "C1")):
+            ax.plot(t, scale * data[f"{column}{j}"], color=style, linewidth=1.3,
+                    label=f"joint {j}")
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel(unit)
+        ax.grid(True, alpha=0.4)
+        ax.legend(fontsize="small")
+
+    deg = 180.0 / np.pi
+    fig, ax = plt.subplots(figsize=FIGSIZE)
+    joints(ax, "q", "q [deg]", deg)
+    ax.set_title(f"{label}, Fig. 2: joint angles (T* = {t[-1]:.4f} s)")
+    save(fig, "fig02_joint_angles.png")
+
+    fig, axes = plt.subplots(2, 1, figsize=FIGSIZE, sharex=True)
+    joints(axes[0], "dq", "dq [deg/s]", deg)
+    joints(axes[1], "ddq", "ddq [deg/s^2]", deg)
+    axes[0].set_title(f"{label}, Fig. 3: velocities and accelerations")
+    save(fig, "fig03_velocities_accelerations.png")
+
+    fig, ax = plt.subplots(figsize=FIGSIZE)
+    joints(ax, "u", "u [V]")
+    for sign in (1.0, -1.0):
+        ax.axhline(sign * bound, color="0.35", linestyle="--", linewidth=0.7)
+    ax.set_title(f"{label}, Fig. 4: motor voltages (bound ±{bound:.4g} V)")
+    save(fig, "fig04_voltages.png")
+
+    fig, axes = plt.subplots(2, 1, figsize=FIGSIZE, sharex=True)
+    lams = [c for c in data.dtype.names if c.startswith("lam")]
+    for k, c in enumerate(lams):
+        axes[0].plot(t, data[c], linewidth=1.1, label=c, color=f"C{k}")
+    axes[0].set_ylabel("costates")
+    axes[0].set_yscale("symlog", linthresh=1e-3)
+    axes[0].grid(True, alpha=0.4)
+    axes[0].legend(fontsize="x-small", ncol=3)
+    joints(axes[1], "sigma", "switching function sigma = B' lam")
+    axes[0].set_title(f"{label}, Fig. 5: costates and switching functions")
+    save(fig, "fig05_costates_switching.png")
+
+    if responses.has("final_time_vs_eps"):
+        sweep = responses.table("final_time_vs_eps", ("eps", "T"))
+        fig, ax = plt.subplots(figsize=FIGSIZE)
+        ax.semilogx(sweep["eps"], sweep["T"], "o-", color="C0", linewidth=1.2)
+        ax.set_xlabel("eps")
+        ax.set_ylabel("T* [s]")
+        ax.invert_xaxis()
+        ax.grid(True, which="both", alpha=0.4)
+        ax.set_title(f"{label}: T* along the eps continuation")
+        save(fig, "final_time_vs_eps.png")
+    return written
+
+
+PAPERS = {"fanni": fanni, "pedro": pedro}
 
 
 def main(argv):

@@ -53,6 +53,15 @@ if(MINTIME_BUILD_APPS)
   set_tests_properties(cli.reproduce_fanni_files PROPERTIES DEPENDS cli.reproduce_fanni)
   set_tests_properties(cli.reproduce_fanni cli.reproduce_fanni_files PROPERTIES
                        LABELS cli RESOURCE_LOCK cli_fanni)
+  set(out_pedro ${CMAKE_CURRENT_BINARY_DIR}/cli_pedro)
+  add_test(NAME cli.reproduce_pedro
+           COMMAND ${cli} reproduce pedro -q --out ${out_pedro} --json ${out_pedro}.json)
+  add_test(NAME cli.reproduce_pedro_files
+           COMMAND ${MINTIME_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_reproduction.py
+                   ${out_pedro}.json ${out_pedro} 5)
+  set_tests_properties(cli.reproduce_pedro_files PROPERTIES DEPENDS cli.reproduce_pedro)
+  set_tests_properties(cli.reproduce_pedro cli.reproduce_pedro_files PROPERTIES
+                       LABELS cli RESOURCE_LOCK cli_pedro)
   # Exit codes: 2 for a command line that does not parse, 4 for a file that cannot be written.
   foreach(case "unknown_paper|2|reproduce nosuch"
                "no_subcommand|2|"

@@ -11,6 +11,7 @@
 
 #include "mintime/io/atomic_file.hpp"
 #include "mintime/reproduce/fanni.hpp"
+#include "mintime/reproduce/pedro.hpp"
 #include "mintime/reproduce/reproduction_files.hpp"
 
 namespace mintime::cli {
@@ -35,6 +36,13 @@ const std::map<std::string, Reproducer>& reproducers() {
          reproduce::FanniSettings settings;
          settings.tune_gains = !args.no_tuning;
          return reproduce::reproduce_fanni(settings);
+       }},
+      {"pedro",
+       [](const ReproduceArguments& args) {
+         reproduce::PedroSettings settings;
+         if (!args.quiet)
+           settings.progress = [](const std::string& line) { std::cout << line << std::endl; };
+         return reproduce::reproduce_pedro(settings);
        }},
   };
   return table;

@@ -24,8 +24,11 @@ def main(json_path, out_dir, min_figures):
     assert csvs, "no CSV written"
     for name in csvs:
         with open(os.path.join(out_dir, name)) as f:
-            assert f.readline().strip() == "t,y1,y2,u", name
+            header = f.readline().strip().split(",")
+            assert header and all(header), f"{name}: empty column name"
+            assert header[0] in ("t", "eps"), f"{name}: first column {header[0]}"
             row = [float(v) for v in f.readline().split(",")]
+            assert len(row) == len(header), f"{name}: row of {len(row)} for {len(header)} columns"
             assert all(math.isfinite(v) for v in row), name
     pngs = [n for n in os.listdir(out_dir) if n.endswith(".png")]
     assert len(pngs) >= min_figures, f"only {len(pngs)} figures"

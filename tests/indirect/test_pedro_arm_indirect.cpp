@@ -27,6 +27,7 @@ TEST(PedroArmIndirect, ContinuationSolutionsCheckThemselves) {
   ContinuationOptions options;
   options.eps_end = 0.01;
   options.final_time_guess = 2.0;
+  options.collocation.tolerance = 1e-4;
   const IndirectSolution s = solve_time_energy(dynamics, problem, options);
   ASSERT_EQ(s.status, Status::success) << s.message;
   double previous = 1e9;
