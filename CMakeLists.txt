@@ -21,6 +21,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 # Where the CLI finds its plotting scripts: the source tree for a build, the install tree after
 # `cmake --install`.
@@ -42,9 +43,13 @@ mintime_module(control)
 target_link_libraries(mintime_control PUBLIC mintime::models mintime::ocp mintime::ode
                       PRIVATE NLopt::nlopt Boost::boost)
 mintime_module(io)
-target_link_libraries(mintime_io PUBLIC mintime::core PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(mintime_io PUBLIC mintime::core mintime::models
+                      PRIVATE nlohmann_json::nlohmann_json yaml-cpp)
 mintime_module(reproduce)
 target_link_libraries(mintime_reproduce PUBLIC mintime::control mintime::io)
+mintime_module(solve)
+target_link_libraries(mintime_solve PUBLIC mintime::io mintime::indirect
+                      PRIVATE nlohmann_json::nlohmann_json)
 
 if(MINTIME_BUILD_APPS)
   find_package(CLI11 REQUIRED)

@@ -4,7 +4,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake
-  libeigen3-dev libboost-dev libnlopt-cxx-dev nlohmann-json3-dev libcli11-dev liburdfdom-dev
+  libeigen3-dev libboost-dev libnlopt-cxx-dev nlohmann-json3-dev libcli11-dev liburdfdom-dev libyaml-cpp-dev
   libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib
 )

@@ -4,20 +4,24 @@
 
 #include "mintime/core/error.hpp"
 #include "reproduce_command.hpp"
+#include "solve_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"mintime: minimum-time motion of robot manipulators"};
   app.set_version_flag("--version", std::string("mintime ") + MINTIME_VERSION);
   app.require_subcommand(1);
-  const auto reproduce = mintime::cli::add_reproduce_command(app);
+  const std::function<int()> commands[] = {mintime::cli::add_reproduce_command(app),
+                                           mintime::cli::add_solve_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
-    const int code = reproduce();
-    if (code >= 0) return code;
+    for (const auto& command : commands) {
+      const int code = command();
+      if (code >= 0) return code;
+    }
   } catch (const mintime::InvalidArgument& e) {
     std::cerr << "mintime: invalid input: " << e.what() << "\n";
     return 1;

@@ -1,7 +1,6 @@
 #include "reproduce_command.hpp"
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -12,6 +11,7 @@
 #include "mintime/io/atomic_file.hpp"
 #include "mintime/reproduce/fanni.hpp"
 #include "mintime/reproduce/reproduction_files.hpp"
+#include "plot_script.hpp"
 
 namespace mintime::cli {
 namespace {
@@ -46,27 +46,9 @@ std::vector<std::string> paper_names() {
   return names;
 }
 
-std::string script_dir() {
-  if (const char* env = std::getenv("MINTIME_SCRIPT_DIR")) return env;
-  return MINTIME_SCRIPT_DIR;
-}
-
-/// Debian's interpreter, where python3-matplotlib lives, unless MINTIME_PYTHON says otherwise.
-std::string python() {
-  if (const char* env = std::getenv("MINTIME_PYTHON")) return env;
-  return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-}
-
 /// Runs the plotting script on the CSV files; false when Python or matplotlib is missing.
 bool plot(const std::string& paper, const std::string& dir, bool quiet) {
-  const std::string script = script_dir() + "/plot_reproduction.py";
-  if (!std::filesystem::exists(script)) {
-    std::cerr << "mintime: plot script not found: " << script << " (set MINTIME_SCRIPT_DIR)\n";
-    return false;
-  }
-  const std::string command = "'" + python() + "' '" + script + "' " + paper + " '" + dir + "'" +
-                              (quiet ? " > /dev/null" : "");
-  return std::system(command.c_str()) == 0;
+  return run_plot_script("plot_reproduction.py", {paper, dir}, quiet);
 }
 
 int run(const ReproduceArguments& args) {

@@ -1,0 +1,128 @@
+#include "solve_command.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "mintime/core/status.hpp"
+#include "mintime/io/atomic_file.hpp"
+#include "mintime/io/problem_file.hpp"
+#include "mintime/solve/problem_builder.hpp"
+#include "mintime/solve/solve_files.hpp"
+#include "mintime/solve/solve_problem.hpp"
+#include "plot_script.hpp"
+
+namespace mintime::cli {
+namespace {
+
+struct SolveArguments {
+  std::string problem;
+  std::string out;
+  std::string json;
+  bool no_plots = false;
+  bool quiet = false;
+};
+
+std::string format(const char* pattern, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, pattern, value);
+  return buffer;
+}
+
+void print_step(const indirect::ContinuationStep& s) {
+  std::cout << "  eps " << format("%-11.4g", s.eps) << " T " << format("%-12.8g", s.final_time)
+            << " nodes " << format("%5.0f", s.nodes) << "  residual "
+            << format("%-9.2e", s.max_rms_residual) << (s.accepted ? " ok  " : " FAIL ")
+            << s.message << "\n"
+            << std::flush;
+}
+
+void print_checks(const solve::SolveOutcome& o, const io::ProblemChecks& limit) {
+  const auto line = [](const char* what, double value, double bound) {
+    std::cout << "  " << what << format("%10.3e", value) << "  (limit " << format("%.1e", bound)
+              << (value <= bound ? ", ok)" : ", FAILED)") << "\n";
+  };
+  std::cout << "checks (forward integration of the control at 1e-12, H, minimum condition):\n";
+  line("final-state error   ", o.checks.final_state_error, limit.final_state_error);
+  line("max |H|             ", o.checks.max_abs_hamiltonian, limit.hamiltonian);
+  line("min-condition error ", o.checks.max_minimum_condition_violation, limit.minimum_condition);
+}
+
+int run(const SolveArguments& args) {
+  // Everything that can be wrong with the input is found here, before anything is written.
+  const io::ProblemFile file = io::parse_problem_file(args.problem);
+  solve::BuiltProblem built = solve::build_problem(file);
+  const std::filesystem::path out =
+      !args.out.empty() ? std::filesystem::path(args.out)
+      : !file.output_directory.empty()
+          ? std::filesystem::path(file.output_directory)
+          : std::filesystem::path("results") / std::filesystem::path(args.problem).stem();
+  if (!args.quiet) {
+    std::cout << (file.name.empty() ? args.problem : file.name) << ": " << built.description
+              << "\n  " << built.states.size() << " states, " << built.controls.size()
+              << " controls; eps " << built.options.eps_start << " -> " << built.options.eps_end
+              << ", tolerance " << built.options.collocation.tolerance << "\n";
+    built.options.progress = print_step;
+  }
+
+  const solve::SolveOutcome outcome = solve::solve_problem(built);
+  const auto& s = outcome.solution;
+  if (!args.quiet) {
+    if (outcome.trivial) {
+      std::cout << outcome.message << "\n";
+    } else {
+      std::cout << "status " << to_string(outcome.status) << ": " << s.message << "\n";
+      if (s.eps > 0.0)
+        std::cout << "T = " << format("%.10g", s.final_time) << " s at eps = " << s.eps << " ("
+                  << s.time.size() << " nodes, " << format("%.3f", outcome.solve_seconds)
+                  << " s)\n";
+      if (outcome.checked) print_checks(outcome, built.check_limits);
+    }
+  }
+
+  const auto written = solve::write_solve_results(out, file, built, outcome);
+  if (!args.json.empty())
+    io::write_file_atomically(args.json, solve::summary_json(file, built, outcome));
+  if (!args.quiet) {
+    std::cout << (outcome.success() ? "wrote " : "FAILED: wrote only the summary, ")
+              << written.size() << " files to " << out.string() << "/";
+    if (!args.json.empty()) std::cout << " and " << args.json;
+    std::cout << "\n";
+  }
+
+  if (!outcome.success()) {
+    if (outcome.status != Status::success) return exit_code(outcome.status);
+    return kExitChecksFailed;
+  }
+  if (file.plots && !args.no_plots && !outcome.trivial) {
+    if (!run_plot_script("plot_solution.py", {out.string()}, args.quiet)) {
+      std::cerr << "mintime: the figures could not be drawn (python3 with matplotlib is needed; "
+                   "--no-plots skips them)\n";
+      return 3;
+    }
+    if (!args.quiet) std::cout << "figures in " << out.string() << "/\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> add_solve_command(CLI::App& app) {
+  auto args = std::make_shared<SolveArguments>();
+  CLI::App* sub = app.add_subcommand(
+      "solve", "Solve a minimum-time problem file (docs/problem_file.md): summary, CSV, figures");
+  sub->add_option("problem", args->problem, "Problem file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--out", args->out,
+                  "Directory for summary.json, CSV and figures (default: the file's "
+                  "output.directory, else results/<file name>)");
+  sub->add_option("--json", args->json, "Also write the summary to this file");
+  sub->add_flag("--no-plots", args->no_plots, "Do not draw the figures");
+  sub->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
+  return [sub, args]() { return sub->parsed() ? run(*args) : -1; };
+}
+
+}  // namespace mintime::cli

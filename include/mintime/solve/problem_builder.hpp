@@ -1,0 +1,44 @@
+#pragma once
+
+// From a problem file to what the indirect solver takes: dynamics, the TimeEnergyProblem and the
+// continuation settings. Lives above `io` and `indirect` because ContinuationOptions belongs to
+// `indirect`, which `io` must not depend on (docs/architecture.md).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mintime/indirect/time_energy_solver.hpp"
+#include "mintime/io/problem_file.hpp"
+#include "mintime/ocp/dynamics_interface.hpp"
+#include "mintime/ocp/time_energy_problem.hpp"
+
+namespace mintime::solve {
+
+/// A state or control component as it appears in CSV headers and the JSON summary.
+struct Variable {
+  std::string name;  ///< "q1", "dq1", "i1", "ddq1", "x1", "u1"
+  std::string unit;  ///< SI: "rad", "m", "rad/s", "A", "V", "N m", ... ("-" for linear models)
+};
+
+struct BuiltProblem {
+  std::unique_ptr<ocp::DifferentiableDynamics> dynamics;
+  ocp::TimeEnergyProblem problem;         ///< start, target and bounds in SI units
+  indirect::ContinuationOptions options;  ///< progress left empty: the caller sets it
+  io::ProblemChecks check_limits;
+  std::vector<Variable> states;
+  std::vector<Variable> controls;
+  std::vector<std::string> joint_names;  ///< arm models only
+  std::string state_form;                ///< "torque", "voltage_current", ...; "linear"
+  std::string description;               ///< one line, e.g. "preset pedro_two_link, 2 joints"
+
+  /// The target equals the start exactly: the answer is T = 0 and nothing is solved.
+  bool trivial() const;
+};
+
+/// Builds the model and the problem. Throws InvalidArgument "file:line:column: field: ..." for
+/// what the parser could not check alone: sizes against the model's joints and controls, states
+/// that the state form does not have, joint limits, missing bounds, models that do not build.
+BuiltProblem build_problem(const io::ProblemFile& file);
+
+}  // namespace mintime::solve

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "mintime/io/csv_table.hpp"
+#include "mintime/io/problem_file.hpp"
+#include "mintime/solve/problem_builder.hpp"
+#include "mintime/solve/solve_problem.hpp"
+
+namespace mintime::solve {
+
+/// The JSON summary: success, status, message, T, eps reached, nodes, checks, the continuation
+/// log and the problem as solved (SI units). Numbers at full precision, NaN as null.
+std::string summary_json(const io::ProblemFile& file, const BuiltProblem& built,
+                         const SolveOutcome& outcome);
+
+/// t, states, costates (lam_<state>), controls and switching functions (sigma_<control>) at the
+/// mesh nodes, SI units.
+io::CsvTable trajectory_table(const BuiltProblem& built, const SolveOutcome& outcome);
+/// eps, accepted (0/1), final_time, nodes, max_rms_residual, fixed_time (0/1: the fixed-time
+/// start, whose T is the guess) per continuation attempt.
+io::CsvTable continuation_table(const SolveOutcome& outcome);
+
+/// Every file name write_solve_results or the plot script may put in the output directory.
+const std::vector<std::string>& result_file_names();
+
+/// Writes a run's results to `directory` (created if missing), each file atomically. Files of an
+/// earlier run with the names of result_file_names() are removed first, so the directory never
+/// mixes runs. A success writes trajectory.csv and continuation.csv (not for a trivial problem)
+/// and then summary.json; a failure writes only summary.json, whose "success" is false and
+/// "status" names the reason. Returns the paths written. Throws IoError when a file cannot be
+/// written or a stale one removed.
+std::vector<std::filesystem::path> write_solve_results(const std::filesystem::path& directory,
+                                                       const io::ProblemFile& file,
+                                                       const BuiltProblem& built,
+                                                       const SolveOutcome& outcome);
+
+}  // namespace mintime::solve

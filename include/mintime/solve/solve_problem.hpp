@@ -1,0 +1,32 @@
+#pragma once
+
+#include <string>
+
+#include "mintime/core/status.hpp"
+#include "mintime/indirect/solution_checks.hpp"
+#include "mintime/indirect/time_energy_solver.hpp"
+#include "mintime/solve/problem_builder.hpp"
+
+namespace mintime::solve {
+
+/// A solved (or failed) problem with its independent checks.
+struct SolveOutcome {
+  Status status = Status::not_converged;  ///< the continuation's status
+  std::string message;
+  bool trivial = false;  ///< target == start: T = 0, nothing solved
+  indirect::IndirectSolution solution;
+  bool checked = false;  ///< checks were run (only on a converged, non-trivial solution)
+  indirect::SolutionChecks checks{};
+  bool checks_passed = false;  ///< every check within BuiltProblem::check_limits
+  double solve_seconds = 0.0;  ///< wall-clock time of the continuation [s]
+  double check_seconds = 0.0;  ///< wall-clock time of the checks [s]
+
+  /// Converged and checked within the limits (or trivial).
+  bool success() const { return status == Status::success && (trivial || checks_passed); }
+};
+
+/// Runs the continuation (reporting through built.options.progress) and, when it converged, the
+/// independent checks of indirect::check_solution against built.check_limits.
+SolveOutcome solve_problem(BuiltProblem& built);
+
+}  // namespace mintime::solve

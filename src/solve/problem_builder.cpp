@@ -1,0 +1,333 @@
+#include "mintime/solve/problem_builder.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <sstream>
+
+#include "linear_dynamics.hpp"
+#include "mintime/core/error.hpp"
+#include "mintime/models/arm_derivatives.hpp"
+#include "mintime/models/presets.hpp"
+#include "mintime/models/serial_chain_algorithms.hpp"
+#include "mintime/models/urdf.hpp"
+
+namespace mintime::solve {
+namespace {
+
+using models::ArmStateForm;
+
+std::string form_name(ArmStateForm form) {
+  switch (form) {
+    case ArmStateForm::torque:
+      return "torque";
+    case ArmStateForm::voltage_current:
+      return "voltage_current";
+    case ArmStateForm::voltage_jerk:
+      return "voltage_jerk";
+    case ArmStateForm::voltage_static:
+      return "voltage_static";
+  }
+  return "?";
+}
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+/// A per-control list from the file: one entry means the same for all, else one per control.
+Eigen::VectorXd per_control(const io::ProblemFile& f, const std::vector<double>& v,
+                            const std::string& field, int n) {
+  if (v.size() == 1) return Eigen::VectorXd::Constant(n, v[0]);
+  if (static_cast<int>(v.size()) != n)
+    f.fail(field, "expected " + std::to_string(n) +
+                      " values (one per control) or one for all, got " + std::to_string(v.size()));
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), n);
+}
+
+void check_size(const io::ProblemFile& f, const Eigen::VectorXd& v, const std::string& field, int n,
+                const std::string& what) {
+  if (v.size() != n)
+    f.fail(field, "expected " + std::to_string(n) + " values (" + what + "), got " +
+                      std::to_string(v.size()));
+}
+
+struct Arm {
+  models::SerialChain chain;
+  std::vector<models::DcMotor> motors;
+  bool own_voltage_bounds = false;  ///< the motors carry the model's voltage bounds (presets)
+  std::string description;
+};
+
+Arm arm_model(const io::ProblemFile& f) {
+  const io::ProblemModel& m = f.model;
+  Arm arm;
+  try {
+    switch (m.kind) {
+      case io::ModelKind::preset:
+        if (m.preset == "pedro_two_link") {
+          const models::MotorDrivenArm pedro = models::pedro_two_link_arm(m.pedro);
+          arm.chain = pedro.chain;
+          arm.motors = pedro.motors;
+          arm.own_voltage_bounds = true;
+        } else if (m.preset == "puma600_three_joints") {
+          arm.chain = models::puma600_three_joints(m.payload);
+        } else if (m.preset == "ur5_like") {
+          arm.chain = models::ur5_like();
+        } else if (m.preset == "panda_like") {
+          arm.chain = models::panda_like();
+        } else {
+          arm.chain = models::scara_like();
+        }
+        if (m.gravity_given) arm.chain.gravity = m.gravity;
+        arm.description = "preset " + m.preset;
+        break;
+      case io::ModelKind::dh: {
+        models::JointLimits limits =
+            models::JointLimits::unlimited(static_cast<int>(m.dh_rows.size()));
+        for (std::size_t j = 0; j < m.dh_effort.size(); ++j) limits.effort[j] = m.dh_effort[j];
+        arm.chain = models::from_dh(m.dh_rows, m.convention, m.dh_bodies, m.gravity, limits);
+        arm.description =
+            std::string("DH table (") +
+            (m.convention == models::DhConvention::standard ? "standard" : "modified") + ")";
+        break;
+      }
+      case io::ModelKind::urdf:
+        if (!std::filesystem::is_regular_file(m.urdf_file))
+          f.fail("model.urdf", "expected a readable URDF file, got " + m.urdf_file.string() +
+                                   " (paths are relative to the problem file)");
+        arm.chain = models::from_urdf_file(m.urdf_file, {m.gravity});
+        arm.description = "URDF " + m.urdf_file.filename().string();
+        break;
+      default:
+        break;
+    }
+  } catch (const InvalidArgument& e) {
+    const std::string what = e.what();
+    // Messages that already point into the file pass through unchanged.
+    if (what.rfind(f.source + ":", 0) == 0) throw;
+    f.fail("model." + std::string(io::to_string(m.kind)),
+           "expected a model that builds, got: " + what);
+  }
+  const int n = arm.chain.dof();
+  if (!m.motors.empty()) {
+    if (m.motors.size() != 1 && static_cast<int>(m.motors.size()) != n)
+      f.fail("model.motors", "expected " + std::to_string(n) +
+                                 " motors (one per joint) or one for all, got " +
+                                 std::to_string(m.motors.size()));
+    arm.motors.assign(m.motors.begin(), m.motors.end());
+    if (arm.motors.size() == 1) arm.motors.assign(n, m.motors.front());
+    arm.own_voltage_bounds = false;
+  }
+  arm.description += ", " + std::to_string(n) + " joints";
+  return arm;
+}
+
+/// Converts the revolute components of a joint-space vector from the file's angle unit to rad.
+Eigen::VectorXd to_si(const io::ProblemFile& f, const models::SerialChain& chain,
+                      Eigen::VectorXd v) {
+  if (f.angle_unit != io::AngleUnit::degree) return v;
+  for (int j = 0; j < chain.dof(); ++j)
+    if (chain.joints[j].type == models::JointType::revolute) v[j] *= std::numbers::pi / 180.0;
+  return v;
+}
+
+/// The state (q, dq[, i or ddq]) of a start or target section. Unset rates are zero; unset currents
+/// hold the arm still against gravity, i = g(q) / (N Kt).
+Eigen::VectorXd arm_state(const io::ProblemFile& f, const io::ProblemBoundary& b,
+                          const std::string& section, const Arm& arm, ArmStateForm form) {
+  const int n = arm.chain.dof();
+  check_size(f, b.q, section + ".q", n, "one per joint");
+  const Eigen::VectorXd q = to_si(f, arm.chain, b.q);
+  const auto& lim = arm.chain.limits;
+  for (int j = 0; j < n; ++j)
+    if (!(q[j] >= lim.position_lower[j] && q[j] <= lim.position_upper[j]))
+      f.fail(section + ".q", "expected joint " + std::to_string(j + 1) + " within its limits [" +
+                                 number(lim.position_lower[j]) + ", " +
+                                 number(lim.position_upper[j]) + "] (SI units), got " +
+                                 number(q[j]));
+  Eigen::VectorXd dq = Eigen::VectorXd::Zero(n);
+  if (b.dq.size()) {
+    check_size(f, b.dq, section + ".dq", n, "one per joint");
+    dq = to_si(f, arm.chain, b.dq);
+  }
+  const bool has_current = form == ArmStateForm::voltage_current;
+  const bool has_acceleration = form == ArmStateForm::voltage_jerk;
+  if (b.i.size() && !has_current)
+    f.fail(section + ".i",
+           "expected no currents: they are states of the voltage_current form "
+           "only, got them with the " +
+               form_name(form) + " form");
+  if (b.ddq.size() && !has_acceleration)
+    f.fail(section + ".ddq",
+           "expected no accelerations: they are states of the voltage_jerk "
+           "form only, got them with the " +
+               form_name(form) + " form");
+  Eigen::VectorXd x(has_current || has_acceleration ? 3 * n : 2 * n);
+  x.head(n) = q;
+  x.segment(n, n) = dq;
+  if (has_current) {
+    if (b.i.size()) {
+      check_size(f, b.i, section + ".i", n, "one per motor");
+      x.tail(n) = b.i;
+    } else {
+      models::SerialChainData<double> data(arm.chain);
+      const Eigen::VectorXd g = models::gravity_torques(arm.chain, data, q);
+      for (int j = 0; j < n; ++j) x[2 * n + j] = g[j] / arm.motors[j].joint_torque_per_amp();
+    }
+  }
+  if (has_acceleration) {
+    x.tail(n).setZero();
+    if (b.ddq.size()) {
+      check_size(f, b.ddq, section + ".ddq", n, "one per joint");
+      x.tail(n) = to_si(f, arm.chain, b.ddq);
+    }
+  }
+  return x;
+}
+
+void build_arm(const io::ProblemFile& f, BuiltProblem& out) {
+  Arm arm = arm_model(f);
+  const int n = arm.chain.dof();
+  const ArmStateForm form =
+      f.model.state_form_given
+          ? f.model.state_form
+          : (arm.motors.empty() ? ArmStateForm::torque : ArmStateForm::voltage_current);
+  const bool voltage = form != ArmStateForm::torque;
+  if (voltage && arm.motors.empty())
+    f.fail("model.state_form",
+           "expected torque for a model without motors (or give "
+           "model.motors), got " +
+               form_name(form));
+  if (form == ArmStateForm::voltage_current || form == ArmStateForm::voltage_jerk)
+    for (int j = 0; j < n; ++j)
+      if (!(arm.motors[j].inductance > 0.0))
+        f.fail(
+            f.model.motors.empty() ? "model.state_form" : "model.motors",
+            "expected L > 0 for motor " + std::to_string(j + 1) + " with the " + form_name(form) +
+                " form (voltage_static neglects L), got L = " + number(arm.motors[j].inductance));
+
+  // Control bounds: the file's, else the model's own (preset motor voltages, joint efforts).
+  Eigen::VectorXd lower(n), upper(n);
+  if (!f.lower.empty()) {
+    lower = per_control(f, f.lower, "bounds.lower", n);
+    upper = per_control(f, f.upper, "bounds.upper", n);
+  } else if (voltage && arm.own_voltage_bounds) {
+    for (int j = 0; j < n; ++j)
+      lower[j] = arm.motors[j].voltage_min, upper[j] = arm.motors[j].voltage_max;
+  } else if (!voltage && arm.chain.limits.effort.allFinite()) {
+    upper = arm.chain.limits.effort;
+    lower = -upper;
+  } else {
+    f.fail("bounds", std::string("expected bounds {lower, upper} on the ") +
+                         (voltage ? "motor voltages [V]" : "joint torques [N m] or forces [N]") +
+                         ": the model gives none, got nothing");
+  }
+  if (voltage)
+    for (int j = 0; j < n; ++j)
+      arm.motors[j].voltage_min = lower[j], arm.motors[j].voltage_max = upper[j];
+
+  out.problem.initial_state = arm_state(f, f.start, "start", arm, form);
+  out.problem.final_state = arm_state(f, f.target, "target", arm, form);
+  out.problem.control_lower = lower;
+  out.problem.control_upper = upper;
+  try {
+    models::ArmDynamics dynamics(arm.chain, arm.motors, form, f.model.rotor_inertia);
+    out.dynamics = std::make_unique<ocp::DynamicsAdapter<models::ArmDerivatives>>(
+        models::ArmDerivatives(std::move(dynamics)));
+  } catch (const InvalidArgument& e) {
+    f.fail("model", std::string("expected a model that builds, got: ") + e.what());
+  }
+
+  // Names and units.
+  for (int j = 0; j < n; ++j) out.joint_names.push_back(arm.chain.joints[j].name);
+  const auto joint_unit = [&](int j, const std::string& rate) {
+    return (arm.chain.joints[j].type == models::JointType::revolute ? "rad" : "m") + rate;
+  };
+  for (int j = 0; j < n; ++j)
+    out.states.push_back({"q" + std::to_string(j + 1), joint_unit(j, "")});
+  for (int j = 0; j < n; ++j)
+    out.states.push_back({"dq" + std::to_string(j + 1), joint_unit(j, "/s")});
+  if (form == ArmStateForm::voltage_current)
+    for (int j = 0; j < n; ++j) out.states.push_back({"i" + std::to_string(j + 1), "A"});
+  if (form == ArmStateForm::voltage_jerk)
+    for (int j = 0; j < n; ++j)
+      out.states.push_back({"ddq" + std::to_string(j + 1), joint_unit(j, "/s^2")});
+  for (int j = 0; j < n; ++j)
+    out.controls.push_back(
+        {"u" + std::to_string(j + 1),
+         voltage ? "V" : (arm.chain.joints[j].type == models::JointType::revolute ? "N m" : "N")});
+  out.state_form = form_name(form);
+  out.description = arm.description + ", " + out.state_form + " form" +
+                    (arm.motors.empty() ? ""
+                                        : (f.model.rotor_inertia ? ", rotor inertia N^2 I_m in M"
+                                                                 : ", rotor inertia neglected"));
+}
+
+void build_linear(const io::ProblemFile& f, BuiltProblem& out) {
+  const Eigen::MatrixXd& A = f.model.A;
+  const Eigen::MatrixXd& B = f.model.B;
+  const int nx = static_cast<int>(A.rows()), nu = static_cast<int>(B.cols());
+  check_size(f, f.start.x, "start.x", nx, "one per state");
+  check_size(f, f.target.x, "target.x", nx, "one per state");
+  if (f.lower.empty())
+    f.fail("bounds",
+           "expected bounds {lower, upper} on the inputs: a linear model has none, got "
+           "nothing");
+  out.problem.initial_state = f.start.x;
+  out.problem.final_state = f.target.x;
+  out.problem.control_lower = per_control(f, f.lower, "bounds.lower", nu);
+  out.problem.control_upper = per_control(f, f.upper, "bounds.upper", nu);
+  out.dynamics = std::make_unique<LinearDynamics>(A, B);
+  for (int k = 0; k < nx; ++k) out.states.push_back({"x" + std::to_string(k + 1), "-"});
+  for (int k = 0; k < nu; ++k) out.controls.push_back({"u" + std::to_string(k + 1), "-"});
+  out.state_form = "linear";
+  out.description = f.model.kind == io::ModelKind::double_integrator
+                        ? "double integrator x2' = " + number(f.model.gain) + " u"
+                        : "linear x' = A x + B u, " + std::to_string(nx) + " states, " +
+                              std::to_string(nu) + " inputs";
+}
+
+}  // namespace
+
+bool BuiltProblem::trivial() const {
+  return (problem.final_state - problem.initial_state).norm() == 0.0;
+}
+
+BuiltProblem build_problem(const io::ProblemFile& f) {
+  BuiltProblem out;
+  if (f.model.kind == io::ModelKind::linear || f.model.kind == io::ModelKind::double_integrator)
+    build_linear(f, out);
+  else
+    build_arm(f, out);
+  const int nu = static_cast<int>(out.controls.size());
+  if (!f.weights.empty()) out.problem.weights = per_control(f, f.weights, "cost.weights", nu);
+  // The file's checks already passed; this catches anything the problem itself refuses.
+  try {
+    out.problem.validate(out.dynamics->state_dim(), out.dynamics->control_dim());
+  } catch (const InvalidArgument& e) {
+    f.fail("model", std::string("expected a consistent problem, got: ") + e.what());
+  }
+
+  indirect::ContinuationOptions& o = out.options;
+  o.eps_start = f.eps_start;
+  o.eps_end = f.eps_end;
+  o.first_factor = f.solver.eps_factor;
+  o.min_factor = f.solver.min_eps_factor;
+  o.max_factor = f.solver.max_eps_factor;
+  o.max_steps = f.solver.max_steps;
+  o.final_time_guess = f.solver.final_time_guess;
+  o.initial_nodes = f.solver.initial_nodes;
+  o.collocation.tolerance = f.solver.tolerance;
+  o.collocation.bc_tolerance = f.solver.bc_tolerance;
+  o.collocation.max_nodes = f.solver.max_nodes;
+  o.collocation.max_newton_iterations = f.solver.max_newton_iterations;
+  o.collocation.max_mesh_iterations = f.solver.max_mesh_iterations;
+  out.check_limits = f.checks;
+  return out;
+}
+
+}  // namespace mintime::solve
