@@ -32,6 +32,10 @@ file(GLOB control_tests CONFIGURE_DEPENDS control/test_*.cpp)
 mintime_test(test_control LABEL unit SOURCES ${control_tests} LIBS mintime::control)
 file(GLOB io_tests CONFIGURE_DEPENDS io/test_*.cpp)
 mintime_test(test_io LABEL unit SOURCES ${io_tests} LIBS mintime::io nlohmann_json::nlohmann_json)
+file(GLOB solve_tests CONFIGURE_DEPENDS solve/test_*.cpp)
+mintime_test(test_solve LABEL unit SOURCES ${solve_tests}
+             LIBS mintime::solve nlohmann_json::nlohmann_json)
+target_compile_definitions(test_solve PRIVATE MINTIME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 file(GLOB reproduce_tests CONFIGURE_DEPENDS reproduce/test_*.cpp)
 mintime_test(test_reproduce LABEL paper SOURCES ${reproduce_tests} LIBS mintime::reproduce)
 

@@ -362,7 +362,7 @@ void dh_section(Parser& p, const Entry& e, ProblemModel& model) {
       body.inertia << read("xx"), read("xy"), read("xz"), read("xy"), read("yy"), read("yz"),
           read("xz"), read("yz"), read("zz");
       try {
-        body.validate("inertia");
+        body.validate("link " + std::to_string(k + 1));
       } catch (const InvalidArgument& error) {
         p.fail(in.entry(), "a physical inertia about the centre of mass [kg m^2]",
                std::string(error.what()));

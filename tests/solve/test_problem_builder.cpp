@@ -1,0 +1,356 @@
+// From problem files to solver inputs, runs and result files: SI conversion, defaults taken from
+// the model, checks that need the model (with file:line:column), the trivial problem, a small
+// solve end to end, and what a failed run leaves on disk.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "mintime/core/error.hpp"
+#include "mintime/models/presets.hpp"
+#include "mintime/solve/problem_builder.hpp"
+#include "mintime/solve/solve_files.hpp"
+#include "mintime/solve/solve_problem.hpp"
+
+namespace mintime::solve {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+BuiltProblem build(const std::string& text, const fs::path& dir = ".") {
+  return build_problem(io::parse_problem_string(text, "p.yaml", dir));
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    build(text);
+  } catch (const InvalidArgument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expect_error(const std::string& text, int line, const std::string& field,
+                  const std::string& also = "") {
+  const std::string message = error_of(text);
+  SCOPED_TRACE(text);
+  EXPECT_NE(message.find("p.yaml:" + std::to_string(line) + ":"), std::string::npos) << message;
+  EXPECT_NE(message.find(field + ": expected"), std::string::npos) << message;
+  if (!also.empty()) {
+    EXPECT_NE(message.find(also), std::string::npos) << message;
+  }
+}
+
+const char* const kPedro = R"(model:
+  preset: pedro_two_link
+start: {q: [0, 0]}
+target: {q: [45, 60]}
+)";
+
+TEST(ProblemBuilder, PedroDefaultsAndDegrees) {
+  const BuiltProblem b = build(kPedro);
+  ASSERT_NE(b.dynamics, nullptr);
+  EXPECT_EQ(b.dynamics->state_dim(), 6);  // voltage_current: the preset has motors
+  EXPECT_EQ(b.state_form, "voltage_current");
+  EXPECT_EQ(b.problem.control_upper, Eigen::Vector2d(12, 12));  // the preset's voltage bound
+  EXPECT_EQ(b.problem.control_lower, Eigen::Vector2d(-12, -12));
+  Eigen::VectorXd target = Eigen::VectorXd::Zero(6);
+  target.head(2) << 45 * kDeg, 60 * kDeg;
+  EXPECT_TRUE(b.problem.final_state.isApprox(target, 1e-15));
+  EXPECT_TRUE(b.problem.initial_state.isZero(0.0));
+  EXPECT_EQ(b.states[4].name, "i1");
+  EXPECT_EQ(b.states[4].unit, "A");
+  EXPECT_EQ(b.controls[0].unit, "V");
+  EXPECT_EQ(b.options.eps_start, 10.0);
+  EXPECT_EQ(b.options.eps_end, 0.002);
+  EXPECT_FALSE(b.trivial());
+}
+
+TEST(ProblemBuilder, SettingsReachTheSolver) {
+  const BuiltProblem b = build(std::string(kPedro) + R"(angle_unit: rad
+bounds: {lower: -24, upper: [24, 20]}
+cost: {eps_start: 3, eps_end: 0.1, weights: 2}
+solver: {tolerance: 1e-8, bc_tolerance: 1e-10, max_nodes: 700, initial_nodes: 21,
+         final_time_guess: 1.7, max_steps: 9, max_newton_iterations: 7, max_mesh_iterations: 5,
+         eps_factor: 0.4, min_eps_factor: 0.1, max_eps_factor: 0.9}
+checks: {hamiltonian: 1e-5}
+)");
+  EXPECT_DOUBLE_EQ(b.problem.final_state[1], 60.0);  // radians as written
+  EXPECT_EQ(b.problem.control_upper, Eigen::Vector2d(24, 20));
+  EXPECT_EQ(b.problem.weights, Eigen::Vector2d(2, 2));
+  const auto& o = b.options;
+  EXPECT_EQ(o.eps_start, 3.0);
+  EXPECT_EQ(o.eps_end, 0.1);
+  EXPECT_EQ(o.collocation.tolerance, 1e-8);
+  EXPECT_EQ(o.collocation.bc_tolerance, 1e-10);
+  EXPECT_EQ(o.collocation.max_nodes, 700);
+  EXPECT_EQ(o.collocation.max_newton_iterations, 7);
+  EXPECT_EQ(o.collocation.max_mesh_iterations, 5);
+  EXPECT_EQ(o.initial_nodes, 21);
+  EXPECT_EQ(o.final_time_guess, 1.7);
+  EXPECT_EQ(o.max_steps, 9);
+  EXPECT_EQ(o.first_factor, 0.4);
+  EXPECT_EQ(o.min_factor, 0.1);
+  EXPECT_EQ(o.max_factor, 0.9);
+  EXPECT_EQ(b.check_limits.hamiltonian, 1e-5);
+}
+
+TEST(ProblemBuilder, StateFormsAndTheirStates) {
+  const auto with_form = [](const std::string& form) {
+    return "model: {preset: pedro_two_link, state_form: " + form +
+           "}\nbounds: {lower: -5, upper: 5}\nstart: {q: [0, 0]}\ntarget: {q: [1, 2]}\n";
+  };
+  const BuiltProblem jerk = build(with_form("voltage_jerk"));
+  EXPECT_EQ(jerk.dynamics->state_dim(), 6);
+  EXPECT_EQ(jerk.states[5].name, "ddq2");
+  EXPECT_EQ(jerk.states[5].unit, "rad/s^2");
+  const BuiltProblem statics = build(with_form("voltage_static"));
+  EXPECT_EQ(statics.dynamics->state_dim(), 4);
+  EXPECT_EQ(statics.controls[1].unit, "V");
+  const BuiltProblem torque = build(with_form("torque"));
+  EXPECT_EQ(torque.dynamics->state_dim(), 4);
+  EXPECT_EQ(torque.controls[1].unit, "N m");
+  EXPECT_EQ(torque.problem.control_upper, Eigen::Vector2d(5, 5));
+  // The preset's chain has no torque limits: in the torque form the file must give bounds.
+  expect_error(
+      "model: {preset: pedro_two_link, state_form: torque}\nstart: {q: [0, 0]}\n"
+      "target: {q: [1, 2]}\n",
+      1, "bounds", "joint torques");
+}
+
+TEST(ProblemBuilder, SizesAgainstTheModel) {
+  expect_error("model: {preset: pedro_two_link}\nstart: {q: [0, 0]}\ntarget: {q: [1, 2, 3]}\n", 3,
+               "target.q", "expected 2 values");
+  expect_error(
+      "model: {preset: pedro_two_link}\nstart: {q: [0, 0], dq: [0]}\ntarget: {q: [1, 2]}\n", 2,
+      "start.dq", "expected 2 values");
+  expect_error(std::string(kPedro) + "bounds: {lower: [-1, -1, -1], upper: 1}\n", 5, "bounds.lower",
+               "expected 2 values");
+  expect_error(std::string(kPedro) + "cost: {weights: [1, 1, 1]}\n", 5, "cost.weights",
+               "expected 2 values");
+  expect_error(
+      "model: {double_integrator: {}}\nbounds: {lower: -1, upper: 1}\n"
+      "start: {x: [0]}\ntarget: {x: [1, 0]}\n",
+      3, "start.x", "expected 2 values");
+}
+
+TEST(ProblemBuilder, StatesTheFormDoesNotHave) {
+  expect_error(
+      "model: {preset: pedro_two_link, state_form: torque}\nbounds: {lower: -5, upper: 5}\n"
+      "start: {q: [0, 0], i: [0, 0]}\ntarget: {q: [1, 2]}\n",
+      3, "start.i", "voltage_current form only");
+  expect_error(
+      "model: {preset: pedro_two_link}\nstart: {q: [0, 0], ddq: [0, 0]}\n"
+      "target: {q: [1, 2]}\n",
+      2, "start.ddq", "voltage_jerk form only");
+}
+
+const char* const kDhLink = R"(model:
+  dh:
+    links:
+      - {a: 0.5, mass: 2, com: [-0.25, 0, 0], inertia: {yy: 0.04, zz: 0.04}EFFORT}
+  GRAVITY
+  MOTORS
+  FORM
+start: {q: [0]}
+target: {q: [90]}
+)";
+
+std::string dh_link(const std::string& effort, const std::string& gravity,
+                    const std::string& motors, const std::string& form) {
+  std::string s = kDhLink;
+  const auto put = [&](const std::string& key, const std::string& value) {
+    s.replace(s.find(key), key.size(), value);
+  };
+  put("EFFORT", effort);
+  put("GRAVITY", gravity);
+  put("MOTORS", motors);
+  put("FORM", form);
+  return s;
+}
+
+TEST(ProblemBuilder, BoundsFromTheModelOrRequired) {
+  const BuiltProblem b =
+      build(dh_link(", effort: 7", "gravity: [0, 0, -9.81]", "rotor_inertia: true", ""));
+  EXPECT_EQ(b.state_form, "torque");
+  EXPECT_EQ(b.problem.control_upper[0], 7.0);
+  EXPECT_EQ(b.problem.control_lower[0], -7.0);
+  EXPECT_EQ(b.controls[0].unit, "N m");
+  expect_error(dh_link("", "gravity: [0, 0, -9.81]", "rotor_inertia: true", ""), 1, "bounds",
+               "joint torques");
+  // Motors given: the voltage forms need bounds in volts from the file.
+  expect_error(
+      dh_link("", "gravity: [0, 0, -9.81]", "motors: {R: 1, L: 0.001, Ke: 0.1, Kt: 0.1}", ""), 1,
+      "bounds", "motor voltages");
+  expect_error(
+      dh_link("", "gravity: [0, 0, -9.81]", "rotor_inertia: true", "state_form: voltage_static"), 7,
+      "model.state_form", "without motors");
+  expect_error(dh_link("", "gravity: [0, 0, -9.81]", "motors: {R: 1, Ke: 0.1, Kt: 0.1}",
+                       "state_form: voltage_current") +
+                   "bounds: {lower: -5, upper: 5}\n",
+               6, "model.motors", "L > 0");
+  expect_error(dh_link("", "gravity: [0, 0, -9.81]",
+                       "motors: [{R: 1, Ke: 0.1, Kt: 0.1}, {R: 1, Ke: 0.1, Kt: 0.1}]",
+                       "state_form: voltage_static") +
+                   "bounds: {lower: -5, upper: 5}\n",
+               6, "model.motors", "1 motors");
+}
+
+// In a vertical plane the default start and target currents hold the link against gravity,
+// N Kt i = g(q), so that rest-to-rest means at rest at both ends.
+TEST(ProblemBuilder, DefaultCurrentsHoldTheArmStill) {
+  const BuiltProblem b = build(dh_link("", "gravity: [0, -9.81, 0]",
+                                       "motors: {R: 1, L: 0.001, Ke: 0.1, Kt: 0.1, N: 50}", "") +
+                               "bounds: {lower: -24, upper: 24}\n");
+  EXPECT_EQ(b.state_form, "voltage_current");
+  ASSERT_EQ(b.problem.initial_state.size(), 3);
+  // At q = 0 the link lies along x with its centre of mass 0.25 m out: g = m |g| r; at q = 90 deg
+  // it is upright and gravity has no moment arm.
+  EXPECT_NEAR(b.problem.initial_state[2], 2 * 9.81 * 0.25 / (50 * 0.1), 1e-12);
+  EXPECT_NEAR(b.problem.final_state[2], 0.0, 1e-12);
+  Eigen::VectorXd f;
+  Eigen::MatrixXd fx, fu;
+  const Eigen::VectorXd u = Eigen::VectorXd::Constant(1, 1.0 * b.problem.initial_state[2]);  // R i
+  b.dynamics->jacobians(b.problem.initial_state, u, f, fx, fu);
+  EXPECT_NEAR(f.norm(), 0.0, 1e-12);  // at rest with u = R i: an equilibrium
+}
+
+TEST(ProblemBuilder, JointLimitsAndUrdf) {
+  const fs::path dir = fs::path(MINTIME_SOURCE_DIR) / "examples" / "data";
+  const std::string urdf =
+      "model: {urdf: planar_two_link.urdf}\nbounds: {lower: -5, upper: 5}\n"
+      "start: {q: [0, 0]}\ntarget: {q: [30, TARGET]}\n";
+  const auto with = [&](const std::string& t) {
+    std::string s = urdf;
+    s.replace(s.find("TARGET"), 6, t);
+    return s;
+  };
+  const BuiltProblem b = build(with("60"), dir);
+  EXPECT_EQ(b.dynamics->state_dim(), 4);
+  EXPECT_EQ(b.joint_names, (std::vector<std::string>{"shoulder", "elbow"}));
+  EXPECT_NEAR(b.problem.final_state[1], 60 * kDeg, 1e-15);
+  try {
+    build(with("200"), dir);  // the elbow is limited to [-3, 3] rad
+    ADD_FAILURE() << "no error";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("p.yaml:4:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("target.q: expected joint 2 within its limits"),
+              std::string::npos)
+        << e.what();
+  }
+  expect_error("model: {urdf: nosuch.urdf}\nstart: {q: [0, 0]}\ntarget: {q: [1, 1]}\n", 1,
+               "model.urdf", "readable URDF file");
+}
+
+TEST(ProblemBuilder, TargetEqualToStartIsTrivial) {
+  BuiltProblem b = build(
+      "model: {preset: pedro_two_link}\nstart: {q: [10, 20]}\n"
+      "target: {q: [10, 20]}\n");
+  EXPECT_TRUE(b.trivial());
+  const SolveOutcome o = solve_problem(b);
+  EXPECT_TRUE(o.success());
+  EXPECT_TRUE(o.trivial);
+  EXPECT_EQ(o.solution.final_time, 0.0);
+  EXPECT_NE(o.message.find("T = 0"), std::string::npos);
+  EXPECT_FALSE(o.checked);
+  const auto j = nlohmann::json::parse(summary_json(
+      io::parse_problem_string("model: {preset: pedro_two_link}\nstart: {q: [10, 20]}\n"
+                               "target: {q: [10, 20]}\n"),
+      b, o));
+  EXPECT_EQ(j["success"], true);
+  EXPECT_EQ(j["trivial"], true);
+  EXPECT_EQ(j["final_time"], 0.0);
+}
+
+const char* const kDoubleIntegrator = R"(model: {double_integrator: {gain: 1}}
+bounds: {lower: -1, upper: 1}
+start: {x: [0, 0]}
+target: {x: [1, 0]}
+cost: {eps_start: 1, eps_end: 0.001}
+solver: {final_time_guess: 3}
+)";
+
+// Bang-bang limit of a unit move: T = 2 s; the time-energy optimum lies just above it.
+TEST(SolveProblem, DoubleIntegratorSolvesAndChecksItself) {
+  const io::ProblemFile file = io::parse_problem_string(kDoubleIntegrator, "p.yaml");
+  BuiltProblem b = build_problem(file);
+  const SolveOutcome o = solve_problem(b);
+  ASSERT_TRUE(o.success()) << o.message;
+  EXPECT_NEAR(o.solution.final_time, 2.0, 1e-5);
+  EXPECT_GE(o.solution.final_time, 2.0);
+  EXPECT_TRUE(o.checked);
+  EXPECT_LT(o.checks.final_state_error, 1e-6);
+
+  const io::CsvTable t = trajectory_table(b, o);
+  EXPECT_EQ(t.columns,
+            (std::vector<std::string>{"t", "x1", "x2", "lam_x1", "lam_x2", "u1", "sigma_u1"}));
+  EXPECT_EQ(t.rows.size(), o.solution.time.size());
+  EXPECT_NEAR(t.rows.back()[0], o.solution.final_time, 1e-12);
+
+  const auto j = nlohmann::json::parse(summary_json(file, b, o));
+  EXPECT_EQ(j["success"], true);
+  EXPECT_EQ(j["status"], "success");
+  EXPECT_EQ(j["eps_reached"], 0.001);
+  EXPECT_EQ(j["checks"]["passed"], true);
+  EXPECT_EQ(j["continuation"].size(), o.solution.log.size());
+  EXPECT_EQ(j["problem"]["target"], (std::vector<double>{1.0, 0.0}));
+  EXPECT_EQ(j["problem"]["model"]["kind"], "double_integrator");
+}
+
+TEST(SolveProblem, ChecksBeyondTheirLimitsMakeAFailure) {
+  BuiltProblem b = build(std::string(kDoubleIntegrator) + "checks: {final_state_error: 1e-20}\n");
+  const SolveOutcome o = solve_problem(b);
+  EXPECT_EQ(o.status, Status::success);
+  EXPECT_FALSE(o.checks_passed);
+  EXPECT_FALSE(o.success());
+}
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A failed run removes an earlier run's results and writes only a summary saying it failed; a
+// successful run then writes the CSV files and its summary.
+TEST(SolveFiles, AFailureLeavesOnlyAFailedSummary) {
+  const fs::path dir = fs::temp_directory_path() / "mintime_test_solve_files";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const char* stale : {"trajectory.csv", "states.png", "summary.json"})
+    std::ofstream(dir / stale) << "from an earlier run\n";
+  std::ofstream(dir / "notes.txt") << "not ours\n";
+
+  std::string text = kDoubleIntegrator;
+  text.replace(text.find("solver: {final_time_guess: 3}"), 29,
+               "solver: {final_time_guess: 3, max_steps: 1}");
+  const io::ProblemFile failing = io::parse_problem_string(text, "p.yaml");
+  BuiltProblem b = build_problem(failing);
+  const SolveOutcome o = solve_problem(b);
+  ASSERT_EQ(o.status, Status::not_converged) << o.message;
+  const auto written = write_solve_results(dir, failing, b, o);
+  ASSERT_EQ(written.size(), 1u);
+  EXPECT_EQ(written[0], dir / "summary.json");
+  EXPECT_FALSE(fs::exists(dir / "trajectory.csv"));
+  EXPECT_FALSE(fs::exists(dir / "states.png"));
+  EXPECT_TRUE(fs::exists(dir / "notes.txt"));
+  const auto j = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_EQ(j["success"], false);
+  EXPECT_EQ(j["status"], "not_converged");
+  EXPECT_EQ(j["eps_reached"], 1.0);  // the last accepted step
+
+  const io::ProblemFile file = io::parse_problem_string(kDoubleIntegrator, "p.yaml");
+  BuiltProblem good = build_problem(file);
+  const SolveOutcome ok = solve_problem(good);
+  ASSERT_TRUE(ok.success()) << ok.message;
+  EXPECT_EQ(write_solve_results(dir, file, good, ok).size(), 3u);
+  EXPECT_EQ(slurp(dir / "trajectory.csv").substr(0, 30), "t,x1,x2,lam_x1,lam_x2,u1,sigma");
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "summary.json"))["success"], true);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace mintime::solve
