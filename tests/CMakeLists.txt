@@ -61,7 +61,9 @@ if(MINTIME_BUILD_APPS)
   foreach(case "unknown_paper|2|reproduce nosuch"
                "no_subcommand|2|"
                "unknown_option|2|reproduce fanni --bogus"
-               "unwritable_json|4|reproduce fanni --no-plots --no-tuning -q --out ${out}_x --json /nonexistent/dir/r.json")
+               "unwritable_json|4|reproduce fanni --no-plots --no-tuning -q --out ${out}_x --json /nonexistent/dir/r.json"
+               "solve_missing_file|2|solve /nonexistent/problem.yaml"
+               "solve_unwritable_out|4|solve ${PROJECT_SOURCE_DIR}/examples/problems/double_integrator.yaml -q --no-plots --out /proc/mintime_no_such_dir")
     string(REPLACE "|" ";" parts "${case}")
     list(GET parts 0 name)
     list(GET parts 1 code)
@@ -69,6 +71,53 @@ if(MINTIME_BUILD_APPS)
     add_test(NAME cli.${name}
              COMMAND sh -c "\"$0\" ${arguments}; test $? -eq ${code}" ${cli})
     set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+  endforeach()
+
+  # mintime solve (docs/problem_file.md). The fast examples solve and check themselves.
+  set(problems ${PROJECT_SOURCE_DIR}/examples/problems)
+  set(check_solve ${MINTIME_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_solve.py)
+  foreach(example double_integrator two_link_torque)
+    set(dir ${CMAKE_CURRENT_BINARY_DIR}/cli_solve_${example})
+    add_test(NAME cli.solve_${example}
+             COMMAND ${cli} solve ${problems}/${example}.yaml --out ${dir} --json ${dir}.json)
+    add_test(NAME cli.solve_${example}_files COMMAND ${check_solve} success ${dir}.json ${dir} 5)
+    set_tests_properties(cli.solve_${example}_files PROPERTIES DEPENDS cli.solve_${example})
+    set_tests_properties(cli.solve_${example} cli.solve_${example}_files PROPERTIES
+                         LABELS cli RESOURCE_LOCK cli_solve_${example})
+  endforeach()
+  # Target equal to start: exit 0, T = 0, nothing solved, no trajectory.
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/cli_solve_trivial)
+  add_test(NAME cli.solve_trivial
+           COMMAND ${cli} solve ${CMAKE_CURRENT_SOURCE_DIR}/cli/problems/trivial.yaml
+                   --out ${dir} --json ${dir}.json)
+  add_test(NAME cli.solve_trivial_files COMMAND ${check_solve} trivial ${dir}.json ${dir})
+  # A continuation that stops early: exit 10 + not_converged, an earlier run's results removed,
+  # only a summary saying it failed.
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/cli_solve_stalls)
+  add_test(NAME cli.solve_stalls
+           COMMAND sh -c "mkdir -p \"$1\" && echo stale > \"$1/trajectory.csv\" && \"$0\" solve \"$2\" -q --out \"$1\" --json \"$1.json\"; test $? -eq 15"
+                   ${cli} ${dir} ${CMAKE_CURRENT_SOURCE_DIR}/cli/problems/stalls.yaml)
+  add_test(NAME cli.solve_stalls_files COMMAND ${check_solve} failure ${dir}.json ${dir})
+  foreach(name trivial stalls)
+    set_tests_properties(cli.solve_${name}_files PROPERTIES DEPENDS cli.solve_${name})
+    set_tests_properties(cli.solve_${name} cli.solve_${name}_files PROPERTIES
+                         LABELS cli RESOURCE_LOCK cli_solve_${name})
+  endforeach()
+  # Invalid problem files: exit 1, file:line:column: field: expected ..., nothing written.
+  foreach(case "unknown_key|unknown_key.yaml:6:[0-9]+: solver.max_node: expected"
+               "min_ge_max|min_ge_max.yaml:3:[0-9]+: bounds.upper.1.: expected lower < upper"
+               "nan|nan.yaml:4:[0-9]+: target.q.1.: expected a finite number"
+               "tolerance|tolerance.yaml:6:[0-9]+: solver.tolerance: expected"
+               "wrong_size|wrong_size.yaml:4:[0-9]+: target.q: expected 2 values"
+               "negative_mass|negative_mass.yaml:4:[0-9]+: model.dh.links.0..mass: expected")
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 name)
+    list(GET parts 1 pattern)
+    add_test(NAME cli.solve_invalid_${name}
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_invalid.sh ${cli}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/cli/problems/${name}.yaml
+                     ${CMAKE_CURRENT_BINARY_DIR}/cli_solve_invalid_${name} "${pattern}")
+    set_tests_properties(cli.solve_invalid_${name} PROPERTIES LABELS cli)
   endforeach()
 endif()
 

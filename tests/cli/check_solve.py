@@ -1,0 +1,89 @@
+"""Checks what `mintime solve problem.yaml --out DIR --json FILE` wrote.
+
+Usage: check_solve.py success FILE DIR MIN_FIGURES   converged, checked, CSV and figures present
+       check_solve.py trivial FILE DIR               target == start: T = 0, no trajectory
+       check_solve.py failure FILE DIR               a failed summary and no result files
+Only the standard library: json and csv.
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+RESULTS = ("trajectory.csv", "continuation.csv", "states.png", "controls.png", "costates.png",
+           "switching.png", "continuation.png")
+KEYS = {"success", "status", "message", "problem_file", "trivial", "final_time", "eps_requested",
+        "eps_reached", "nodes", "checks", "continuation", "problem"}
+
+
+def load(json_path, out_dir):
+    with open(json_path) as f:
+        summary = json.load(f)
+    with open(os.path.join(out_dir, "summary.json")) as f:
+        assert json.load(f) == summary, "summary.json differs from the --json output"
+    missing = KEYS - set(summary)
+    assert not missing, f"summary lacks {sorted(missing)}"
+    return summary
+
+
+def success(summary, out_dir, min_figures):
+    assert summary["success"] is True and summary["status"] == "success", summary["message"]
+    assert summary["eps_reached"] <= summary["eps_requested"] * (1 + 1e-12)
+    assert summary["final_time"] > 0
+    checks = summary["checks"]
+    assert checks["passed"] is True
+    assert checks["final_state_error"] < 1e-6, checks
+    assert checks["max_abs_hamiltonian"] < 1e-6, checks
+    problem = summary["problem"]
+    names = [s["name"] for s in problem["states"]]
+    controls = [c["name"] for c in problem["controls"]]
+    with open(os.path.join(out_dir, "trajectory.csv")) as f:
+        rows = list(csv.reader(f))
+    header = ["t"] + names + ["lam_" + n for n in names] + controls + ["sigma_" + c for c in controls]
+    assert rows[0] == header, rows[0]
+    assert len(rows) - 1 == summary["nodes"], (len(rows), summary["nodes"])
+    values = [[float(v) for v in row] for row in rows[1:]]
+    assert all(math.isfinite(v) for row in values for v in row)
+    assert abs(values[-1][0] - summary["final_time"]) < 1e-9
+    for k, (lo, hi) in enumerate(zip(problem["bounds"]["lower"], problem["bounds"]["upper"])):
+        column = 1 + 2 * len(names) + k
+        assert all(lo - 1e-12 <= row[column] <= hi + 1e-12 for row in values), controls[k]
+    accepted = [s for s in summary["continuation"] if s["accepted"]]
+    assert accepted and accepted[-1]["eps"] == summary["eps_reached"]
+    pngs = [n for n in os.listdir(out_dir) if n.endswith(".png")]
+    assert len(pngs) >= min_figures, f"only {len(pngs)} figures"
+    for name in pngs:
+        with open(os.path.join(out_dir, name), "rb") as f:
+            assert f.read(8) == b"\x89PNG\r\n\x1a\n", name
+    print(f"T = {summary['final_time']:.6g} s at eps = {summary['eps_reached']:g}, "
+          f"{summary['nodes']} nodes, final-state error {checks['final_state_error']:.2e}: ok")
+
+
+def no_results(out_dir):
+    present = [n for n in RESULTS if os.path.exists(os.path.join(out_dir, n))]
+    assert not present, f"result files of a run that did not succeed: {present}"
+
+
+def trivial(summary, out_dir):
+    assert summary["success"] is True and summary["trivial"] is True
+    assert summary["final_time"] == 0 and "T = 0" in summary["message"]
+    no_results(out_dir)
+    print("target equals start: T = 0: ok")
+
+
+def failure(summary, out_dir):
+    assert summary["success"] is False and summary["status"] != "success", summary["status"]
+    no_results(out_dir)
+    print(f"failed as expected ({summary['status']}): only the summary written: ok")
+
+
+if __name__ == "__main__":
+    mode, json_path, out_dir = sys.argv[1:4]
+    s = load(json_path, out_dir)
+    if mode == "success":
+        success(s, out_dir, int(sys.argv[4]))
+    elif mode == "trivial":
+        trivial(s, out_dir)
+    else:
+        failure(s, out_dir)
