@@ -86,15 +86,21 @@ int run(const SolveArguments& args) {
   if (!args.json.empty())
     io::write_file_atomically(args.json, solve::summary_json(file, built, outcome));
   if (!args.quiet) {
-    std::cout << (outcome.success() ? "wrote " : "FAILED: wrote only the summary, ")
-              << written.size() << " files to " << out.string() << "/";
+    std::cout << "wrote " << (outcome.success() ? "" : "only the summary: ");
+    for (std::size_t k = 0; k < written.size(); ++k)
+      std::cout << (k ? ", " : "") << written[k].filename().string();
+    std::cout << " in " << out.string() << "/";
     if (!args.json.empty()) std::cout << " and " << args.json;
     std::cout << "\n";
   }
 
   if (!outcome.success()) {
-    if (outcome.status != Status::success) return exit_code(outcome.status);
-    return kExitChecksFailed;
+    // An error, so printed even with --quiet.
+    const bool converged = outcome.status == Status::success;
+    std::cerr << "mintime: solve failed ("
+              << (converged ? std::string("checks") : std::string(to_string(outcome.status)))
+              << "): " << outcome.message << "\n";
+    return outcome.status != Status::success ? exit_code(outcome.status) : kExitChecksFailed;
   }
   if (file.plots && !args.no_plots && !outcome.trivial) {
     if (!run_plot_script("plot_solution.py", {out.string()}, args.quiet)) {
