@@ -85,6 +85,21 @@ if(MINTIME_BUILD_APPS)
     set_tests_properties(cli.solve_${example} cli.solve_${example}_files PROPERTIES
                          LABELS cli RESOURCE_LOCK cli_solve_${example})
   endforeach()
+  # Every example problem is valid (--check: parse and build only); paper 001's takes about a
+  # minute to solve, so its full run is labelled slow.
+  file(GLOB example_problems CONFIGURE_DEPENDS ${problems}/*.yaml)
+  foreach(path ${example_problems})
+    get_filename_component(example ${path} NAME_WE)
+    add_test(NAME cli.solve_check_${example} COMMAND ${cli} solve ${path} --check)
+    set_tests_properties(cli.solve_check_${example} PROPERTIES LABELS cli)
+  endforeach()
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/cli_solve_pedro)
+  add_test(NAME cli.solve_pedro
+           COMMAND ${cli} solve ${problems}/pedro.yaml -q --no-plots --out ${dir} --json ${dir}.json)
+  add_test(NAME cli.solve_pedro_files COMMAND ${check_solve} success ${dir}.json ${dir} 0)
+  set_tests_properties(cli.solve_pedro_files PROPERTIES DEPENDS cli.solve_pedro)
+  set_tests_properties(cli.solve_pedro cli.solve_pedro_files PROPERTIES
+                       LABELS slow RESOURCE_LOCK cli_solve_pedro)
   # Target equal to start: exit 0, T = 0, nothing solved, no trajectory.
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/cli_solve_trivial)
   add_test(NAME cli.solve_trivial

@@ -23,6 +23,7 @@ struct SolveArguments {
   std::string json;
   bool no_plots = false;
   bool quiet = false;
+  bool check_only = false;
 };
 
 std::string format(const char* pattern, double value) {
@@ -64,7 +65,13 @@ int run(const SolveArguments& args) {
               << "\n  " << built.states.size() << " states, " << built.controls.size()
               << " controls; eps " << built.options.eps_start << " -> " << built.options.eps_end
               << ", tolerance " << built.options.collocation.tolerance << "\n";
-    built.options.progress = print_step;
+    if (!args.check_only) built.options.progress = print_step;
+  }
+  if (args.check_only) {
+    if (!args.quiet)
+      std::cout << "valid" << (built.trivial() ? " (target equals start: T = 0)" : "")
+                << "; nothing solved or written\n";
+    return 0;
   }
 
   const solve::SolveOutcome outcome = solve::solve_problem(built);
@@ -127,6 +134,8 @@ std::function<int()> add_solve_command(CLI::App& app) {
                   "output.directory, else results/<file name>)");
   sub->add_option("--json", args->json, "Also write the summary to this file");
   sub->add_flag("--no-plots", args->no_plots, "Do not draw the figures");
+  sub->add_flag("--check", args->check_only,
+                "Only validate the problem file and build the model; solve and write nothing");
   sub->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
   return [sub, args]() { return sub->parsed() ? run(*args) : -1; };
 }
