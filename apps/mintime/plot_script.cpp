@@ -33,8 +33,10 @@ bool run_plot_script(const std::string& script, const std::vector<std::string>& 
     std::cerr << "mintime: plot script not found: " << path << " (set MINTIME_SCRIPT_DIR)\n";
     return false;
   }
-  std::string command = quoted(python()) + " " + quoted(path);
-  for (const auto& a : arguments) command += " " + quoted(a);
+  // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string here.
+  std::string command = quoted(python());
+  command.append(" ").append(quoted(path));
+  for (const auto& a : arguments) command.append(" ").append(quoted(a));
   if (quiet) command += " > /dev/null";
   std::cout << std::flush;  // our output first: the script writes to the same stream
   return std::system(command.c_str()) == 0;
