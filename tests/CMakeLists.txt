@@ -115,11 +115,11 @@ if(MINTIME_BUILD_APPS)
            COMMAND ${cli} solve ${CMAKE_CURRENT_SOURCE_DIR}/cli/problems/trivial.yaml
                    --out ${dir} --json ${dir}.json)
   add_test(NAME cli.solve_trivial_files COMMAND ${check_solve} trivial ${dir}.json ${dir})
-  # A continuation that stops early: exit 10 + not_converged, an earlier run's results removed,
+  # A continuation that runs out of steps: exit 10 + max_iterations, an earlier run's results removed,
   # only a summary saying it failed.
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/cli_solve_stalls)
   add_test(NAME cli.solve_stalls
-           COMMAND sh -c "mkdir -p \"$1\" && echo stale > \"$1/trajectory.csv\" && \"$0\" solve \"$2\" -q --out \"$1\" --json \"$1.json\"; test $? -eq 15"
+           COMMAND sh -c "mkdir -p \"$1\" && echo stale > \"$1/trajectory.csv\" && \"$0\" solve \"$2\" -q --out \"$1\" --json \"$1.json\"; test $? -eq 11"
                    ${cli} ${dir} ${CMAKE_CURRENT_SOURCE_DIR}/cli/problems/stalls.yaml)
   add_test(NAME cli.solve_stalls_files COMMAND ${check_solve} failure ${dir}.json ${dir})
   foreach(name trivial stalls)

@@ -259,6 +259,10 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
     out.status = Status::success;
     message << "reached eps = " << out.eps << ": T = " << out.final_time << " s on " << m
             << " nodes";
+  } else if (factor <= options.max_factor) {
+    out.status = Status::max_iterations;
+    message << "the continuation used its max_steps = " << options.max_steps
+            << " attempts and stopped at eps = " << out.eps << " (T = " << out.final_time << " s)";
   } else {
     out.status = Status::not_converged;
     message << "continuation stalled at eps = " << out.eps << " (T = " << out.final_time

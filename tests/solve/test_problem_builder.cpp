@@ -330,7 +330,7 @@ TEST(SolveFiles, AFailureLeavesOnlyAFailedSummary) {
   const io::ProblemFile failing = io::parse_problem_string(text, "p.yaml");
   BuiltProblem b = build_problem(failing);
   const SolveOutcome o = solve_problem(b);
-  ASSERT_EQ(o.status, Status::not_converged) << o.message;
+  ASSERT_EQ(o.status, Status::max_iterations) << o.message;
   const auto written = write_solve_results(dir, failing, b, o);
   ASSERT_EQ(written.size(), 1u);
   EXPECT_EQ(written[0], dir / "summary.json");
@@ -339,8 +339,10 @@ TEST(SolveFiles, AFailureLeavesOnlyAFailedSummary) {
   EXPECT_TRUE(fs::exists(dir / "notes.txt"));
   const auto j = nlohmann::json::parse(slurp(dir / "summary.json"));
   EXPECT_EQ(j["success"], false);
-  EXPECT_EQ(j["status"], "not_converged");
-  EXPECT_EQ(j["eps_reached"], 1.0);  // the last accepted step
+  EXPECT_EQ(j["status"], "max_iterations");
+  // The last accepted step: one continuation step after the first eps, short of eps_end.
+  EXPECT_GT(j["eps_reached"].get<double>(), b.options.eps_end);
+  EXPECT_LT(j["eps_reached"].get<double>(), b.options.eps_start);
 
   const io::ProblemFile file = io::parse_problem_string(kDoubleIntegrator, "p.yaml");
   BuiltProblem good = build_problem(file);

@@ -1,4 +1,4 @@
-# One continuation step allowed from eps = 1 towards 0.001: stops early (not_converged).
+# One continuation step allowed from eps = 1 towards 0.001: stops early (max_iterations: the step budget ran out).
 model:
   double_integrator: {gain: 1}
 bounds: {lower: -1, upper: 1}
