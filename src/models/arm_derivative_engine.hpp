@@ -40,8 +40,10 @@ AD ad_constant(double value, int directions) {
   return a;
 }
 
-/// First: scalar with nm derivative directions; Inner/Second: nested scalars with nm + n.
-template <class First, class Inner, class Second>
+/// First: scalar with nm derivative directions; Inner/Second: nested scalars with nm + n;
+/// Tangent: scalar with n directions (the joint angles) for the second derivatives outside the
+/// jerk form.
+template <class First, class Inner, class Second, class Tangent>
 class ArmDerivativeEngineImpl final : public ArmDerivativeEngine {
  public:
   explicit ArmDerivativeEngineImpl(const ArmDynamics& model)
@@ -49,8 +51,10 @@ class ArmDerivativeEngineImpl final : public ArmDerivativeEngine {
         first_data_(first_),
         second_(model.cast<Second>()),
         second_data_(second_),
-        tangent_chain_(model.chain().template cast<Inner>()),
+        tangent_chain_(model.chain().template cast<Tangent>()),
         tangent_data_(tangent_chain_),
+        chain_(model.chain()),
+        chain_data_(chain_),
         n_(model.dof()),
         nm_(model.mechanical_dim()),
         jerk_form_(model.form() == ArmStateForm::voltage_jerk) {}
@@ -76,32 +80,48 @@ class ArmDerivativeEngineImpl final : public ArmDerivativeEngine {
   }
 
  private:
-  /// Outside the jerk form R_nl = ID(q, dq, a) + terms linear in (dq, a), so the Hessian of mu'
-  /// R_nl is that of mu' ID: one AD pass over the analytic first-order tangent recursion gives the
-  /// rows of q and dq exactly; ID is linear in a, so the a rows follow by symmetry with a zero a-a
-  /// block.
+  /// Outside the jerk form R_nl = ID(q, dq, a) + terms linear in (dq, a), so the Hessian of
+  /// phi = mu' R_nl over w = (q, dq, a) is that of mu' ID = mu' (M(q) a + c(q, dq) + g(q)), whose
+  /// structure leaves only the q directions to automatic differentiation:
+  ///   q-q, dq-q: one AD pass (n directions, on q) over the analytic tangent recursion;
+  ///   dq-dq:     ID is quadratic in dq, so column k is d tau / d dq at dq = e_k, times mu;
+  ///   a-q:       d (M(q) mu) / dq, the q tangent of ID(q, 0, mu) without gravity;
+  ///   a-a, a-dq: zero (ID is linear in a, and M does not depend on dq).
+  /// Each block is exact; n + 1 plain tangent passes cost far less than AD in 3n directions.
   void tangent_residual_hessian(const Eigen::VectorXd& m, const Eigen::VectorXd& a,
                                 const Eigen::VectorXd& mu, Eigen::MatrixXd& hessian) {
     const int n = n_, d = 3 * n;
-    Eigen::Matrix<Inner, Eigen::Dynamic, 1> q(n), dq(n), as(n);
+    Eigen::Matrix<Tangent, Eigen::Dynamic, 1> q(n), dq(n), as(n);
     for (int j = 0; j < n; ++j) {
-      q[j] = ad_variable<Inner>(m[j], d, j);
-      dq[j] = ad_variable<Inner>(m[n + j], d, n + j);
-      as[j] = ad_variable<Inner>(a[j], d, 2 * n + j);
+      q[j] = ad_variable<Tangent>(m[j], n, j);
+      dq[j] = ad_constant<Tangent>(m[n + j], n);
+      as[j] = ad_constant<Tangent>(a[j], n);
     }
     inverse_dynamics_derivatives(tangent_chain_, tangent_data_, tangents_, q, dq, as, dtau_dq_,
                                  dtau_dv_);
     hessian.setZero(d, d);
     for (int r = 0; r < n; ++r) {
-      Inner gq = ad_constant<Inner>(0.0, d), gv = ad_constant<Inner>(0.0, d);
+      Tangent gq = ad_constant<Tangent>(0.0, n), gv = ad_constant<Tangent>(0.0, n);
       for (int j = 0; j < n; ++j) {
         gq += mu[j] * dtau_dq_(j, r);
         gv += mu[j] * dtau_dv_(j, r);
       }
-      hessian.row(r) = gq.derivatives().transpose();
-      hessian.row(n + r) = gv.derivatives().transpose();
+      hessian.block(r, 0, 1, n) = gq.derivatives().transpose();
+      hessian.block(n + r, 0, 1, n) = gv.derivatives().transpose();
     }
-    hessian.bottomLeftCorner(n, 2 * n) = hessian.topRightCorner(2 * n, n).transpose();
+    hessian.block(0, n, n, n) = hessian.block(n, 0, n, n).transpose();
+    const Eigen::VectorXd qd = m.head(n), zero = Eigen::VectorXd::Zero(n);
+    Eigen::VectorXd unit(n);
+    for (int k = 0; k < n; ++k) {
+      unit = Eigen::VectorXd::Unit(n, k);
+      inverse_dynamics_derivatives(chain_, chain_data_, plain_tangents_, qd, unit, zero, Dq_, Dv_,
+                                   false);
+      hessian.block(n, n + k, n, 1) = Dv_.transpose() * mu;
+    }
+    inverse_dynamics_derivatives(chain_, chain_data_, plain_tangents_, qd, zero, mu, Dq_, Dv_,
+                                 false);
+    hessian.block(2 * n, 0, n, n) = Dq_;
+    hessian.block(0, 2 * n, n, n) = Dq_.transpose();
   }
 
   void nested_residual_hessian(const Eigen::VectorXd& m, const Eigen::VectorXd& a,
@@ -134,10 +154,14 @@ class ArmDerivativeEngineImpl final : public ArmDerivativeEngine {
   typename ArmDynamicsTpl<First>::Data first_data_;
   ArmDynamicsTpl<Second> second_;
   typename ArmDynamicsTpl<Second>::Data second_data_;
-  SerialChainTpl<Inner> tangent_chain_;
-  SerialChainData<Inner> tangent_data_;
-  InverseDynamicsTangents<Inner> tangents_;
-  Eigen::Matrix<Inner, Eigen::Dynamic, Eigen::Dynamic> dtau_dq_, dtau_dv_;
+  SerialChainTpl<Tangent> tangent_chain_;
+  SerialChainData<Tangent> tangent_data_;
+  InverseDynamicsTangents<Tangent> tangents_;
+  Eigen::Matrix<Tangent, Eigen::Dynamic, Eigen::Dynamic> dtau_dq_, dtau_dv_;
+  SerialChain chain_;
+  SerialChainData<double> chain_data_;
+  InverseDynamicsTangents<double> plain_tangents_;
+  Eigen::MatrixXd Dq_, Dv_;
   int n_, nm_;
   bool jerk_form_;
 };
@@ -146,7 +170,8 @@ template <int NM, int D>
 using FixedEngine = ArmDerivativeEngineImpl<
     Eigen::AutoDiffScalar<Eigen::Matrix<double, NM, 1>>,
     Eigen::AutoDiffScalar<Eigen::Matrix<double, D, 1>>,
-    Eigen::AutoDiffScalar<Eigen::Matrix<Eigen::AutoDiffScalar<Eigen::Matrix<double, D, 1>>, D, 1>>>;
+    Eigen::AutoDiffScalar<Eigen::Matrix<Eigen::AutoDiffScalar<Eigen::Matrix<double, D, 1>>, D, 1>>,
+    Eigen::AutoDiffScalar<Eigen::Matrix<double, D - NM, 1>>>;
 
 /// An engine with fixed sizes (nm, nm + n) when one is compiled in, else with run-time sizes.
 std::unique_ptr<ArmDerivativeEngine> make_arm_derivative_engine(const ArmDynamics& model);
