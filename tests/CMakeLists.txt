@@ -29,7 +29,7 @@ mintime_test(test_models LABEL unit SOURCES ${models_tests} LIBS mintime::models
 file(GLOB ocp_tests CONFIGURE_DEPENDS ocp/test_*.cpp)
 mintime_test(test_ocp LABEL unit SOURCES ${ocp_tests} LIBS mintime::ocp mintime::ode)
 file(GLOB control_tests CONFIGURE_DEPENDS control/test_*.cpp)
-mintime_test(test_control LABEL unit SOURCES ${control_tests} LIBS mintime::control)
+mintime_test(test_control LABEL unit SOURCES ${control_tests} LIBS mintime::control NLopt::nlopt)
 file(GLOB io_tests CONFIGURE_DEPENDS io/test_*.cpp)
 mintime_test(test_io LABEL unit SOURCES ${io_tests} LIBS mintime::io nlohmann_json::nlohmann_json)
 file(GLOB reproduce_tests CONFIGURE_DEPENDS reproduce/test_*.cpp)
