@@ -30,6 +30,8 @@ file(GLOB ocp_tests CONFIGURE_DEPENDS ocp/test_*.cpp)
 mintime_test(test_ocp LABEL unit SOURCES ${ocp_tests} LIBS mintime::ocp mintime::ode)
 file(GLOB control_tests CONFIGURE_DEPENDS control/test_*.cpp)
 mintime_test(test_control LABEL unit SOURCES ${control_tests} LIBS mintime::control NLopt::nlopt)
+mintime_test(test_control_slow LABEL slow SOURCES control/slow/test_nmtf_robustness_full.cpp
+             LIBS mintime::control)
 file(GLOB io_tests CONFIGURE_DEPENDS io/test_*.cpp)
 mintime_test(test_io LABEL unit SOURCES ${io_tests} LIBS mintime::io nlohmann_json::nlohmann_json)
 file(GLOB reproduce_tests CONFIGURE_DEPENDS reproduce/test_*.cpp)
