@@ -5,7 +5,8 @@ Usage: python3 scripts/plot_reproduction.py <paper> <dir>
 
 Every CSV in <dir> has the header t,y1,y2,u; the PNG figures are written to the same <dir>.
 Known papers: fanni (Fanni et al. 2000, "Time-optimal control of high-speed flexible-robot
-arm using PD algorithms"). Exit codes: 0 success, 1 missing CSV, 2 unknown paper or bad usage.
+arm using PD algorithms"); kim-shin (Kim and Shin 1985, "Suboptimal control of industrial
+manipulators with a weighted minimum time-fuel criterion"; its CSV files have their own headers). Exit codes: 0 success, 1 missing CSV, 2 unknown paper or bad usage.
 To add a paper, write a function drawing its figures and register it in PAPERS.
 """
 import os
@@ -181,7 +182,90 @@ def fanni(responses):
     return figs.written
 
 
-PAPERS = {"fanni": fanni}
+def load_table(directory, name):
+    """A CSV written by mintime as a structured array (any header)."""
+    path = os.path.join(directory, name + ".csv")
+    if not os.path.isfile(path):
+        raise MissingCsv(path)
+    return np.atleast_1d(np.genfromtxt(path, delimiter=",", names=True))
+
+
+def kim_shin(responses):
+    """Kim, Shin 1985: joint responses (Fig. 6), switching curves (Figs 1-3), sampling (Table 4)."""
+    directory = responses.directory
+    label = "Kim & Shin 1985"
+    written = []
+
+    def save(fig, filename):
+        fig.tight_layout()
+        fig.savefig(os.path.join(directory, filename), dpi=DPI)
+        plt.close(fig)
+        written.append(filename)
+
+    for case in ("I", "II", "III", "II_loaded"):
+        data = load_table(directory, f"response_case_{case}")
+        fig, (ax_q, ax_u) = plt.subplots(2, 1, figsize=(6.4, 6.4), sharex=True)
+        for j, color in zip((1, 2, 3), ("C0", "C1", "C2")):
+            q = data[f"q{j}"]
+            ax_q.plot(data["t"], q, color=color, linewidth=1.3, label=f"joint {j}")
+            ax_q.axhline(q[-1], color=color, linewidth=0.6, linestyle=":")
+            ax_u.plot(data["t"], data[f"u{j}"], color=color, linewidth=0.9, label=f"u{j}")
+        ax_q.set_ylabel("q [deg]")
+        ax_u.set_ylabel("u [N m]")
+        ax_u.set_xlabel("t [s]")
+        ax_q.legend(fontsize="small")
+        ax_u.legend(fontsize="small")
+        title = "Fig. 6" if case == "II" else "response"
+        ax_q.set_title(f"{label}, {title}: case {case.replace('_', ', ')}")
+        save(fig, f"fig06_response_case_{case}.png")
+
+    names = {"A": ("fig01", "lambda > |b|"), "B": ("fig02", "b > lambda"),
+             "C": ("fig03", "-b > lambda")}
+    for case, (stem, condition) in names.items():
+        curves = load_table(directory, f"switching_curves_{case}")
+        paths = load_table(directory, f"switching_paths_{case}")
+        fig, ax = plt.subplots(figsize=FIGSIZE)
+        styles = {"final_plus": ("Gamma+ (u+ into the target)", "C0", "-"),
+                  "final_minus": ("Gamma- (u- into the target)", "C3", "-"),
+                  "coast": ("coast starts / Gamma0", "C2", "--"),
+                  "inner": ("Lambda (u+/u- -> coast)", "C4", "-.")}
+        for column, (name, color, style) in styles.items():
+            if np.isfinite(curves[column]).any():
+                ax.plot(curves[column], curves["z_v"], color=color, linestyle=style,
+                        linewidth=1.5, label=name)
+        for p in np.unique(paths["path"]):
+            rows = paths[paths["path"] == p]
+            ax.plot(rows["z_p"], rows["z_v"], color="0.4", linewidth=0.8)
+            ax.plot(rows["z_p"][0], rows["z_v"][0], "o", color="0.4", markersize=3)
+        ax.axhline(0.0, color="0.8", linewidth=0.6)
+        ax.axvline(0.0, color="0.8", linewidth=0.6)
+        ax.set_xlim(-2.5, 2.5)
+        ax.set_ylim(-2.0, 2.0)
+        ax.set_xlabel("z_p [rad]")
+        ax.set_ylabel("z_v [rad/s]")
+        ax.set_title(f"{label}, Fig. {stem[-1]}: switching curves, {condition}")
+        ax.legend(fontsize="x-small", loc="upper right")
+        save(fig, f"{stem}_switching_curves_{case}.png")
+
+    fig, axes = plt.subplots(3, 1, figsize=(6.4, 7.2), sharex=True)
+    for k, period in enumerate(("0.001", "0.002", "0.005", "0.01", "0.02")):
+        name = f"response_case_II_dT_{period}"
+        if not responses.has(name):
+            continue
+        data = load_table(directory, name)
+        for j in range(3):
+            axes[j].plot(data["t"], data[f"q{j + 1}"], color=f"C{k}", linewidth=1.0,
+                         label=f"dT = {period} s")
+    for j in range(3):
+        axes[j].set_ylabel(f"q{j + 1} [deg]")
+    axes[0].legend(fontsize="x-small")
+    axes[-1].set_xlabel("t [s]")
+    axes[0].set_title(f"{label}, Table 4: case II for several sampling intervals")
+    save(fig, "table4_sampling_responses.png")
+    return written
+
+
+PAPERS = {"fanni": fanni, "kim-shin": kim_shin}
 
 
 def main(argv):

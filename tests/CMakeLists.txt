@@ -55,6 +55,15 @@ if(MINTIME_BUILD_APPS)
   set_tests_properties(cli.reproduce_fanni_files PROPERTIES DEPENDS cli.reproduce_fanni)
   set_tests_properties(cli.reproduce_fanni cli.reproduce_fanni_files PROPERTIES
                        LABELS cli RESOURCE_LOCK cli_fanni)
+  set(ks_out ${CMAKE_CURRENT_BINARY_DIR}/cli_kim_shin)
+  add_test(NAME cli.reproduce_kim_shin
+           COMMAND ${cli} reproduce kim-shin --out ${ks_out} --json ${ks_out}.json)
+  add_test(NAME cli.reproduce_kim_shin_files
+           COMMAND ${MINTIME_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_reproduction.py
+                   ${ks_out}.json ${ks_out} 8 any)
+  set_tests_properties(cli.reproduce_kim_shin_files PROPERTIES DEPENDS cli.reproduce_kim_shin)
+  set_tests_properties(cli.reproduce_kim_shin cli.reproduce_kim_shin_files PROPERTIES
+                       LABELS cli RESOURCE_LOCK cli_kim_shin)
   # Exit codes: 2 for a command line that does not parse, 4 for a file that cannot be written.
   foreach(case "unknown_paper|2|reproduce nosuch"
                "no_subcommand|2|"

@@ -11,6 +11,7 @@
 
 #include "mintime/io/atomic_file.hpp"
 #include "mintime/reproduce/fanni.hpp"
+#include "mintime/reproduce/kim_shin.hpp"
 #include "mintime/reproduce/reproduction_files.hpp"
 
 namespace mintime::cli {
@@ -36,6 +37,7 @@ const std::map<std::string, Reproducer>& reproducers() {
          settings.tune_gains = !args.no_tuning;
          return reproduce::reproduce_fanni(settings);
        }},
+      {"kim-shin", [](const ReproduceArguments&) { return reproduce::reproduce_kim_shin(); }},
   };
   return table;
 }

@@ -1,5 +1,7 @@
 """Checks what `mintime reproduce <paper> --out DIR --json FILE` wrote: the records' schema, that
-every record with a tolerance meets it, the CSV headers and the figures."""
+every record with a tolerance meets it, the CSV headers and the figures.
+
+Usage: check_reproduction.py RECORDS.json DIR MIN_FIGURES [HEADER|any]"""
 import json
 import math
 import os
@@ -8,7 +10,7 @@ import sys
 FIELDS = {"quantity", "published", "computed", "unit", "tolerance", "note"}
 
 
-def main(json_path, out_dir, min_figures):
+def main(json_path, out_dir, min_figures, header="t,y1,y2,u"):
     with open(json_path) as f:
         records = json.load(f)
     assert isinstance(records, list) and records, "records must be a non-empty list"
@@ -24,7 +26,8 @@ def main(json_path, out_dir, min_figures):
     assert csvs, "no CSV written"
     for name in csvs:
         with open(os.path.join(out_dir, name)) as f:
-            assert f.readline().strip() == "t,y1,y2,u", name
+            first = f.readline().strip()
+            assert header == "any" or first == header, name
             row = [float(v) for v in f.readline().split(",")]
             assert all(math.isfinite(v) for v in row), name
     pngs = [n for n in os.listdir(out_dir) if n.endswith(".png")]
@@ -36,4 +39,5 @@ def main(json_path, out_dir, min_figures):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2], int(sys.argv[3]))
+    # An optional fourth argument names the CSV header every file must have ("any": not checked).
+    main(sys.argv[1], sys.argv[2], int(sys.argv[3]), *sys.argv[4:5])

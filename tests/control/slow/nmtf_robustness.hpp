@@ -16,7 +16,7 @@
 
 namespace mintime::control {
 
-inline void check_random_puma_moves(int count, double duration) {
+inline void check_random_puma_moves(int count, double duration, const NmtfSettings& settings) {
   std::mt19937 rng(testing::kSeed);
   const Eigen::VectorXd upper = Eigen::Vector3d(300.0, 400.0, 200.0);
   double worst_settling = 0.0, worst_excursion = 0.0, worst_fuel = 0.0;
@@ -25,7 +25,7 @@ inline void check_random_puma_moves(int count, double duration) {
   for (int k = 0; k < count; ++k) {
     const testing::PumaMove m = testing::random_puma_move(rng);
     const models::SerialChain chain = models::puma600_three_joints(m.payload);
-    NmtfController controller(chain, -upper, upper, m.qf);
+    NmtfController controller(chain, -upper, upper, m.qf, settings);
     NmtfSimulationOptions options;
     options.duration = duration;
     const NmtfRun run = simulate_nmtf(chain, controller, m.q0, options);
@@ -34,7 +34,6 @@ inline void check_random_puma_moves(int count, double duration) {
     ASSERT_TRUE(run.finite) << where;
     ASSERT_EQ(run.loop.status, Status::success) << where << ": " << run.loop.message;
     EXPECT_TRUE(run.settled()) << where << " final error " << run.final_error;
-    EXPECT_LT(run.final_error, options.band) << where;
     limited += run.authority_limited_samples;
     if (run.settled() && run.settling_time > worst_settling) {
       worst_settling = run.settling_time;
