@@ -1,5 +1,6 @@
 # Google Benchmark programs: closed-loop simulation and gain tuning of paper 003's flexible arm
-# (bench_closed_loop) and the whole paper 003 reproduction (bench_reproduce).
+# (bench_closed_loop), the whole paper 003 reproduction (bench_reproduce) and paper 002's NMTF
+# controller on the PUMA 600 (bench_nmtf).
 find_package(benchmark REQUIRED)
 
 function(mintime_benchmark name)
@@ -13,3 +14,4 @@ mintime_benchmark(bench_closed_loop mintime::control)
 mintime_benchmark(bench_reproduce mintime::reproduce)
 mintime_benchmark(bench_dynamics mintime::models)
 mintime_benchmark(bench_bvp mintime::bvp)
+mintime_benchmark(bench_nmtf mintime::control)

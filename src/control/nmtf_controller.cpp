@@ -141,9 +141,11 @@ NmtfController::Stretch NmtfController::stretch(int i, double theta) const {
 
 TimeFuelSwitchingLaw NmtfController::law(int i, const Stretch& st) const {
   const NmtfJointState& s = joints_[static_cast<std::size_t>(i)];
+  // Valid by construction: alpha > 0 (a positive definite mass matrix), the drift pulled inside
+  // the (scaled) bounds' authority, lambda > 0: no need to validate inside the loop.
   return TimeFuelSwitchingLaw(
       {s.alpha, s.beta, st.bound_scale * u_lower_[i], st.bound_scale * u_upper_[i], st.lambda},
-      settings_.coast_band);
+      settings_.coast_band, TimeFuelSwitchingLaw::Unchecked{});
 }
 
 double NmtfController::synchronise(int i, double wanted, double time_at_nominal) {
@@ -168,6 +170,7 @@ double NmtfController::synchronise(int i, double wanted, double time_at_nominal)
       best_f = std::abs(fm);
     }
     if (std::abs(fm) <= tolerance) break;
+    if (fm < 0.0 && theta >= kMaxTheta) break;  // as late as this joint can be made
     if (fm > 0.0) {
       hi = theta;
       if (side == -1) f_lo *= 0.5;
@@ -236,7 +239,10 @@ void NmtfController::update(const Eigen::Ref<const Eigen::VectorXd>& q,
     z_v_[i] = dq_[i];
     s.lambda = settings_.lambda;
     s.bound_scale = 1.0;
-    time_[i] = law(i, {s.lambda, 1.0}).plan(z_p_[i], z_v_[i]).time;
+    const TimeFuelSwitchingLaw nominal = law(i, {s.lambda, 1.0});
+    time_[i] = nominal.plan(z_p_[i], z_v_[i]).time;
+    u[i] = nominal.control(z_p_[i], z_v_[i]);
+    s.synthesis_case = nominal.synthesis_case();
     s.arrival_time = time_[i];
     slowest = std::max(slowest, time_[i]);
   }
@@ -251,15 +257,16 @@ void NmtfController::update(const Eigen::Ref<const Eigen::VectorXd>& q,
       const Stretch st = stretch(i, theta);
       s.lambda = st.lambda;
       s.bound_scale = st.bound_scale;
-      s.arrival_time = law(i, st).plan(z_p_[i], z_v_[i]).time;
+      const TimeFuelSwitchingLaw stretched = law(i, st);
+      s.arrival_time = stretched.plan(z_p_[i], z_v_[i]).time;
+      s.synthesis_case = stretched.synthesis_case();
+      u[i] = stretched.control(z_p_[i], z_v_[i]);
     } else {
       theta_[static_cast<std::size_t>(i)] = 0.0;
     }
-    const TimeFuelSwitchingLaw l = law(i, {s.lambda, s.bound_scale});
-    s.synthesis_case = l.synthesis_case();
     s.holding = std::abs(z_p_[i]) <= settings_.hold_position &&
                 std::abs(z_v_[i]) <= settings_.hold_velocity;
-    u[i] = s.holding ? std::clamp(bias_[i], u_lower_[i], u_upper_[i]) : l.control(z_p_[i], z_v_[i]);
+    if (s.holding) u[i] = std::clamp(bias_[i], u_lower_[i], u_upper_[i]);
   }
   u_previous_ = u;
   fresh_ = false;

@@ -82,6 +82,16 @@ TimeFuelSwitchingLaw::TimeFuelSwitchingLaw(const TimeFuelProblem& problem, doubl
     : problem_(problem), coast_band_(coast_band) {
   problem_.validate();
   check::non_negative("TimeFuelSwitchingLaw coast_band [-]", coast_band);
+  precompute();
+}
+
+TimeFuelSwitchingLaw::TimeFuelSwitchingLaw(const TimeFuelProblem& problem, double coast_band,
+                                           Unchecked)
+    : problem_(problem), coast_band_(coast_band) {
+  precompute();
+}
+
+void TimeFuelSwitchingLaw::precompute() {
   const double b = problem_.drift_input();
   const double lambda = problem_.lambda;
   const double alpha = problem_.alpha;

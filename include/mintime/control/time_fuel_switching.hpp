@@ -53,6 +53,10 @@ class TimeFuelSwitchingLaw {
   /// not). States within |z_p - z_v^2/(2 beta)| <= coast_band z_v^2/(2 beta) coast instead; the
   /// coast keeps that distance constant and ends that close to the target. [-]
   explicit TimeFuelSwitchingLaw(const TimeFuelProblem& problem, double coast_band = 1e-9);
+  /// The same without validation, for callers that have established validity themselves (the
+  /// NMTF controller's loop); an invalid problem gives meaningless results, not an exception.
+  struct Unchecked {};
+  TimeFuelSwitchingLaw(const TimeFuelProblem& problem, double coast_band, Unchecked);
 
   /// u*(z_p, z_v). At the target itself the input that holds it, -beta / alpha.
   double control(double z_p, double z_v) const;
@@ -79,6 +83,7 @@ class TimeFuelSwitchingLaw {
   /// The region of a state in the canonical frame (drift b >= 0).
   Region region(double p, double v) const;
   double canonical_u(Region r) const;
+  void precompute();
 
   TimeFuelProblem problem_;
   TimeFuelCase case_;
