@@ -29,7 +29,9 @@ def main(json_path, out_dir, min_figures, header="t,y1,y2,u"):
             first = f.readline().strip()
             assert header == "any" or first == header, name
             row = [float(v) for v in f.readline().split(",")]
-            assert all(math.isfinite(v) for v in row), name
+            # Curve tables hold NaN where a curve does not exist; responses are finite throughout.
+            finite = [math.isfinite(v) for v in row]
+            assert any(finite) if header == "any" else all(finite), name
     pngs = [n for n in os.listdir(out_dir) if n.endswith(".png")]
     assert len(pngs) >= min_figures, f"only {len(pngs)} figures"
     for name in pngs:
