@@ -15,6 +15,7 @@ namespace {
 constexpr double kAuthorityMargin = 1e-3;
 /// Largest stretch parameter tried (theta = 1 is the authority limit itself) [-].
 constexpr double kMaxTheta = 0.999;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 
@@ -52,7 +53,6 @@ NmtfController::NmtfController(models::SerialChain model, Eigen::VectorXd u_lowe
                                NmtfSettings settings)
     : model_(std::move(model)),
       data_(model_),
-      cholesky_(model_.dof()),
       u_lower_(std::move(u_lower)),
       u_upper_(std::move(u_upper)),
       q_target_(std::move(q_target)),
@@ -83,7 +83,8 @@ NmtfController::NmtfController(models::SerialChain model, Eigen::VectorXd u_lowe
   z_p_.resize(n);
   z_v_.resize(n);
   time_.resize(n);
-  inverse_mass_.resize(n, n);
+  factor_ = Eigen::MatrixXd::Zero(n, n);
+  inverse_diagonal_.resize(n);
   joints_.resize(static_cast<std::size_t>(n));
   theta_.assign(static_cast<std::size_t>(n), 0.0);
 
@@ -149,43 +150,61 @@ TimeFuelSwitchingLaw NmtfController::law(int i, const Stretch& st) const {
 }
 
 double NmtfController::synchronise(int i, double wanted, double time_at_nominal) {
-  // T_i(theta) = wanted by regula falsi (Illinois) on theta in [0, 1): T_i grows with theta (less
-  // weight on time, then less authority) and tends to infinity at theta = 1. Warm-started from
-  // the previous sample's theta, whose answer changes little from one sample to the next.
+  // T_i(theta) = wanted on theta in [0, 1): T_i grows with theta (less weight on time, then less
+  // authority) and tends to infinity at theta = 1; it may jump where the synthesis changes case.
+  // From the previous sample's theta (whose answer changes little from one sample to the next) a
+  // bracket is grown geometrically towards the root, then narrowed by regula falsi (Illinois).
   const double tolerance = settings_.sync_tolerance * wanted;
   // The first sample of a move has no warm start: it may take the iterations of a cold solve.
   const int budget = fresh_ ? std::max(settings_.sync_iterations, 60) : settings_.sync_iterations;
   const auto f = [&](double theta) {
     return law(i, stretch(i, theta)).plan(z_p_[i], z_v_[i]).time - wanted;
   };
-  double lo = 0.0, f_lo = time_at_nominal - wanted;  // f < 0: too early
-  double hi = 1.0, f_hi = std::numeric_limits<double>::infinity();
-  double theta = std::clamp(theta_[static_cast<std::size_t>(i)], 0.0, kMaxTheta);
-  double best = lo, best_f = std::abs(f_lo);
+  double a = std::clamp(theta_[static_cast<std::size_t>(i)], 0.0, kMaxTheta);
+  double fa = a == 0.0 ? time_at_nominal - wanted : f(a);
+  int evaluations = a == 0.0 ? 0 : 1;
+  double best = a, best_f = std::abs(fa);
+  if (best_f <= tolerance) return a;
+  // Grow [a, b] until f changes sign (f < 0: too early, go up; f > 0: too late, go down).
+  const double direction = fa < 0.0 ? 1.0 : -1.0;
+  double step = 1e-3, b = a, fb = fa;
+  while (evaluations < budget) {
+    b = std::clamp(a + direction * step, 0.0, kMaxTheta);
+    if (b == a) return best;  // at an end of the family: as close as this joint can get
+    fb = b == 0.0 ? time_at_nominal - wanted : f(b);
+    ++evaluations;
+    if (std::abs(fb) < best_f) {
+      best = b;
+      best_f = std::abs(fb);
+    }
+    if (best_f <= tolerance) return best;
+    if ((fb > 0.0) != (fa > 0.0)) break;
+    a = b;
+    fa = fb;
+    step *= 8.0;
+  }
+  // Illinois inside the bracket; a bracket narrower than 1e-9 holds a jump, not a root.
   int side = 0;
-  for (int evaluations = 0; evaluations < budget; ++evaluations) {
-    const double fm = f(theta);
+  while (evaluations < budget && std::abs(b - a) > 1e-9) {
+    const double m = (a * fb - b * fa) / (fb - fa);
+    const double fm = f(m);
+    ++evaluations;
     if (std::abs(fm) < best_f) {
-      best = theta;
+      best = m;
       best_f = std::abs(fm);
     }
-    if (std::abs(fm) <= tolerance) break;
-    if (fm < 0.0 && theta >= kMaxTheta) break;  // as late as this joint can be made
-    if (fm > 0.0) {
-      hi = theta;
-      if (side == -1) f_lo *= 0.5;
-      f_hi = fm;
+    if (best_f <= tolerance) break;
+    if ((fm > 0.0) == (fb > 0.0)) {
+      b = m;
+      fb = fm;
+      if (side == -1) fa *= 0.5;
       side = -1;
     } else {
-      lo = theta;
-      if (side == 1 && std::isfinite(f_hi)) f_hi *= 0.5;
-      f_lo = fm;
+      a = m;
+      fa = fm;
+      if (side == 1) fb *= 0.5;
       side = 1;
     }
-    // Secant inside the bracket once both ends are finite, bisection towards 1 until then.
-    theta = std::isfinite(f_hi) ? (lo * f_hi - hi * f_lo) / (f_hi - f_lo)
-                                : 0.5 * (lo + std::min(hi, kMaxTheta + 1e-3));
-    theta = std::clamp(theta, 0.0, kMaxTheta);
   }
   return best;
 }
@@ -201,26 +220,50 @@ void NmtfController::update(const Eigen::Ref<const Eigen::VectorXd>& q,
   models::detail::newton_euler_pass(model_, data_, dq_, zero_, true);
   bias_ = data_.tau;
   models::detail::composite_rigid_body_pass(model_, data_);
-  if (!cholesky_.compute(data_.M)) {  // not a physical model state: hold the last input
-    u = u_previous_;
-    return;
+  // D = L L'. diag(D^-1)_i = |L^-1 e_i|^2 (one forward substitution per joint) and
+  // rhs = D^-1 (u(k-1) - C dq - g), the acceleration the previous inputs would give now.
+  const Eigen::MatrixXd& D = data_.M;
+  for (int j = 0; j < n; ++j) {
+    double d = D(j, j);
+    for (int k = 0; k < j; ++k) d -= factor_(j, k) * factor_(j, k);
+    if (!(d > 0.0)) {  // not a physical model state: hold the last input
+      u = u_previous_;
+      return;
+    }
+    factor_(j, j) = std::sqrt(d);
+    for (int i = j + 1; i < n; ++i) {
+      double x = D(i, j);
+      for (int k = 0; k < j; ++k) x -= factor_(i, k) * factor_(j, k);
+      factor_(i, j) = x / factor_(j, j);
+    }
   }
   for (int j = 0; j < n; ++j) {
-    unit_.setZero();
-    unit_[j] = 1.0;
-    cholesky_.solve_in_place(unit_);
-    inverse_mass_.col(j) = unit_;
+    // y = L^-1 e_j has zeros above j.
+    double sum = 0.0;
+    for (int i = j; i < n; ++i) {
+      double y = i == j ? 1.0 : 0.0;
+      for (int k = j; k < i; ++k) y -= factor_(i, k) * unit_[k];
+      unit_[i] = y / factor_(i, i);
+      sum += unit_[i] * unit_[i];
+    }
+    inverse_diagonal_[j] = sum;
   }
-  // rhs = D^-1 (u(k-1) - C dq - g): the acceleration the previous inputs would give now.
   rhs_ = u_previous_ - bias_;
-  cholesky_.solve_in_place(rhs_);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < i; ++k) rhs_[i] -= factor_(i, k) * rhs_[k];
+    rhs_[i] /= factor_(i, i);
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    for (int k = i + 1; k < n; ++k) rhs_[i] -= factor_(k, i) * rhs_[k];
+    rhs_[i] /= factor_(i, i);
+  }
 
   const double eta = settings_.eta;
   bool limited = false;
   double slowest = 0.0;
   for (int i = 0; i < n; ++i) {
     NmtfJointState& s = joints_[static_cast<std::size_t>(i)];
-    const double alpha = inverse_mass_(i, i);
+    const double alpha = inverse_diagonal_[i];
     const double beta = rhs_[i] - alpha * u_previous_[i];
     s.alpha = eta * alpha + (1.0 - eta) * alpha_f_[i];
     s.beta = eta * beta + (1.0 - eta) * beta_f_[i];
@@ -240,7 +283,8 @@ void NmtfController::update(const Eigen::Ref<const Eigen::VectorXd>& q,
     s.lambda = settings_.lambda;
     s.bound_scale = 1.0;
     const TimeFuelSwitchingLaw nominal = law(i, {s.lambda, 1.0});
-    time_[i] = nominal.plan(z_p_[i], z_v_[i]).time;
+    // The predicted arrival only serves the synchronisation (and the diagnostics it fills).
+    time_[i] = settings_.synchronise ? nominal.plan(z_p_[i], z_v_[i]).time : kNaN;
     u[i] = nominal.control(z_p_[i], z_v_[i]);
     s.synthesis_case = nominal.synthesis_case();
     s.arrival_time = time_[i];

@@ -106,13 +106,13 @@ class NmtfController {
 
   models::SerialChain model_;
   mutable models::SerialChainData<double> data_;
-  SmallCholesky<double> cholesky_;
   Eigen::VectorXd u_lower_, u_upper_, q_target_;
   NmtfSettings settings_;
   Eigen::VectorXd alpha_f_, beta_f_;
   // Workspace, sized once.
   Eigen::VectorXd q_, dq_, zero_, bias_, rhs_, unit_, u_previous_, z_p_, z_v_, time_;
-  Eigen::MatrixXd inverse_mass_;
+  Eigen::MatrixXd factor_;            ///< Cholesky factor L of D(q)
+  Eigen::VectorXd inverse_diagonal_;  ///< diag D(q)^-1
   std::vector<NmtfJointState> joints_;
   std::vector<double> theta_;  ///< warm start of the synchronisation, per joint
   long authority_limited_samples_ = 0;
