@@ -49,9 +49,12 @@ struct Move {
   double predicted_arrival;  ///< slowest joint's plan at the first sample [s]
 };
 
+/// `plant_payload` < 0: the plant carries the controller's payload (the controller knows it).
 Move simulate_move(const KimShinSettings& s, const Table2Case& c, double payload, double lambda,
-                   double period) {
+                   double period, double plant_payload = -1.0) {
   const models::SerialChain chain = models::puma600_three_joints(payload);
+  const models::SerialChain plant =
+      plant_payload < 0.0 ? chain : models::puma600_three_joints(plant_payload);
   control::NmtfSettings ns;
   ns.lambda = lambda;
   ns.eta = s.eta;
@@ -70,7 +73,7 @@ Move simulate_move(const KimShinSettings& s, const Table2Case& c, double payload
   options.sampling_period = period;
   options.duration = s.duration;
   options.band = s.band;
-  return {control::simulate_nmtf(chain, controller, q0, options), predicted};
+  return {control::simulate_nmtf(plant, controller, q0, options), predicted};
 }
 
 Series response_series(std::string name, std::string description, const control::NmtfRun& run,
@@ -124,6 +127,14 @@ void table2(const KimShinSettings& s, Reproduction& out) {
   for (int i = 0; i < 3; ++i)
     add_record(out, tag + "overshoot joint " + std::to_string(i + 1), std::nullopt,
                loaded.run.overshoot_percent[i], "%", std::nullopt, "");
+  const Move unknown = simulate_move(s, kTable2[1], 0.0, s.lambda, s.sampling_period, s.payload);
+  const std::string tag_u =
+      "Case II, " + format_number(s.payload) + " kg payload unknown to the controller: ";
+  add_record(out, tag_u + "settling time", std::nullopt, unknown.run.settling_time, "s",
+             std::nullopt, "model error: the controller's model has no payload");
+  for (int i = 0; i < 3; ++i)
+    add_record(out, tag_u + "overshoot joint " + std::to_string(i + 1), std::nullopt,
+               unknown.run.overshoot_percent[i], "%", std::nullopt, "");
   out.series.push_back(response_series("response_case_II_loaded",
                                        "Table 2 case II with the maximum payload", loaded.run,
                                        s.csv_points));

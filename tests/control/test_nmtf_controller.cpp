@@ -170,6 +170,28 @@ TEST(NmtfController, SynchronisedJointsArriveCloserTogether) {
   EXPECT_LT(spread[1], 0.5 * spread[0]) << "without " << spread[0] << " s, with " << spread[1];
 }
 
+TEST(NmtfController, PlantMayDifferFromTheControllersModel) {
+  // The 2.25 kg payload is in the plant only: the controller's model is wrong, the loop must
+  // still settle, and the plant really is the other model (the response differs).
+  const models::SerialChain model = models::puma600_three_joints(0.0);
+  const models::SerialChain loaded = models::puma600_three_joints(2.25);
+  const Eigen::VectorXd q0 = degrees(45.0, -30.0, 150.0), target = degrees(0.0, -60.0, 210.0);
+  NmtfSettings settings;
+  settings.hold_position = 1e-3;
+  settings.hold_velocity = 0.2;
+  NmtfSimulationOptions options;
+  options.duration = 0.8;
+  NmtfController a(model, -puma_upper(), puma_upper(), target, settings);
+  NmtfController b(model, -puma_upper(), puma_upper(), target, settings);
+  const NmtfRun exact = simulate_nmtf(model, a, q0, options);
+  const NmtfRun wrong = simulate_nmtf(loaded, b, q0, options);
+  ASSERT_TRUE(exact.settled());
+  ASSERT_TRUE(wrong.settled());
+  EXPECT_GT(std::abs(wrong.settling_time - exact.settling_time) +
+                (wrong.overshoot_percent - exact.overshoot_percent).cwiseAbs().sum(),
+            1e-3);
+}
+
 TEST(NmtfController, UpdateDoesNotAllocate) {
   const models::SerialChain chain = models::puma600_three_joints();
   NmtfController controller(chain, -puma_upper(), puma_upper(), degrees(0.0, -60.0, 210.0));
