@@ -48,11 +48,12 @@ struct NmtfSettings {
 
 /// Per-joint quantities of the last update (for logs, plots and tests).
 struct NmtfJointState {
-  double alpha = 0.0;              ///< averaged alpha_bar [rad/s^2 per N m]
-  double beta = 0.0;               ///< averaged beta_bar [rad/s^2]
-  double lambda = 0.0;             ///< lambda_i after synchronisation [N m]
-  double bound_scale = 1.0;        ///< factor on the bounds after synchronisation [-]
-  double arrival_time = 0.0;       ///< predicted time to the target under (alpha_bar, beta_bar) [s]
+  double alpha = 0.0;        ///< averaged alpha_bar [rad/s^2 per N m]
+  double beta = 0.0;         ///< averaged beta_bar [rad/s^2]
+  double lambda = 0.0;       ///< lambda_i after synchronisation [N m]
+  double bound_scale = 1.0;  ///< factor on the bounds after synchronisation [-]
+  /// Predicted time to the target under (alpha_bar, beta_bar) [s]; NaN without synchronisation.
+  double arrival_time = 0.0;
   bool authority_limited = false;  ///< beta_bar had to be pulled inside the bounds' authority
   bool holding = false;            ///< inside the arrival box: the holding input was applied
   TimeFuelCase synthesis_case = TimeFuelCase::a;
