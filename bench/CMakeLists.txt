@@ -1,6 +1,7 @@
 # Google Benchmark programs: closed-loop simulation and gain tuning of paper 003's flexible arm
 # (bench_closed_loop), the whole paper 003 reproduction (bench_reproduce), dynamics derivatives
-# (bench_dynamics), the collocation solver (bench_bvp) and paper 001's continuation (bench_indirect).
+# (bench_dynamics), the collocation solver (bench_bvp), paper 001's continuation (bench_indirect)
+# and paper 002's NMTF controller on the PUMA 600 (bench_nmtf).
 find_package(benchmark REQUIRED)
 
 function(mintime_benchmark name)
@@ -15,3 +16,4 @@ mintime_benchmark(bench_reproduce mintime::reproduce)
 mintime_benchmark(bench_dynamics mintime::models)
 mintime_benchmark(bench_bvp mintime::bvp)
 mintime_benchmark(bench_indirect mintime::indirect mintime::models)
+mintime_benchmark(bench_nmtf mintime::control)

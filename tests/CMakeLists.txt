@@ -29,7 +29,9 @@ mintime_test(test_models LABEL unit SOURCES ${models_tests} LIBS mintime::models
 file(GLOB ocp_tests CONFIGURE_DEPENDS ocp/test_*.cpp)
 mintime_test(test_ocp LABEL unit SOURCES ${ocp_tests} LIBS mintime::ocp mintime::ode)
 file(GLOB control_tests CONFIGURE_DEPENDS control/test_*.cpp)
-mintime_test(test_control LABEL unit SOURCES ${control_tests} LIBS mintime::control)
+mintime_test(test_control LABEL unit SOURCES ${control_tests} LIBS mintime::control NLopt::nlopt)
+mintime_test(test_control_slow LABEL slow SOURCES control/slow/test_nmtf_robustness_full.cpp
+             LIBS mintime::control)
 file(GLOB io_tests CONFIGURE_DEPENDS io/test_*.cpp)
 mintime_test(test_io LABEL unit SOURCES ${io_tests} LIBS mintime::io nlohmann_json::nlohmann_json)
 file(GLOB solve_tests CONFIGURE_DEPENDS solve/test_*.cpp)
@@ -66,6 +68,15 @@ if(MINTIME_BUILD_APPS)
   set_tests_properties(cli.reproduce_pedro_files PROPERTIES DEPENDS cli.reproduce_pedro)
   set_tests_properties(cli.reproduce_pedro cli.reproduce_pedro_files PROPERTIES
                        LABELS cli RESOURCE_LOCK cli_pedro)
+  set(ks_out ${CMAKE_CURRENT_BINARY_DIR}/cli_kim_shin)
+  add_test(NAME cli.reproduce_kim_shin
+           COMMAND ${cli} reproduce kim-shin --out ${ks_out} --json ${ks_out}.json)
+  add_test(NAME cli.reproduce_kim_shin_files
+           COMMAND ${MINTIME_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_reproduction.py
+                   ${ks_out}.json ${ks_out} 8 any)
+  set_tests_properties(cli.reproduce_kim_shin_files PROPERTIES DEPENDS cli.reproduce_kim_shin)
+  set_tests_properties(cli.reproduce_kim_shin cli.reproduce_kim_shin_files PROPERTIES
+                       LABELS cli RESOURCE_LOCK cli_kim_shin)
   # Exit codes: 2 for a command line that does not parse, 4 for a file that cannot be written.
   foreach(case "unknown_paper|2|reproduce nosuch"
                "no_subcommand|2|"

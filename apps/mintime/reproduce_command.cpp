@@ -10,6 +10,7 @@
 
 #include "mintime/io/atomic_file.hpp"
 #include "mintime/reproduce/fanni.hpp"
+#include "mintime/reproduce/kim_shin.hpp"
 #include "mintime/reproduce/pedro.hpp"
 #include "mintime/reproduce/reproduction_files.hpp"
 #include "plot_script.hpp"
@@ -37,6 +38,7 @@ const std::map<std::string, Reproducer>& reproducers() {
          settings.tune_gains = !args.no_tuning;
          return reproduce::reproduce_fanni(settings);
        }},
+      {"kim-shin", [](const ReproduceArguments&) { return reproduce::reproduce_kim_shin(); }},
       {"pedro",
        [](const ReproduceArguments& args) {
          reproduce::PedroSettings settings;
