@@ -63,7 +63,10 @@ NmtfController::NmtfController(models::SerialChain model, Eigen::VectorXd u_lowe
   check::size("NmtfController u_upper", n, u_upper_.size());
   check::size("NmtfController q_target", n, q_target_.size());
   for (int i = 0; i < n; ++i) {
-    const std::string j = "[" + std::to_string(i) + "]";
+    // Built by appending: GCC 12 warns (-Wrestrict, a false positive) on "[" + to_string(i).
+    std::string j = "[";
+    j += std::to_string(i);
+    j += "]";
     check::finite("NmtfController q_target" + j + " [rad]", q_target_[i]);
     check::ordered("NmtfController bounds" + j + " [N m]", u_lower_[i], u_upper_[i]);
     if (!(u_lower_[i] < 0.0 && u_upper_[i] > 0.0)) {
