@@ -1,6 +1,6 @@
 # Paper 001 (Pedro et al.): the two-link arm driven by DC motors through gears, from rest at
 # (0, 0) to rest at (45 deg, 60 deg), time with energy perturbation eps from 10 to 0.002.
-# Model choices the paper leaves open: docs/models/pedro_two_link.md. Takes tens of seconds.
+# Model choices the paper leaves open: docs/models/pedro_two_link.md. Takes a few seconds.
 name: paper 001, two-link DC-motor arm
 angle_unit: deg
 model:
@@ -11,5 +11,5 @@ bounds: {lower: [-12, -12], upper: [12, 12]}   # motor voltages [V]; the paper g
 start: {q: [0, 0], dq: [0, 0]}                 # currents default to the holding currents (0)
 target: {q: [45, 60], dq: [0, 0]}
 cost: {type: time_energy, eps_start: 10, eps_end: 0.002, weights: [1, 1]}
-solver: {tolerance: 1e-6, max_nodes: 5000, initial_nodes: 41, final_time_guess: 2.0}
+solver: {tolerance: 1e-4, max_nodes: 5000, initial_nodes: 41, final_time_guess: 2.0}
 output: {directory: results/pedro, plots: true}

@@ -1,0 +1,160 @@
+#!/usr/bin/env python3
+"""Paper 001's continuation side by side: `mintime solve` against scipy.integrate.solve_bvp.
+
+Usage: python3 bench/scipy_pedro.py MINTIME_BINARY [TOLERANCE] [MAX_NODES]
+
+Both solve the same Pontryagin boundary value problem (the two-link DC-motor arm of paper 001 in
+the state (q, dq, i), rest to rest (0, 0) -> (45, 60) deg, |u| <= 12 V, rods, elbow motor at the
+elbow, rotor inertia N^2 I_m on the diagonal of M) with the same collocation tolerance, the same
+start (a fixed-time solve at T = 2 s from zero costates) and the same eps sequence: the steps
+mintime accepted, read from its summary.json. scipy gets the costate equations from
+complex-step derivatives of f (exact to rounding, so its own finite-difference Jacobian is clean)
+and builds its Newton Jacobian by finite differences, as solve_bvp does by default. Prints T* and
+wall time of each, and the ratio. Needs python3-numpy and python3-scipy (Debian 12).
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+from scipy.integrate import solve_bvp
+
+# Paper 001's data (docs/models/pedro_two_link.md).
+L1, L2, M1, M2, M_JOINT2, M_END, M_MOTOR = 0.4, 0.3, 5.0, 5.0, 6.5, 6.0, 13.2
+R, L, KE, KT, N, I_M = 1.45, 0.006, 0.535, 0.5298, 10.0, 0.00485
+BOUND = 12.0
+TARGET = np.array([np.pi / 4, np.pi / 3, 0, 0, 0, 0])
+
+# Link 1 carries the joint-2 mass and motor 2 at the elbow; link 2 the end effector at the tip.
+MASS2 = M2 + M_END
+FIRST2 = M2 * L2 / 2 + M_END * L2  # first moment of link 2 about joint 2
+I1 = M1 * L1**2 / 3 + (M_JOINT2 + M_MOTOR) * L1**2  # about joint 1
+I2 = M2 * L2**2 / 3 + M_END * L2**2  # about joint 2
+J_ROTOR = N**2 * I_M
+
+
+def dynamics(x, u):
+    """f(x, u) for columns of states x (6 x m) and controls u (2 x m); complex-safe."""
+    q2, dq1, dq2, i1, i2 = x[1], x[2], x[3], x[4], x[5]
+    c, s = np.cos(q2), np.sin(q2)
+    m11 = I1 + I2 + MASS2 * L1**2 + 2 * L1 * FIRST2 * c + J_ROTOR
+    m12 = I2 + L1 * FIRST2 * c
+    m22 = I2 + J_ROTOR
+    h = L1 * FIRST2 * s
+    tau1 = N * KT * i1 + h * (2 * dq1 * dq2 + dq2**2)
+    tau2 = N * KT * i2 - h * dq1**2
+    det = m11 * m22 - m12**2
+    ddq1 = (m22 * tau1 - m12 * tau2) / det
+    ddq2 = (m11 * tau2 - m12 * tau1) / det
+    di1 = (u[0] - R * i1 - N * KE * dq1) / L
+    di2 = (u[1] - R * i2 - N * KE * dq2) / L
+    return np.array([dq1, dq2, ddq1, ddq2, di1, di2])
+
+
+def control(lam, eps):
+    """The minimiser of H over the box: u = clamp(-sigma / eps), sigma = B' lam = lam_i / L."""
+    return np.clip(-lam[4:6] / (L * eps), -BOUND, BOUND)
+
+
+def costate_rate(x, u, lam):
+    """-fx' lam by complex-step derivatives along each state direction."""
+    out = np.empty_like(lam)
+    step = 1e-30
+    for k in range(6):
+        xc = x.astype(complex)
+        xc[k] += 1j * step
+        out[k] = -np.sum(lam * dynamics(xc, u).imag / step, axis=0)
+    return out
+
+
+def pmp(eps, fixed_time=None):
+    def rhs(s, y, p=None):
+        T = fixed_time if fixed_time is not None else p[0]
+        x, lam = y[:6], y[6:]
+        u = control(lam, eps)
+        return T * np.vstack([dynamics(x, u), costate_rate(x, u, lam)])
+
+    def bc(ya, yb, p=None):
+        r = [ya[:6], yb[:6] - TARGET]
+        if fixed_time is None:
+            x, lam = yb[:6, None], yb[6:, None]
+            u = control(lam, eps)
+            H = 1 + eps / 2 * np.sum(u**2) + float(np.sum(lam * dynamics(x, u)))
+            r.append([H])
+        return np.concatenate(r)
+
+    return rhs, bc
+
+
+def run_mintime(binary, tolerance, max_nodes, directory):
+    problem = os.path.join(directory, "pedro.yaml")
+    with open(problem, "w") as f:
+        f.write(f"""angle_unit: deg
+model:
+  preset: {{name: pedro_two_link, link_mass: uniform_rod, elbow_motor: at_elbow}}
+  state_form: voltage_current
+  rotor_inertia: true
+bounds: {{lower: [-{BOUND}, -{BOUND}], upper: [{BOUND}, {BOUND}]}}
+start: {{q: [0, 0], dq: [0, 0]}}
+target: {{q: [45, 60], dq: [0, 0]}}
+cost: {{type: time_energy, eps_start: 10, eps_end: 0.002}}
+solver: {{tolerance: {tolerance}, max_nodes: {max_nodes}, initial_nodes: 41, final_time_guess: 2.0}}
+""")
+    out = os.path.join(directory, "out")
+    start = time.perf_counter()
+    # Exit 5: solved, but the self-checks' 1e-6 limits are tighter than a loose tolerance gives.
+    code = subprocess.run([binary, "solve", problem, "--out", out, "--no-plots", "-q"]).returncode
+    wall = time.perf_counter() - start
+    if code not in (0, 5):
+        raise SystemExit(f"mintime solve exited with {code}")
+    with open(os.path.join(out, "summary.json")) as f:
+        summary = json.load(f)
+    schedule = [step["eps"] for step in summary["continuation"]
+                if step["accepted"] and not step["message"].startswith("fixed-time")]
+    return summary, schedule, wall
+
+
+def run_scipy(schedule, tolerance, max_nodes):
+    mesh = np.linspace(0, 1, 41)
+    y = np.zeros((12, mesh.size))
+    y[:6] = TARGET[:, None] * mesh
+    start = time.perf_counter()
+    rhs, bc = pmp(schedule[0], fixed_time=2.0)
+    sol = solve_bvp(rhs, bc, mesh, y, tol=tolerance, max_nodes=max_nodes)
+    mesh, y, p = sol.x, sol.y, np.array([2.0])
+    for eps in schedule:
+        rhs, bc = pmp(eps)
+        sol = solve_bvp(rhs, bc, mesh, y, p, tol=tolerance, max_nodes=max_nodes)
+        if not sol.success:
+            return None, eps, time.perf_counter() - start, sol.message
+        mesh, y, p = sol.x, sol.y, sol.p
+    return p[0], schedule[-1], time.perf_counter() - start, f"{mesh.size} nodes"
+
+
+def main(argv):
+    if len(argv) < 2:
+        print(__doc__, file=sys.stderr)
+        return 2
+    binary = argv[1]
+    tolerance = float(argv[2]) if len(argv) > 2 else 1e-4
+    max_nodes = int(argv[3]) if len(argv) > 3 else 5000
+    with tempfile.TemporaryDirectory() as directory:
+        summary, schedule, ours = run_mintime(binary, tolerance, max_nodes, directory)
+    print(f"tolerance {tolerance:g}, eps schedule {', '.join(f'{e:.4g}' for e in schedule)}")
+    print(f"mintime: T* = {summary['final_time']:.6f} s on {summary['nodes']} nodes, "
+          f"solve {summary['solve_seconds']:.3f} s, wall {ours:.3f} s")
+    T, eps, theirs, message = run_scipy(schedule, tolerance, max_nodes)
+    if T is None:
+        print(f"scipy solve_bvp failed at eps = {eps:g} after {theirs:.1f} s: {message}")
+        return 1
+    print(f"scipy:   T* = {T:.6f} s ({message}), wall {theirs:.3f} s")
+    print(f"ratio scipy / mintime (solve time): {theirs / summary['solve_seconds']:.0f}x; "
+          f"|T difference| {abs(T - summary['final_time']):.2e} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
