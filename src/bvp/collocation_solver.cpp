@@ -219,7 +219,7 @@ NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
       descent = F.allFinite() && next.squaredNorm() < (1.0 - 2.0 * alpha * sigma) * cost;
       if (!descent) alpha *= tau;
     }
-    if (!descent) {
+    if (!descent && options.stop_without_descent) {
       // solve_bvp takes the smallest step anyway; from a poor guess that walks the iterate far
       // away and refinement then spends thousands of nodes on it. Stop at the last good iterate.
       c.unpack(z, y, p);

@@ -1,5 +1,6 @@
 #include "mintime/indirect/time_energy_solver.hpp"
 
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -174,6 +175,28 @@ void secant_predictor(const std::pair<double, bvp::BvpSolution>& previous, doubl
   }
 }
 
+/// Costates lam whose minimiser of H is the control u that best fits x' = a(x) + B(x) u to the
+/// rate `rate` of a guessed path (least squares, clamped into the box): the min-norm solution of
+/// sigma = B' lam = -eps W u. With zero costates the guess would mean u = 0, which under gravity
+/// lets the arm fall and puts Newton's start far from any solution.
+Eigen::VectorXd fitting_costates(ocp::DifferentiableDynamics& dynamics,
+                                 const ocp::TimeEnergyProblem& problem, double eps,
+                                 const Eigen::VectorXd& x, const Eigen::VectorXd& rate) {
+  const int nu = dynamics.control_dim();
+  Eigen::VectorXd a;
+  Eigen::MatrixXd fx, B;
+  dynamics.jacobians(x, Eigen::VectorXd::Zero(nu), a, fx, B);
+  const Eigen::MatrixXd BtB = B.transpose() * B;
+  Eigen::LDLT<Eigen::MatrixXd> normal(BtB);
+  if (normal.info() != Eigen::Success || !(normal.rcond() > 1e-12))
+    return Eigen::VectorXd::Zero(x.size());
+  Eigen::VectorXd u = normal.solve(B.transpose() * (rate - a));
+  u = u.cwiseMax(problem.control_lower).cwiseMin(problem.control_upper);
+  const Eigen::VectorXd sigma = -eps * problem.weight_vector(nu).cwiseProduct(u);
+  const Eigen::VectorXd lam = B * normal.solve(sigma);
+  return lam.allFinite() ? lam : Eigen::VectorXd::Zero(x.size());
+}
+
 bool trivial_transfer(const ocp::TimeEnergyProblem& problem, IndirectSolution& out) {
   if ((problem.final_state - problem.initial_state).norm() != 0.0) return false;
   out.status = Status::success;
@@ -284,21 +307,27 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
 
   IndirectSolution out;
   if (trivial_transfer(problem, out)) return out;
-  // First guess: straight line in the states, zero costates.
+  // First guess: straight line in the states; costates that make u* the control fitting the
+  // line best (zero for drift-free rest states, the holding torque under gravity).
   std::vector<double> mesh(options.initial_nodes);
   Eigen::MatrixXd y = Eigen::MatrixXd::Zero(2 * nx, options.initial_nodes);
   for (int i = 0; i < options.initial_nodes; ++i) {
     mesh[i] = static_cast<double>(i) / (options.initial_nodes - 1);
     y.col(i).head(nx) =
         problem.initial_state + mesh[i] * (problem.final_state - problem.initial_state);
+    y.col(i).tail(nx) =
+        fitting_costates(dynamics, problem, options.eps_start, y.col(i).head(nx),
+                         (problem.final_state - problem.initial_state) / options.final_time_guess);
   }
   Eigen::VectorXd p = Eigen::VectorXd::Constant(1, options.final_time_guess);
+  double eps = options.eps_start;
   {
     // Fixed-time start: states pinned at both ends make the zero-costate guess well posed.
     const bvp::BvpProblem fixed =
         pmp_boundary_value_problem(dynamics, problem, options.eps_start, options.final_time_guess);
-    const bvp::BvpSolution start =
-        bvp::solve_bvp(fixed, mesh, y, Eigen::VectorXd(0), options.collocation);
+    bvp::CollocationOptions permissive = options.collocation;  // zero costates: a far guess
+    permissive.stop_without_descent = false;
+    const bvp::BvpSolution start = bvp::solve_bvp(fixed, mesh, y, Eigen::VectorXd(0), permissive);
     out.log.push_back({options.eps_start, start.status == Status::success, options.final_time_guess,
                        static_cast<int>(start.mesh.size()), start.max_rms_residual,
                        "fixed-time start: " + start.message});
@@ -306,21 +335,41 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
     if (start.status == Status::success) {
       mesh = start.mesh;
       y = start.y;
+      // H is constant along the fixed-time solution, H = 1 + h0. Scaling eps and the costates by
+      // one factor c leaves u = clamp(-sigma / eps) and the costate equations unchanged and turns
+      // H into 1 + c h0: with c = -1 / h0 (h0 < 0) the same trajectory is an exact free-time
+      // solution at eps = c eps_start, T = final_time_guess. When that eps lies between eps_end
+      // and eps_start (T is then shorter than the optimum at eps_start), the continuation starts
+      // there instead of asking Newton to grow the costates by orders of magnitude.
+      PmpPoint end(dynamics, problem, options.eps_start);
+      const Eigen::VectorXd x1 = y.col(y.cols() - 1).head(nx), lam1 = y.col(y.cols() - 1).tail(nx);
+      end.evaluate(x1, lam1);
+      const double h0 = ocp::hamiltonian(options.eps_start, end.W, end.law.u, lam1, end.f) - 1.0;
+      const double scaled = options.eps_start / -h0;
+      if (options.scaled_start && h0 < 0.0 && std::isfinite(scaled) && scaled > options.eps_end &&
+          scaled <= options.eps_start) {
+        eps = scaled;
+        y.bottomRows(nx) *= -1.0 / h0;
+      }
     }
   }
-  const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, options.eps_start);
-  const bvp::BvpSolution s = bvp::solve_bvp(P, mesh, y, p, options.collocation);
+  // The first free-time step may still start far from its solution (when the scaling above does
+  // not apply): let Newton take its smallest steps there.
+  const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, eps);
+  bvp::CollocationOptions first = options.collocation;
+  first.stop_without_descent = false;
+  const bvp::BvpSolution s = bvp::solve_bvp(P, mesh, y, p, first);
   const bool ok = s.status == Status::success && s.p[0] > 0.0;
-  out.log.push_back({options.eps_start, ok, s.p.size() ? s.p[0] : 0.0,
-                     static_cast<int>(s.mesh.size()), s.max_rms_residual, s.message});
+  out.log.push_back({eps, ok, s.p.size() ? s.p[0] : 0.0, static_cast<int>(s.mesh.size()),
+                     s.max_rms_residual, s.message});
   if (options.progress) options.progress(out.log.back());
   out.bvp = s;
-  out.eps = options.eps_start;
+  out.eps = eps;
   out.final_time = s.p[0];
   if (!ok) {
     out.status = s.status == Status::success ? Status::not_converged : s.status;
-    out.message = "the first BVP (eps = " + std::to_string(options.eps_start) +
-                  ") failed: " + s.message + (s.status == Status::success ? " (T <= 0)" : "");
+    out.message = "the first BVP (eps = " + std::to_string(eps) + ") failed: " + s.message +
+                  (s.status == Status::success ? " (T <= 0)" : "");
     return out;
   }
   return continue_time_energy(dynamics, problem, out, options);

@@ -61,6 +61,7 @@ class PedroStudy {
     options.eps_start = settings_.eps_start;
     options.eps_end = eps_end;
     options.final_time_guess = 2.0;
+    options.scaled_start = false;  // the paper's path, eps_start -> eps_end, for T*(eps)
     options.collocation.tolerance = settings_.tolerance;
     options.collocation.max_nodes = settings_.max_nodes;
     if (settings_.progress)

@@ -145,6 +145,30 @@ TEST(TimeEnergySolver, WarmStartForAnotherBoundEqualsAFreshSolve) {
   EXPECT_THROW(solve_from_guess(dynamics, stronger, 1e-3, not_free_time), InvalidArgument);
 }
 
+// The scaled start: the fixed-time solution at T = 1.5 s is an exact free-time solution at the
+// eps whose optimum is 1.5 s; for the unconstrained unit move T^4 = 18 eps, so eps = 1.5^4 / 18.
+TEST(TimeEnergySolver, ScaledStartLandsOnTheClosedForm) {
+  DoubleIntegrator dynamics;
+  auto problem = unit_move();
+  problem.control_lower[0] = -100.0;
+  problem.control_upper[0] = 100.0;
+  ContinuationOptions options;
+  options.eps_start = 1.0;
+  options.eps_end = 0.1;
+  options.final_time_guess = 1.5;
+  const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  ASSERT_GE(s.log.size(), 2u);
+  EXPECT_NEAR(s.log[1].eps, std::pow(1.5, 4) / 18.0, 1e-6);
+  EXPECT_NEAR(s.log[1].final_time, 1.5, 1e-6);
+  EXPECT_NEAR(s.final_time, std::pow(18.0 * 0.1, 0.25), 1e-6);
+  options.scaled_start = false;  // the literal path from eps_start gives the same end point
+  const IndirectSolution literal = solve_time_energy(dynamics, problem, options);
+  ASSERT_EQ(literal.status, Status::success) << literal.message;
+  EXPECT_EQ(literal.log[1].eps, 1.0);
+  EXPECT_NEAR(literal.final_time, s.final_time, 1e-7);
+}
+
 TEST(TimeEnergySolver, TargetEqualToStartAndBadInput) {
   DoubleIntegrator dynamics;
   auto same = unit_move();

@@ -19,6 +19,10 @@ struct CollocationOptions {
   int max_newton_iterations = 10;  ///< per mesh
   int max_mesh_iterations = 40;    ///< refinement passes
   bool coarsen = true;             ///< merge pairs of intervals far below the tolerance, once
+  /// When the damped Newton step finds no decrease: true ends the solve at the last good iterate
+  /// (a cheap failure that lets a continuation shorten its step); false takes the smallest step
+  /// anyway and goes on, as solve_bvp does (slower to fail, sometimes recovers from a far guess).
+  bool stop_without_descent = true;
 };
 
 /// One pass over a mesh: Newton on the collocation equations, then the residual check.

@@ -28,6 +28,10 @@ struct ContinuationOptions {
   double max_factor = 0.98;  ///< continuation stops when a retry would need a larger factor
   int max_steps = 200;
   double final_time_guess = 1.0;  ///< [s], for the first BVP
+  /// Start the free-time continuation where the fixed-time start is already an exact free-time
+  /// solution: eps and the costates scaled together until H = 0 (see solve_time_energy). False
+  /// follows eps_start -> eps_end literally (as a paper's continuation does).
+  bool scaled_start = true;
   int initial_nodes = 41;
   bvp::CollocationOptions collocation{};
   /// Called after every attempt (eps, T, nodes, residual); empty for quiet.
@@ -58,9 +62,11 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
 
 /// Energy-perturbation continuation eps_start -> eps_end (paper 001), each step started from the
 /// previous solution. No costate guess is needed: the first step solves the fixed-time
-/// (T = final_time_guess) problem from states interpolated linearly and zero costates, whose
-/// solution then starts the free-time problem. Returns the last accepted solution with its
-/// continuation log; status success only when eps_end was reached.
+/// (T = final_time_guess) problem from states interpolated linearly and costates that make u* the
+/// control fitting that line best; its solution then starts the free-time problem, at the eps
+/// where it is one exactly when options.scaled_start (H = 1 + h0 is constant along it, and scaling
+/// eps and the costates by -1 / h0 leaves u* unchanged and makes H = 0). Returns the last accepted
+/// solution with its continuation log; status success only when eps_end was reached.
 IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
                                    const ocp::TimeEnergyProblem& problem,
                                    const ContinuationOptions& options = {});
