@@ -338,16 +338,16 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
       // H is constant along the fixed-time solution, H = 1 + h0. Scaling eps and the costates by
       // one factor c leaves u = clamp(-sigma / eps) and the costate equations unchanged and turns
       // H into 1 + c h0: with c = -1 / h0 (h0 < 0) the same trajectory is an exact free-time
-      // solution at eps = c eps_start, T = final_time_guess. When that eps lies between eps_end
-      // and eps_start (T is then shorter than the optimum at eps_start), the continuation starts
-      // there instead of asking Newton to grow the costates by orders of magnitude.
+      // solution at eps = c eps_start, T = final_time_guess (c < 1 when the guessed T is shorter
+      // than the optimum at eps_start). The continuation starts there instead of asking Newton to
+      // grow the costates by orders of magnitude.
       PmpPoint end(dynamics, problem, options.eps_start);
       const Eigen::VectorXd x1 = y.col(y.cols() - 1).head(nx), lam1 = y.col(y.cols() - 1).tail(nx);
       end.evaluate(x1, lam1);
       const double h0 = ocp::hamiltonian(options.eps_start, end.W, end.law.u, lam1, end.f) - 1.0;
       const double scaled = options.eps_start / -h0;
       if (options.scaled_start && h0 < 0.0 && std::isfinite(scaled) && scaled > options.eps_end &&
-          scaled <= options.eps_start) {
+          scaled < 1e6 * options.eps_start) {
         eps = scaled;
         y.bottomRows(nx) *= -1.0 / h0;
       }

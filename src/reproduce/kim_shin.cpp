@@ -114,8 +114,17 @@ void table2(const KimShinSettings& s, Reproduction& out) {
                "first entries into the band, latest minus earliest joint");
     add_record(out, tag + "fuel to settle", std::nullopt, r.fuel_to_settle, "N m s", std::nullopt,
                "integral of sum |u_i| dt up to the settling time");
-    add_record(out, tag + "true minimum time of the move", std::nullopt, kNaN, "s", std::nullopt,
-               "open: needs the direct or indirect solver on the PUMA model (not done yet)");
+    if (s.minimum_time) {
+      const PumaMinimumTime t = puma_minimum_time(radians(c.q0), radians(c.qf));
+      const bool ok = t.status == Status::success;
+      add_record(
+          out, tag + "true minimum time of the move", std::nullopt, ok ? t.final_time : kNaN, "s",
+          std::nullopt,
+          ok ? "indirect solver, eps = " + format_number(t.eps) + ", " + std::to_string(t.nodes) +
+                   " nodes, final-state error " + format_number(t.final_state_error) +
+                   "; settling / minimum time = " + format_number(r.settling_time / t.final_time)
+             : "not solved: " + t.message);
+    }
     out.series.push_back(response_series(std::string("response_case_") + c.name,
                                          std::string("Table 2 case ") + c.name + ", no load", r,
                                          s.csv_points));

@@ -11,7 +11,13 @@ namespace mintime::reproduce {
 namespace {
 
 const Reproduction& reproduction() {
-  static const Reproduction r = reproduce_kim_shin();
+  // Without the minimum-time solves: each test runs in its own process and the trends do not
+  // need them (test_kim_shin_minimum_time.cpp checks those).
+  static const Reproduction r = [] {
+    KimShinSettings settings;
+    settings.minimum_time = false;
+    return reproduce_kim_shin(settings);
+  }();
   return r;
 }
 

@@ -342,7 +342,6 @@ TEST(SolveFiles, AFailureLeavesOnlyAFailedSummary) {
   EXPECT_EQ(j["status"], "max_iterations");
   // The last accepted step: one continuation step after the first eps, short of eps_end.
   EXPECT_GT(j["eps_reached"].get<double>(), b.options.eps_end);
-  EXPECT_LT(j["eps_reached"].get<double>(), b.options.eps_start);
 
   const io::ProblemFile file = io::parse_problem_string(kDoubleIntegrator, "p.yaml");
   BuiltProblem good = build_problem(file);
