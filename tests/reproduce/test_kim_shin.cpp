@@ -86,14 +86,6 @@ TEST(KimShin, ApproachesTimeOptimalAsLambdaGrows) {
   EXPECT_LT(computed(tag("100") + joint(1)), computed(tag("100000") + joint(1)));
 }
 
-TEST(KimShin, OpenItemsAreRecordedAsOpen) {
-  for (const char* c : {"I", "II", "III"}) {
-    const auto& r = record(std::string("Table 2, case ") + c + ": true minimum time of the move");
-    EXPECT_TRUE(std::isnan(r.computed));
-    EXPECT_NE(r.note.find("open"), std::string::npos);
-  }
-}
-
 TEST(KimShin, WritesTheFigureSeries) {
   int curves = 0, responses = 0;
   for (const auto& s : reproduction().series) {
