@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """Paper 001's continuation side by side: `mintime solve` against scipy.integrate.solve_bvp.
 
-Usage: python3 bench/scipy_pedro.py MINTIME_BINARY [TOLERANCE] [MAX_NODES]
+Usage: python3 bench/scipy_pedro.py MINTIME_BINARY [TOLERANCE] [MAX_NODES] [FACTOR]
+
+With FACTOR (e.g. 0.8) scipy follows the geometric schedule eps_(k+1) = FACTOR eps_k from 10 to
+0.002 instead of mintime's accepted steps (scipy's undamped-acceptance Newton cannot take them).
 
 Both solve the same Pontryagin boundary value problem (the two-link DC-motor arm of paper 001 in
 the state (q, dq, i), rest to rest (0, 0) -> (45, 60) deg, |u| <= 12 V, rods, elbow motor at the
@@ -141,11 +144,16 @@ def main(argv):
     binary = argv[1]
     tolerance = float(argv[2]) if len(argv) > 2 else 1e-4
     max_nodes = int(argv[3]) if len(argv) > 3 else 5000
+    factor = float(argv[4]) if len(argv) > 4 else None
     with tempfile.TemporaryDirectory() as directory:
         summary, schedule, ours = run_mintime(binary, tolerance, max_nodes, directory)
     print(f"tolerance {tolerance:g}, eps schedule {', '.join(f'{e:.4g}' for e in schedule)}")
     print(f"mintime: T* = {summary['final_time']:.6f} s on {summary['nodes']} nodes, "
           f"solve {summary['solve_seconds']:.3f} s, wall {ours:.3f} s")
+    if factor is not None:
+        steps = int(np.ceil(np.log(schedule[-1] / schedule[0]) / np.log(factor)))
+        schedule = list(np.geomspace(schedule[0], schedule[-1], steps + 1))
+        print(f"scipy schedule: {len(schedule)} geometric steps")
     T, eps, theirs, message = run_scipy(schedule, tolerance, max_nodes)
     if T is None:
         print(f"scipy solve_bvp failed at eps = {eps:g} after {theirs:.1f} s: {message}")
