@@ -263,17 +263,23 @@ void validate(const BvpProblem& problem, const std::vector<double>& mesh, const 
 }
 
 /// Nodes to insert: one midpoint where the residual exceeds the tolerance, two (thirds) where it
-/// exceeds 100 tolerances. Returns the new mesh and the guess interpolated on it.
+/// exceeds 100 tolerances (bvp4c's rule). Near the end (`predictive`: Newton converged and every
+/// residual below 100 tolerances) an interval is instead split into as many parts as the
+/// residual's h^3 decay asks for (at most 4): the last few intervals, at the kinks of saturated
+/// controls, otherwise take one pass per halving. Returns the new mesh and the guess on it.
 void refine(const std::vector<double>& mesh, const Eigen::MatrixXd& y, const Eigen::MatrixXd& f,
-            const Eigen::VectorXd& rms, double tolerance, std::vector<double>& new_mesh,
-            Eigen::MatrixXd& new_y) {
+            const Eigen::VectorXd& rms, double tolerance, bool predictive,
+            std::vector<double>& new_mesh, Eigen::MatrixXd& new_y) {
   new_mesh.clear();
   std::vector<Eigen::VectorXd> columns;
   for (std::size_t i = 0; i + 1 < mesh.size(); ++i) {
     new_mesh.push_back(mesh[i]);
     columns.push_back(y.col(i));
     const HermiteSegment seg{mesh[i], mesh[i + 1]};
-    const int extra = rms[i] >= 100.0 * tolerance ? 2 : rms[i] > tolerance ? 1 : 0;
+    int extra = rms[i] >= 100.0 * tolerance ? 2 : rms[i] > tolerance ? 1 : 0;
+    if (predictive && extra > 0)
+      extra =
+          std::clamp(static_cast<int>(std::ceil(std::cbrt(2.0 * rms[i] / tolerance))), 2, 4) - 1;
     for (int e = 1; e <= extra; ++e) {
       const double x = mesh[i] + seg.length() * e / (extra + 1);
       new_mesh.push_back(x);
@@ -381,7 +387,9 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
     }
     std::vector<double> new_mesh;
     Eigen::MatrixXd new_y;
-    refine(mesh, y, s.yp, s.rms_residuals, options.tolerance, new_mesh, new_y);
+    const bool predictive =
+        newton_outcome.converged && s.max_rms_residual < 100.0 * options.tolerance;
+    refine(mesh, y, s.yp, s.rms_residuals, options.tolerance, predictive, new_mesh, new_y);
     if (static_cast<int>(new_mesh.size()) > options.max_nodes) {
       s.status = Status::mesh_limit;
       s.message = "the tolerance needs more than max_nodes = " + std::to_string(options.max_nodes) +
