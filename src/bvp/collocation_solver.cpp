@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "almost_block_diagonal.hpp"
 #include "mintime/core/error.hpp"
 #include "mintime/core/hermite.hpp"
 
@@ -73,13 +74,11 @@ class Collocation {
     F.tail(n + k) = bc;
   }
 
-  /// Sparse Jacobian of residuals() at the same point (call residuals() first). Every entry of
-  /// every block is stored, zero or not, so the pattern is the same on every call for this mesh
-  /// and the LU's symbolic analysis is done once per mesh.
-  const Sparse& jacobian(const Eigen::MatrixXd& y, const Eigen::VectorXd& p) {
-    entries.clear();
-    entries.reserve(
-        static_cast<std::size_t>((m - 1) * (2 * n * n + n * k) + (n + k) * (2 * n + k)));
+  /// The blocks of the Jacobian of residuals() at the same point (call residuals() first).
+  const detail::CollocationBlocks& jacobian(const Eigen::MatrixXd& y, const Eigen::VectorXd& p) {
+    blocks.n = n;
+    blocks.k = k;
+    blocks.m = m;
     J.resize(m, Eigen::MatrixXd(n, n));
     Jp.resize(m, Eigen::MatrixXd(n, k));
     // Callbacks may write only the non-zeros: hand them zeroed buffers.
@@ -88,31 +87,48 @@ class Collocation {
       Jp[i].setZero();
       P.rhs_jacobian(t[i], y.col(i), p, J[i], Jp[i]);
     }
+    blocks.A.resize(m - 1);
+    blocks.B.resize(m - 1);
+    blocks.C.resize(m - 1);
     Eigen::MatrixXd Jm(n, n), Jpm(n, k);
     const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
-    const auto add = [&](int row, int col, const Eigen::MatrixXd& block) {
-      for (int c = 0; c < block.cols(); ++c)
-        for (int r = 0; r < block.rows(); ++r) entries.emplace_back(row + r, col + c, block(r, c));
-    };
     for (int i = 0; i + 1 < m; ++i) {
       const double h = t[i + 1] - t[i];
       Jm.setZero();
       Jpm.setZero();
       P.rhs_jacobian(t[i] + 0.5 * h, y_mid.col(i), p, Jm, Jpm);
-      add(i * n, i * n, -I - h / 6.0 * (J[i] + 4.0 * Jm * (0.5 * I + h / 8.0 * J[i])));
-      add(i * n, (i + 1) * n, I - h / 6.0 * (4.0 * Jm * (0.5 * I - h / 8.0 * J[i + 1]) + J[i + 1]));
-      if (k > 0) {
-        const Eigen::MatrixXd dymid_dp = -h / 8.0 * (Jp[i + 1] - Jp[i]);
-        add(i * n, n * m, -h / 6.0 * (Jp[i] + 4.0 * (Jm * dymid_dp + Jpm) + Jp[i + 1]));
-      }
+      blocks.A[i] = -I - h / 6.0 * (J[i] + 4.0 * Jm * (0.5 * I + h / 8.0 * J[i]));
+      blocks.B[i] = I - h / 6.0 * (4.0 * Jm * (0.5 * I - h / 8.0 * J[i + 1]) + J[i + 1]);
+      const Eigen::MatrixXd dymid_dp = -h / 8.0 * (Jp[i + 1] - Jp[i]);
+      blocks.C[i] = -h / 6.0 * (Jp[i] + 4.0 * (Jm * dymid_dp + Jpm) + Jp[i + 1]);
     }
-    Eigen::MatrixXd Ba = Eigen::MatrixXd::Zero(n + k, n), Bb = Eigen::MatrixXd::Zero(n + k, n),
-                    Bp = Eigen::MatrixXd::Zero(n + k, k);
-    P.boundary_jacobian(y.col(0), y.col(m - 1), p, Ba, Bb, Bp);
+    blocks.Ba.setZero(n + k, n);
+    blocks.Bb.setZero(n + k, n);
+    blocks.Bp.setZero(n + k, k);
+    P.boundary_jacobian(y.col(0), y.col(m - 1), p, blocks.Ba, blocks.Bb, blocks.Bp);
+    return blocks;
+  }
+
+  /// jacobian()'s blocks as one sparse matrix. Every entry of every block is stored, zero or not,
+  /// so the pattern is the same on every call for this mesh and the sparse LU's symbolic analysis
+  /// is done once per mesh.
+  const Sparse& sparse_jacobian() {
+    entries.clear();
+    entries.reserve(
+        static_cast<std::size_t>((m - 1) * (2 * n * n + n * k) + (n + k) * (2 * n + k)));
+    const auto add = [&](int row, int col, const Eigen::MatrixXd& block) {
+      for (int c = 0; c < block.cols(); ++c)
+        for (int r = 0; r < block.rows(); ++r) entries.emplace_back(row + r, col + c, block(r, c));
+    };
+    for (int i = 0; i + 1 < m; ++i) {
+      add(i * n, i * n, blocks.A[i]);
+      add(i * n, (i + 1) * n, blocks.B[i]);
+      if (k > 0) add(i * n, n * m, blocks.C[i]);
+    }
     const int bc_row = (m - 1) * n;
-    add(bc_row, 0, Ba);
-    add(bc_row, (m - 1) * n, Bb);
-    if (k > 0) add(bc_row, n * m, Bp);
+    add(bc_row, 0, blocks.Ba);
+    add(bc_row, (m - 1) * n, blocks.Bb);
+    if (k > 0) add(bc_row, n * m, blocks.Bp);
     A.resize(unknowns(), unknowns());
     A.setFromTriplets(entries.begin(), entries.end());
     return A;
@@ -163,6 +179,7 @@ class Collocation {
   Eigen::MatrixXd f, y_mid, f_mid;
   std::vector<Eigen::Triplet<double>> entries;
   std::vector<Eigen::MatrixXd> J, Jp;  // rhs Jacobians at the nodes
+  detail::CollocationBlocks blocks;
   Sparse A;
 };
 
@@ -185,25 +202,37 @@ NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
   NewtonOutcome out;
   Eigen::VectorXd z = c.pack(y, p), F, step, next, z_new;
   c.residuals(y, p, F);
-  Eigen::SparseLU<Sparse> lu;
-  bool analysed = false;
+  // Separated boundary conditions (the usual case) use the block LU; others the sparse LU.
+  detail::AlmostBlockDiagonalLu blocks_lu;
+  Eigen::SparseLU<Sparse> sparse_lu;
+  bool structured = false, analysed = false;
+  const auto solve = [&](const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
+    if (structured)
+      blocks_lu.solve(rhs, x);
+    else
+      x = sparse_lu.solve(rhs);
+  };
   for (; out.iterations < options.max_newton_iterations; ++out.iterations) {
     if (c.newton_converged(F, options.tolerance, options.bc_tolerance)) {
       out.converged = true;
       break;
     }
-    const Sparse& J = c.jacobian(y, p);
-    if (!analysed) {
-      lu.analyzePattern(J);
-      analysed = true;
+    structured = blocks_lu.factorize(c.jacobian(y, p));
+    if (!structured) {
+      const Sparse& J = c.sparse_jacobian();
+      if (!analysed) {
+        sparse_lu.analyzePattern(J);
+        analysed = true;
+      }
+      sparse_lu.factorize(J);
+      if (sparse_lu.info() != Eigen::Success) {
+        ++out.factorisations;
+        out.singular = true;
+        return out;
+      }
     }
-    lu.factorize(J);
     ++out.factorisations;
-    if (lu.info() != Eigen::Success) {
-      out.singular = true;
-      return out;
-    }
-    step = lu.solve(-F);
+    solve(-F, step);
     if (!step.allFinite()) {
       out.singular = true;
       return out;
@@ -215,7 +244,7 @@ NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
       z_new = z + alpha * step;
       c.unpack(z_new, y, p);
       c.residuals(y, p, F);
-      next = lu.solve(-F);
+      solve(-F, next);
       descent = F.allFinite() && next.squaredNorm() < (1.0 - 2.0 * alpha * sigma) * cost;
       if (!descent) alpha *= tau;
     }

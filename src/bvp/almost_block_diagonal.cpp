@@ -1,0 +1,105 @@
+#include "almost_block_diagonal.hpp"
+
+#include <cmath>
+#include <utility>
+
+namespace mintime::bvp::detail {
+
+bool AlmostBlockDiagonalLu::factorize(const CollocationBlocks& b) {
+  n_ = b.n;
+  k_ = b.k;
+  m_ = b.m;
+  const int n = n_, k = k_, rows_bc = n + k, width = 2 * n + k;
+  left_rows_.clear();
+  right_rows_.clear();
+  for (int r = 0; r < rows_bc; ++r) {
+    const bool on_start = b.Ba.row(r).any(), on_end = b.Bb.row(r).any() || b.Bp.row(r).any();
+    if (on_start && on_end) return false;  // not separated
+    (on_start ? left_rows_ : right_rows_).push_back(r);
+  }
+  left_ = static_cast<int>(left_rows_.size());
+  if (left_ > n || m_ < 2) return false;
+  const int window_rows = left_ + n;
+  window_.resize(m_ - 1);
+  permutation_.resize(m_ - 1);
+  // Carry rows: columns [y_j | p]; they start as the left boundary rows.
+  Eigen::MatrixXd carry(left_, n + k);
+  for (int i = 0; i < left_; ++i) {
+    carry.row(i).head(n) = b.Ba.row(left_rows_[i]);
+    carry.row(i).tail(k) = b.Bp.row(left_rows_[i]);
+  }
+  for (int j = 0; j + 1 < m_; ++j) {
+    Eigen::MatrixXd& W = window_[j];
+    W.setZero(window_rows, width);
+    W.topLeftCorner(left_, n) = carry.leftCols(n);
+    W.topRightCorner(left_, k) = carry.rightCols(k);
+    W.block(left_, 0, n, n) = b.A[j];
+    W.block(left_, n, n, n) = b.B[j];
+    W.block(left_, 2 * n, n, k) = b.C[j];
+    std::vector<int>& perm = permutation_[j];
+    perm.resize(window_rows);
+    for (int r = 0; r < window_rows; ++r) perm[r] = r;
+    for (int c = 0; c < n; ++c) {
+      int pivot = c;
+      for (int r = c + 1; r < window_rows; ++r)
+        if (std::abs(W(r, c)) > std::abs(W(pivot, c))) pivot = r;
+      if (!(std::abs(W(pivot, c)) > 0.0)) return false;
+      if (pivot != c) {
+        W.row(c).swap(W.row(pivot));
+        std::swap(perm[c], perm[pivot]);
+      }
+      const int rest = width - c - 1;
+      for (int r = c + 1; r < window_rows; ++r) {
+        const double l = W(r, c) / W(c, c);
+        W(r, c) = l;
+        if (l != 0.0) W.row(r).tail(rest) -= l * W.row(c).tail(rest);
+      }
+    }
+    carry.leftCols(n) = W.bottomRows(left_).middleCols(n, n);
+    carry.rightCols(k) = W.bottomRows(left_).rightCols(k);
+  }
+  last_.resize(n + k, n + k);
+  last_.topRows(left_) = carry;
+  for (int i = 0; i < static_cast<int>(right_rows_.size()); ++i) {
+    last_.row(left_ + i).head(n) = b.Bb.row(right_rows_[i]);
+    last_.row(left_ + i).tail(k) = b.Bp.row(right_rows_[i]);
+  }
+  last_lu_.compute(last_);
+  const double rcond = last_lu_.rcond();
+  return std::isfinite(rcond) && rcond > 1e-15;
+}
+
+void AlmostBlockDiagonalLu::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) const {
+  const int n = n_, k = k_, m = m_, window_rows = left_ + n, bc_row = (m - 1) * n;
+  x.resize(n * m + k);
+  Eigen::VectorXd carry(left_), window(window_rows), permuted(window_rows);
+  for (int i = 0; i < left_; ++i) carry[i] = rhs[bc_row + left_rows_[i]];
+  // Forward: the pivot rows' right-hand sides go into x's y_j slots until back substitution.
+  for (int j = 0; j + 1 < m; ++j) {
+    const Eigen::MatrixXd& W = window_[j];
+    window.head(left_) = carry;
+    window.tail(n) = rhs.segment(j * n, n);
+    for (int r = 0; r < window_rows; ++r) permuted[r] = window[permutation_[j][r]];
+    for (int c = 0; c < n; ++c)
+      for (int r = c + 1; r < window_rows; ++r) permuted[r] -= W(r, c) * permuted[c];
+    x.segment(j * n, n) = permuted.head(n);
+    carry = permuted.tail(left_);
+  }
+  Eigen::VectorXd last(n + k);
+  last.head(left_) = carry;
+  for (int i = 0; i < static_cast<int>(right_rows_.size()); ++i)
+    last[left_ + i] = rhs[bc_row + right_rows_[i]];
+  const Eigen::VectorXd end = last_lu_.solve(last);
+  x.segment((m - 1) * n, n) = end.head(n);
+  x.tail(k) = end.tail(k);
+  for (int j = m - 2; j >= 0; --j) {
+    const Eigen::MatrixXd& W = window_[j];
+    Eigen::VectorXd v = x.segment(j * n, n) -
+                        W.topRows(n).middleCols(n, n) * x.segment((j + 1) * n, n) -
+                        W.topRows(n).rightCols(k) * x.tail(k);
+    W.topLeftCorner(n, n).triangularView<Eigen::Upper>().solveInPlace(v);
+    x.segment(j * n, n) = v;
+  }
+}
+
+}  // namespace mintime::bvp::detail

@@ -1,0 +1,128 @@
+// The block LU of the collocation Newton matrix against a dense LU of the same matrix, and the
+// solver's fallback to the sparse LU when the boundary conditions couple both ends.
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+#include <random>
+
+#include "bvp/almost_block_diagonal.hpp"
+#include "mintime/bvp/collocation_solver.hpp"
+
+namespace mintime::bvp {
+namespace {
+
+using detail::CollocationBlocks;
+
+Eigen::MatrixXd dense(const CollocationBlocks& b) {
+  const int n = b.n, k = b.k, m = b.m;
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n * m + k, n * m + k);
+  for (int i = 0; i + 1 < m; ++i) {
+    J.block(i * n, i * n, n, n) = b.A[i];
+    J.block(i * n, (i + 1) * n, n, n) = b.B[i];
+    J.block(i * n, n * m, n, k) = b.C[i];
+  }
+  const int r = (m - 1) * n;
+  J.block(r, 0, n + k, n) = b.Ba;
+  J.block(r, (m - 1) * n, n + k, n) = b.Bb;
+  J.block(r, n * m, n + k, k) = b.Bp;
+  return J;
+}
+
+// Collocation-like blocks (A ~ -I, B ~ I plus random parts of the size h J), separated boundary
+// rows in scrambled order, with a parameter; random right-hand sides (seed printed).
+TEST(AlmostBlockDiagonalLu, EqualsADenseLuOnRandomSeparatedSystems) {
+  const unsigned seed = 20261213;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> normal;
+  const auto random = [&](int r, int c) {
+    return Eigen::MatrixXd::NullaryExpr(r, c, [&] { return normal(rng); });
+  };
+  for (int trial = 0; trial < 20; ++trial) {
+    const int n = 2 + trial % 5, k = trial % 2, m = 3 + trial, left = 1 + trial % n;
+    CollocationBlocks b;
+    b.n = n;
+    b.k = k;
+    b.m = m;
+    const double h = 0.5;  // large enough that pivoting matters
+    for (int i = 0; i + 1 < m; ++i) {
+      b.A.push_back(-Eigen::MatrixXd::Identity(n, n) + h * random(n, n));
+      b.B.push_back(Eigen::MatrixXd::Identity(n, n) + h * random(n, n));
+      b.C.push_back(random(n, k));
+    }
+    b.Ba.setZero(n + k, n);
+    b.Bb.setZero(n + k, n);
+    b.Bp.setZero(n + k, k);
+    std::vector<int> order(n + k);  // left and right rows in scrambled order
+    for (int r = 0; r < n + k; ++r) order[r] = r;
+    std::shuffle(order.begin(), order.end(), rng);
+    for (int r = 0; r < n + k; ++r) {
+      const int row = order[r];
+      if (r < left) {
+        b.Ba.row(row) = random(1, n);
+      } else {
+        b.Bb.row(row) = random(1, n);
+        b.Bp.row(row) = random(1, k);
+      }
+    }
+    detail::AlmostBlockDiagonalLu lu;
+    ASSERT_TRUE(lu.factorize(b)) << "seed " << seed << " trial " << trial;
+    const Eigen::MatrixXd J = dense(b);
+    const Eigen::VectorXd rhs = random(n * m + k, 1);
+    Eigen::VectorXd x;
+    lu.solve(rhs, x);
+    const Eigen::VectorXd reference = J.partialPivLu().solve(rhs);
+    EXPECT_LT((x - reference).norm(), 1e-9 * (1.0 + reference.norm()))
+        << "seed " << seed << " trial " << trial;
+    EXPECT_LT((J * x - rhs).norm(), 1e-9 * (1.0 + rhs.norm()));
+  }
+}
+
+TEST(AlmostBlockDiagonalLu, RefusesCoupledBoundaryRowsAndSingularMatrices) {
+  CollocationBlocks b;
+  b.n = 1;
+  b.k = 0;
+  b.m = 3;
+  b.A.assign(2, Eigen::MatrixXd::Constant(1, 1, -1.0));
+  b.B.assign(2, Eigen::MatrixXd::Constant(1, 1, 1.0));
+  b.C.assign(2, Eigen::MatrixXd(1, 0));
+  b.Ba = Eigen::MatrixXd::Constant(1, 1, 1.0);
+  b.Bb = Eigen::MatrixXd::Constant(1, 1, 1.0);  // y(0) + y(1): not separated
+  b.Bp.resize(1, 0);
+  detail::AlmostBlockDiagonalLu lu;
+  EXPECT_FALSE(lu.factorize(b));
+  b.Bb.setZero();
+  b.Ba.setZero();  // a zero boundary row: singular
+  EXPECT_FALSE(lu.factorize(b));
+}
+
+// y' = y with y(0) + y(1) = 1 + e couples both ends: the solver falls back to the sparse LU and
+// still finds y = exp(t).
+TEST(CollocationSolver, NonSeparatedBoundaryConditionsStillSolve) {
+  BvpProblem P;
+  P.state_dim = 1;
+  P.rhs = [](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Eigen::VectorXd> f) {
+    f[0] = y[0];
+  };
+  P.rhs_jacobian = [](double, ConstVectorRef, ConstVectorRef, Eigen::Ref<Eigen::MatrixXd> J,
+                      Eigen::Ref<Eigen::MatrixXd>) { J(0, 0) = 1.0; };
+  P.boundary = [](ConstVectorRef ya, ConstVectorRef yb, ConstVectorRef,
+                  Eigen::Ref<Eigen::VectorXd> r) { r[0] = ya[0] + yb[0] - 1.0 - std::exp(1.0); };
+  P.boundary_jacobian = [](ConstVectorRef, ConstVectorRef, ConstVectorRef,
+                           Eigen::Ref<Eigen::MatrixXd> A, Eigen::Ref<Eigen::MatrixXd> B,
+                           Eigen::Ref<Eigen::MatrixXd>) {
+    A(0, 0) = 1.0;
+    B(0, 0) = 1.0;
+  };
+  std::vector<double> mesh(11);
+  for (int i = 0; i < 11; ++i) mesh[i] = i / 10.0;
+  const BvpSolution s = solve_bvp(P, mesh, Eigen::MatrixXd::Zero(1, 11), Eigen::VectorXd(0));
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  for (std::size_t i = 0; i < s.mesh.size(); ++i)
+    EXPECT_NEAR(s.y(0, i), std::exp(s.mesh[i]), 1e-6);
+}
+
+}  // namespace
+}  // namespace mintime::bvp
