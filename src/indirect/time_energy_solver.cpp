@@ -28,8 +28,8 @@ class PmpPoint {
   void evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& lam, bool second_order = false) {
     // The system is control-affine: fu does not depend on u, so u* comes first.
     dyn.input_matrix(x, fu);
-    sigma = fu.transpose() * lam;
-    law = ocp::minimise_hamiltonian(sigma, eps, W, lower, upper);
+    sigma.noalias() = fu.transpose() * lam;
+    ocp::minimise_hamiltonian(sigma, eps, W, lower, upper, law);
     if (second_order)
       dyn.second_order(x, law.u, lam, f, fx, fu, gradient, H);
     else
@@ -45,6 +45,9 @@ class PmpPoint {
   ocp::ControlLaw law;
   Eigen::VectorXd gradient;
   Eigen::MatrixXd H;  ///< Hessian of lam' f over (x, u)
+  // Buffers of the BVP callbacks, reused from point to point.
+  Eigen::VectorXd x, lam;
+  Eigen::MatrixXd du_dx, du_dlam;
 };
 
 }  // namespace
@@ -66,31 +69,37 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
   };
   P.rhs = [point, nx, final_time](double, bvp::ConstVectorRef y, bvp::ConstVectorRef p,
                                   Eigen::Ref<Eigen::VectorXd> dy) {
-    const Eigen::VectorXd x = y.head(nx), lam = y.tail(nx);
-    point->evaluate(x, lam);
+    point->x = y.head(nx);
+    point->lam = y.tail(nx);
+    point->evaluate(point->x, point->lam);
     const double T = final_time(p);
     dy.head(nx) = T * point->f;
-    dy.tail(nx) = -T * (point->fx.transpose() * lam);
+    dy.tail(nx).noalias() = -T * (point->fx.transpose() * point->lam);
   };
   P.rhs_jacobian = [point, nx, nu, final_time, free_time](
                        double, bvp::ConstVectorRef y, bvp::ConstVectorRef p,
                        Eigen::Ref<Eigen::MatrixXd> J, Eigen::Ref<Eigen::MatrixXd> Jp) {
-    const Eigen::VectorXd x = y.head(nx), lam = y.tail(nx);
-    point->evaluate(x, lam, true);
+    point->x = y.head(nx);
+    point->lam = y.tail(nx);
+    point->evaluate(point->x, point->lam, true);
     const Eigen::MatrixXd& H = point->H;
-    const Eigen::MatrixXd Hxx = H.topLeftCorner(nx, nx), Hxu = H.topRightCorner(nx, nu);
-    const Eigen::MatrixXd Hux = H.bottomLeftCorner(nu, nx);
+    const auto Hxx = H.topLeftCorner(nx, nx), Hxu = H.topRightCorner(nx, nu);
+    const auto Hux = H.bottomLeftCorner(nu, nx);
     const auto D = point->law.du_dsigma.asDiagonal();
-    const Eigen::MatrixXd du_dx = D * Hux;  // sigma = fu' lam depends on x
-    const Eigen::MatrixXd du_dlam = D * point->fu.transpose();
+    point->du_dx.noalias() = D * Hux;  // sigma = fu' lam depends on x
+    point->du_dlam.noalias() = D * point->fu.transpose();
     const double T = final_time(p);
-    J.topLeftCorner(nx, nx) = T * (point->fx + point->fu * du_dx);
-    J.topRightCorner(nx, nx) = T * (point->fu * du_dlam);
-    J.bottomLeftCorner(nx, nx) = -T * (Hxx + Hxu * du_dx);
-    J.bottomRightCorner(nx, nx) = -T * (point->fx.transpose() + Hxu * du_dlam);
+    J.topLeftCorner(nx, nx) = point->fx;
+    J.topLeftCorner(nx, nx).noalias() += point->fu * point->du_dx;
+    J.topRightCorner(nx, nx).noalias() = point->fu * point->du_dlam;
+    J.bottomLeftCorner(nx, nx) = -Hxx;
+    J.bottomLeftCorner(nx, nx).noalias() -= Hxu * point->du_dx;
+    J.bottomRightCorner(nx, nx) = -point->fx.transpose();
+    J.bottomRightCorner(nx, nx).noalias() -= Hxu * point->du_dlam;
+    J *= T;
     if (free_time) {
       Jp.col(0).head(nx) = point->f;
-      Jp.col(0).tail(nx) = -(point->fx.transpose() * lam);
+      Jp.col(0).tail(nx).noalias() = -(point->fx.transpose() * point->lam);
     }
   };
   const Eigen::VectorXd x0 = problem.initial_state, xf = problem.final_state;

@@ -26,10 +26,12 @@ Eigen::VectorXd TimeEnergyProblem::weight_vector(int nu) const {
   return weights.size() ? weights : Eigen::VectorXd::Ones(nu);
 }
 
-ControlLaw minimise_hamiltonian(const Eigen::VectorXd& sigma, double eps, const Eigen::VectorXd& W,
-                                const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+void minimise_hamiltonian(const Eigen::VectorXd& sigma, double eps, const Eigen::VectorXd& W,
+                          const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                          ControlLaw& law) {
   const Eigen::Index nu = sigma.size();
-  ControlLaw law{Eigen::VectorXd(nu), Eigen::VectorXd::Zero(nu)};
+  law.u.resize(nu);
+  law.du_dsigma.setZero(nu);
   for (Eigen::Index j = 0; j < nu; ++j) {
     if (eps > 0.0) {
       const double free = -sigma[j] / (eps * W[j]);
@@ -41,6 +43,12 @@ ControlLaw minimise_hamiltonian(const Eigen::VectorXd& sigma, double eps, const 
                                   : 0.5 * (lower[j] + upper[j]);
     }
   }
+}
+
+ControlLaw minimise_hamiltonian(const Eigen::VectorXd& sigma, double eps, const Eigen::VectorXd& W,
+                                const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+  ControlLaw law;
+  minimise_hamiltonian(sigma, eps, W, lower, upper, law);
   return law;
 }
 

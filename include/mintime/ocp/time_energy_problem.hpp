@@ -33,6 +33,10 @@ struct ControlLaw {
 ControlLaw minimise_hamiltonian(const Eigen::VectorXd& sigma, double eps,
                                 const Eigen::VectorXd& weights, const Eigen::VectorXd& lower,
                                 const Eigen::VectorXd& upper);
+/// The same into `law`, reusing its storage (no allocation once sized).
+void minimise_hamiltonian(const Eigen::VectorXd& sigma, double eps, const Eigen::VectorXd& weights,
+                          const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                          ControlLaw& law);
 
 /// H = 1 + (eps/2) u'Wu + lam' f.
 double hamiltonian(double eps, const Eigen::VectorXd& weights, const Eigen::VectorXd& u,
