@@ -16,8 +16,12 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     throw IoError("cannot write " + path.string() + ": directory " + dir.string() +
                   " does not exist");
   std::random_device seed;
-  const fs::path temporary =
-      dir / ("." + path.filename().string() + ".tmp" + std::to_string(seed()));
+  // Appended piece by piece: "." + string trips a GCC 12 -Wrestrict false positive.
+  std::string name = ".";
+  name += path.filename().string();
+  name += ".tmp";
+  name += std::to_string(seed());
+  const fs::path temporary = dir / name;
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw IoError("cannot create " + temporary.string());

@@ -15,6 +15,7 @@ struct ArmDerivatives::Impl {
   Eigen::VectorXd gain;     // B
   Eigen::MatrixXd A;        // da/dz, n x (nx + nu)
   Eigen::VectorXd f;
+  Eigen::VectorXd a, column;  // highest derivative at (x, u); scratch for the M_eff solves
 
   explicit Impl(ArmDynamics m)
       : model(std::move(m)),
@@ -37,7 +38,7 @@ struct ArmDerivatives::Impl {
   void implicit_jacobian(const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
     model.dynamics(data, x, u, f);
     const int n = this->n(), nm = this->nm(), nz = nx() + nu();
-    const Eigen::VectorXd a = f.segment(a_row(), n);
+    a = f.segment(a_row(), n);
     A.setZero(n, nz);
     if (model.form() == ArmStateForm::voltage_jerk) {
       Eigen::MatrixXd Rm;
@@ -62,7 +63,7 @@ struct ArmDerivatives::Impl {
       A.setConstant(std::numeric_limits<double>::quiet_NaN());
       return;
     }
-    Eigen::VectorXd column(n);
+    column.resize(n);
     for (int c = 0; c < nz; ++c) {
       column = A.col(c);
       factor.solve_in_place(column);
