@@ -116,7 +116,7 @@ TEST(Puma600, GravityTorquesMatchAHandComputation) {
   for (double payload : {0.0, 2.25}) {
     const SerialChain puma = puma600_three_joints(payload);
     SerialChainData<double> data(puma);
-    for (const Eigen::Vector3d q :
+    for (const Eigen::Vector3d& q :
          {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.785, -0.524, 2.618),
           Eigen::Vector3d(0.0, -1.047, 3.665), Eigen::Vector3d(1.0, 0.3, -0.7)}) {
       Eigen::Vector3d hand;

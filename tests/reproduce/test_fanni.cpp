@@ -135,7 +135,9 @@ TEST(Fanni, EveryPublishedNumberIsReported) {
   int published = 0;
   for (const auto& r : reproduction().records) {
     if (r.published) ++published;
-    if (r.tolerance) EXPECT_TRUE(r.published.has_value()) << r.quantity;
+    if (r.tolerance) {
+      EXPECT_TRUE(r.published.has_value()) << r.quantity;
+    }
   }
   EXPECT_GE(published, 45);
   EXPECT_FALSE(reproduction().series.empty());
