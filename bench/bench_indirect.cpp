@@ -4,11 +4,9 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <numbers>
 
 #include "mintime/indirect/time_energy_solver.hpp"
-#include "mintime/models/arm_derivatives.hpp"
-#include "mintime/models/presets.hpp"
+#include "support/pedro_move.hpp"
 
 namespace {
 
@@ -16,17 +14,8 @@ using namespace mintime;
 
 void BM_PedroContinuation(benchmark::State& state) {
   const double tolerance = std::pow(10.0, -static_cast<double>(state.range(0)));
-  const auto arm = models::pedro_two_link_arm();
-  ocp::DynamicsAdapter<models::ArmDerivatives> dynamics(models::ArmDerivatives(
-      models::ArmDynamics(arm.chain, arm.motors, models::ArmStateForm::voltage_current, true)));
-  const double deg = std::numbers::pi / 180.0;
-  Eigen::VectorXd target = Eigen::VectorXd::Zero(6);
-  target.head(2) << 45 * deg, 60 * deg;
-  const ocp::TimeEnergyProblem problem{Eigen::VectorXd::Zero(6),
-                                       target,
-                                       Eigen::VectorXd::Constant(2, -12.0),
-                                       Eigen::VectorXd::Constant(2, 12.0),
-                                       {}};
+  auto dynamics = testing::pedro_dynamics();
+  const ocp::TimeEnergyProblem problem = testing::pedro_move();
   indirect::ContinuationOptions options;
   options.final_time_guess = 2.0;
   options.collocation.tolerance = tolerance;

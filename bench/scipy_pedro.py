@@ -116,7 +116,7 @@ solver: {{tolerance: {tolerance}, max_nodes: {max_nodes}, initial_nodes: 41, fin
     with open(os.path.join(out, "summary.json")) as f:
         summary = json.load(f)
     schedule = [step["eps"] for step in summary["continuation"]
-                if step["accepted"] and not step["message"].startswith("fixed-time")]
+                if step["accepted"] and not step["fixed_time"]]
     return summary, schedule, wall
 
 

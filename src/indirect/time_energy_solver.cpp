@@ -206,6 +206,25 @@ Eigen::VectorXd fitting_costates(ocp::DifferentiableDynamics& dynamics,
   return lam.allFinite() ? lam : Eigen::VectorXd::Zero(x.size());
 }
 
+/// A free-time PMP solution: converged, with T > 0.
+bool accepted(const bvp::BvpSolution& s) {
+  return s.status == Status::success && s.p.size() == 1 && s.p[0] > 0.0;
+}
+
+/// The status of a BVP that was not accepted (T <= 0 counts as not converged).
+Status failure_status(const bvp::BvpSolution& s) {
+  return s.status == Status::success ? Status::not_converged : s.status;
+}
+
+ContinuationStep step_of(double eps, const bvp::BvpSolution& s) {
+  return {eps,
+          accepted(s),
+          s.p.size() ? s.p[0] : 0.0,
+          static_cast<int>(s.mesh.size()),
+          s.max_rms_residual,
+          s.message + (s.status == Status::success && !accepted(s) ? " (T <= 0)" : "")};
+}
+
 bool trivial_transfer(const ocp::TimeEnergyProblem& problem, IndirectSolution& out) {
   if ((problem.final_state - problem.initial_state).norm() != 0.0) return false;
   out.status = Status::success;
@@ -227,15 +246,12 @@ IndirectSolution solve_from_guess(ocp::DifferentiableDynamics& dynamics,
         "solve_from_guess: expected a free-time PMP solution (2 nx rows, one parameter T)");
   const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, eps);
   out.bvp = bvp::solve_bvp(P, guess.mesh, guess.y, guess.p, collocation);
-  const bool ok = out.bvp.status == Status::success && out.bvp.p[0] > 0.0;
+  const bool ok = accepted(out.bvp);
   out.eps = eps;
   out.final_time = out.bvp.p[0];
-  out.log.push_back({eps, ok, out.final_time, static_cast<int>(out.bvp.mesh.size()),
-                     out.bvp.max_rms_residual, out.bvp.message});
-  out.status = ok ? Status::success
-                  : (out.bvp.status == Status::success ? Status::not_converged : out.bvp.status);
-  out.message = ok ? out.bvp.message : "the BVP from the guess failed: " + out.bvp.message;
-  if (out.bvp.status == Status::success && !ok) out.message += " (T <= 0)";
+  out.log.push_back(step_of(eps, out.bvp));
+  out.status = ok ? Status::success : failure_status(out.bvp);
+  out.message = ok ? out.bvp.message : "the BVP from the guess failed: " + out.log.back().message;
   fill_from_bvp(dynamics, problem, out);
   return out;
 }
@@ -262,16 +278,9 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
     if (previous) secant_predictor(*previous, out.eps, out.bvp, eps, y_guess, p_guess);
     const bvp::BvpSolution s =
         bvp::solve_bvp(P, out.bvp.mesh, y_guess, p_guess, options.collocation);
-    const bool ok = s.status == Status::success && s.p[0] > 0.0;
-    const ContinuationStep record{eps,
-                                  ok,
-                                  s.p.size() ? s.p[0] : 0.0,
-                                  static_cast<int>(s.mesh.size()),
-                                  s.max_rms_residual,
-                                  s.message};
-    out.log.push_back(record);
-    if (options.progress) options.progress(record);
-    if (ok) {
+    out.log.push_back(step_of(eps, s));
+    if (options.progress) options.progress(out.log.back());
+    if (out.log.back().accepted) {
       previous.emplace(out.eps, std::move(out.bvp));
       out.bvp = s;
       out.eps = eps;
@@ -320,26 +329,26 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
   // line best (zero for drift-free rest states, the holding torque under gravity).
   std::vector<double> mesh(options.initial_nodes);
   Eigen::MatrixXd y = Eigen::MatrixXd::Zero(2 * nx, options.initial_nodes);
+  const Eigen::VectorXd move = problem.final_state - problem.initial_state;
   for (int i = 0; i < options.initial_nodes; ++i) {
     mesh[i] = static_cast<double>(i) / (options.initial_nodes - 1);
-    y.col(i).head(nx) =
-        problem.initial_state + mesh[i] * (problem.final_state - problem.initial_state);
-    y.col(i).tail(nx) =
-        fitting_costates(dynamics, problem, options.eps_start, y.col(i).head(nx),
-                         (problem.final_state - problem.initial_state) / options.final_time_guess);
+    y.col(i).head(nx) = problem.initial_state + mesh[i] * move;
+    y.col(i).tail(nx) = fitting_costates(dynamics, problem, options.eps_start, y.col(i).head(nx),
+                                         move / options.final_time_guess);
   }
+  // The guess-free start is far from its solutions: let Newton take its smallest steps there.
+  bvp::CollocationOptions permissive = options.collocation;
+  permissive.stop_without_descent = false;
   Eigen::VectorXd p = Eigen::VectorXd::Constant(1, options.final_time_guess);
   double eps = options.eps_start;
   {
-    // Fixed-time start: states pinned at both ends make the zero-costate guess well posed.
+    // Fixed-time start: states pinned at both ends make the guess well posed.
     const bvp::BvpProblem fixed =
         pmp_boundary_value_problem(dynamics, problem, options.eps_start, options.final_time_guess);
-    bvp::CollocationOptions permissive = options.collocation;  // zero costates: a far guess
-    permissive.stop_without_descent = false;
     const bvp::BvpSolution start = bvp::solve_bvp(fixed, mesh, y, Eigen::VectorXd(0), permissive);
     out.log.push_back({options.eps_start, start.status == Status::success, options.final_time_guess,
                        static_cast<int>(start.mesh.size()), start.max_rms_residual,
-                       "fixed-time start: " + start.message});
+                       "fixed-time start: " + start.message, true});
     if (options.progress) options.progress(out.log.back());
     if (start.status == Status::success) {
       mesh = start.mesh;
@@ -362,23 +371,17 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
       }
     }
   }
-  // The first free-time step may still start far from its solution (when the scaling above does
-  // not apply): let Newton take its smallest steps there.
+  // The first free-time step (still far from its solution when the scaling does not apply).
   const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, eps);
-  bvp::CollocationOptions first = options.collocation;
-  first.stop_without_descent = false;
-  const bvp::BvpSolution s = bvp::solve_bvp(P, mesh, y, p, first);
-  const bool ok = s.status == Status::success && s.p[0] > 0.0;
-  out.log.push_back({eps, ok, s.p.size() ? s.p[0] : 0.0, static_cast<int>(s.mesh.size()),
-                     s.max_rms_residual, s.message});
+  out.bvp = bvp::solve_bvp(P, mesh, y, p, permissive);
+  out.log.push_back(step_of(eps, out.bvp));
   if (options.progress) options.progress(out.log.back());
-  out.bvp = s;
   out.eps = eps;
-  out.final_time = s.p[0];
-  if (!ok) {
-    out.status = s.status == Status::success ? Status::not_converged : s.status;
-    out.message = "the first BVP (eps = " + std::to_string(eps) + ") failed: " + s.message +
-                  (s.status == Status::success ? " (T <= 0)" : "");
+  out.final_time = out.bvp.p[0];
+  if (!out.log.back().accepted) {
+    out.status = failure_status(out.bvp);
+    out.message =
+        "the first BVP (eps = " + std::to_string(eps) + ") failed: " + out.log.back().message;
     return out;
   }
   return continue_time_energy(dynamics, problem, out, options);

@@ -255,7 +255,7 @@ Reproduction reproduce_pedro(const PedroSettings& settings) {
     bool monotone = true;
     double previous = std::numeric_limits<double>::infinity();
     for (const auto& step : deeper.log) {
-      if (!step.accepted || step.message.rfind("fixed-time", 0) == 0) continue;
+      if (!step.accepted || step.fixed_time) continue;
       table.add_row({step.eps, step.final_time});
       monotone = monotone && step.final_time < previous;
       previous = step.final_time;

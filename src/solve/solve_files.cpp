@@ -179,6 +179,7 @@ std::string summary_json(const io::ProblemFile& f, const BuiltProblem& built,
                    {"final_time", num(step.final_time)},
                    {"nodes", step.nodes},
                    {"max_rms_residual", num(step.max_rms_residual)},
+                   {"fixed_time", step.fixed_time},
                    {"message", step.message}});
   j["continuation"] = log;
   j["problem"] = problem_json(f, built);
@@ -209,10 +210,9 @@ io::CsvTable continuation_table(const SolveOutcome& outcome) {
   io::CsvTable table;
   table.columns = {"eps", "accepted", "final_time", "nodes", "max_rms_residual", "fixed_time"};
   for (const auto& step : outcome.solution.log) {
-    // The continuation starts with a fixed-time problem (T = final_time_guess, not a result).
-    const bool fixed = step.message.rfind("fixed-time", 0) == 0;
     table.add_row({step.eps, step.accepted ? 1.0 : 0.0, step.final_time,
-                   static_cast<double>(step.nodes), step.max_rms_residual, fixed ? 1.0 : 0.0});
+                   static_cast<double>(step.nodes), step.max_rms_residual,
+                   step.fixed_time ? 1.0 : 0.0});
   }
   return table;
 }

@@ -2,28 +2,16 @@
 // must pass its own independent checks and T must fall monotonically as eps falls (label "slow").
 #include <gtest/gtest.h>
 
-#include <numbers>
-
 #include "mintime/indirect/solution_checks.hpp"
 #include "mintime/indirect/time_energy_solver.hpp"
-#include "mintime/models/arm_derivatives.hpp"
-#include "mintime/models/presets.hpp"
+#include "support/pedro_move.hpp"
 
 namespace mintime::indirect {
 namespace {
 
 TEST(PedroArmIndirect, ContinuationSolutionsCheckThemselves) {
-  const auto arm = models::pedro_two_link_arm();
-  ocp::DynamicsAdapter<models::ArmDerivatives> dynamics(models::ArmDerivatives(
-      models::ArmDynamics(arm.chain, arm.motors, models::ArmStateForm::voltage_current, true)));
-  const double deg = std::numbers::pi / 180.0;
-  Eigen::VectorXd target = Eigen::VectorXd::Zero(6);
-  target.head(2) << 45 * deg, 60 * deg;
-  const ocp::TimeEnergyProblem problem{Eigen::VectorXd::Zero(6),
-                                       target,
-                                       arm.motors[0].voltage_min * Eigen::VectorXd::Ones(2),
-                                       arm.motors[0].voltage_max * Eigen::VectorXd::Ones(2),
-                                       {}};
+  auto dynamics = testing::pedro_dynamics();
+  const ocp::TimeEnergyProblem problem = testing::pedro_move();
   ContinuationOptions options;
   options.eps_end = 0.01;
   options.final_time_guess = 2.0;
@@ -32,7 +20,7 @@ TEST(PedroArmIndirect, ContinuationSolutionsCheckThemselves) {
   ASSERT_EQ(s.status, Status::success) << s.message;
   double previous = 1e9;
   for (const auto& step : s.log) {
-    if (!step.accepted || step.message.rfind("fixed-time", 0) == 0) continue;
+    if (!step.accepted || step.fixed_time) continue;
     EXPECT_LT(step.final_time, previous) << "eps " << step.eps;
     previous = step.final_time;
   }
@@ -48,17 +36,9 @@ TEST(PedroArmIndirect, ContinuationSolutionsCheckThemselves) {
 // motion, so their optima must agree: two models, two derivative engines (nested AD for the jerk
 // form, the tangent recursion for the current form), one T*.
 TEST(PedroArmIndirect, JerkAndCurrentFormsReachTheSameOptimum) {
-  const auto arm = models::pedro_two_link_arm();
-  const double deg = std::numbers::pi / 180.0;
-  const auto solve = [&](models::ArmStateForm form) {
-    ocp::DynamicsAdapter<models::ArmDerivatives> dynamics(
-        models::ArmDerivatives(models::ArmDynamics(arm.chain, arm.motors, form, true)));
-    Eigen::VectorXd target = Eigen::VectorXd::Zero(6);
-    target.head(2) << 45 * deg, 60 * deg;
-    const ocp::TimeEnergyProblem problem{Eigen::VectorXd::Zero(6), target,
-                                         Eigen::VectorXd::Constant(2, -12.0),
-                                         Eigen::VectorXd::Constant(2, 12.0),
-                                         {}};
+  const auto solve = [](models::ArmStateForm form) {
+    auto dynamics = testing::pedro_dynamics(form);
+    const ocp::TimeEnergyProblem problem = testing::pedro_move();
     ContinuationOptions options;
     options.eps_end = 0.002;
     options.final_time_guess = 2.0;

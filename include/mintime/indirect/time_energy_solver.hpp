@@ -17,6 +17,7 @@ struct ContinuationStep {
   int nodes;
   double max_rms_residual;
   std::string message;
+  bool fixed_time = false;  ///< the fixed-time start (T = final_time_guess, not a result)
 };
 
 struct ContinuationOptions {
