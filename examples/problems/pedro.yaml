@@ -11,5 +11,5 @@ bounds: {lower: [-12, -12], upper: [12, 12]}   # motor voltages [V]; the paper g
 start: {q: [0, 0], dq: [0, 0]}                 # currents default to the holding currents (0)
 target: {q: [45, 60], dq: [0, 0]}
 cost: {type: time_energy, eps_start: 10, eps_end: 0.002, weights: [1, 1]}
-solver: {tolerance: 1e-4, max_nodes: 5000, initial_nodes: 41, final_time_guess: 2.0}
+solver: {tolerance: 1e-5, max_nodes: 5000, initial_nodes: 41, final_time_guess: 2.0}
 output: {directory: results/pedro, plots: true}

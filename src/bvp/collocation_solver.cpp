@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "almost_block_diagonal.hpp"
@@ -18,6 +19,9 @@ void BvpProblem::validate() const {
   if (!rhs || !rhs_jacobian || !boundary || !boundary_jacobian)
     throw InvalidArgument(
         "BvpProblem: rhs, rhs_jacobian, boundary and boundary_jacobian are all required");
+  if (switching_dim < 0) throw InvalidArgument("BvpProblem.switching_dim: expected >= 0");
+  if (switching_dim > 0 && !switching)
+    throw InvalidArgument("BvpProblem: switching_dim > 0 needs a switching function");
 }
 
 Trajectory BvpSolution::trajectory() const {
@@ -291,29 +295,111 @@ void validate(const BvpProblem& problem, const std::vector<double>& mesh, const 
     throw InvalidArgument("CollocationOptions: iteration limits must be > 0");
 }
 
+/// An interval this short relative to its position holds nodes a few rounding errors apart, and
+/// its residual estimate is rounding noise: splitting it further cannot help.
+bool below_rounding(const HermiteSegment& seg) {
+  return seg.length() < 1e-10 * std::max(std::abs(seg.t0), std::abs(seg.t1));
+}
+
+/// Where the switching functions change sign on one interval of the C1 cubic: each root by the
+/// Illinois variant of regula falsi on g along the cubic, sorted, without near-duplicates.
+class SwitchingRoots {
+ public:
+  SwitchingRoots(const BvpProblem& problem, const Eigen::VectorXd& p)
+      : P(problem), p(p), gx(problem.switching_dim) {}
+
+  bool enabled() const { return P.switching_dim > 0; }
+
+  /// g at every node of the mesh.
+  void at_nodes(const std::vector<double>& mesh, const Eigen::MatrixXd& y) {
+    g.resize(P.switching_dim, y.cols());
+    for (Eigen::Index i = 0; i < y.cols(); ++i) P.switching(mesh[i], y.col(i), p, g.col(i));
+  }
+
+  /// Roots inside (t0, t1), at least 1 % of the interval from its ends and from each other.
+  const std::vector<double>& inside(const HermiteSegment& seg, int i, const Eigen::MatrixXd& y,
+                                    const Eigen::MatrixXd& f) {
+    roots.clear();
+    const double h = seg.length(), gap = 1e-2 * h;
+    for (int c = 0; c < P.switching_dim; ++c) {
+      double a = seg.t0, b = seg.t1, ga = g(c, i), gb = g(c, i + 1);
+      if (!(ga * gb < 0.0)) continue;
+      int side = 0;
+      for (int it = 0; it < 30 && b - a > 1e-6 * h; ++it) {
+        const double x = (a * gb - b * ga) / (gb - ga);
+        P.switching(x, seg.value(x, y.col(i), f.col(i), y.col(i + 1), f.col(i + 1)), p, gx);
+        const double gc = gx[c];
+        if (gc == 0.0) {
+          a = b = x;
+          break;
+        }
+        if (gc * ga < 0.0) {
+          b = x;
+          gb = gc;
+          if (side == -1) ga *= 0.5;
+          side = -1;
+        } else {
+          a = x;
+          ga = gc;
+          if (side == 1) gb *= 0.5;
+          side = 1;
+        }
+      }
+      const double root = 0.5 * (a + b);
+      // The root and two close neighbours: the next Newton solve moves the kink a little, and it
+      // should stay inside a short interval.
+      for (double x : {root - 0.05 * h, root, root + 0.05 * h})
+        if (x > seg.t0 + gap && x < seg.t1 - gap) roots.push_back(x);
+    }
+    std::sort(roots.begin(), roots.end());
+    roots.erase(
+        std::unique(roots.begin(), roots.end(), [gap](double l, double r) { return r - l < gap; }),
+        roots.end());
+    return roots;
+  }
+
+ private:
+  const BvpProblem& P;
+  const Eigen::VectorXd& p;
+  Eigen::MatrixXd g;
+  Eigen::VectorXd gx;
+  std::vector<double> roots;
+};
+
 /// Nodes to insert: one midpoint where the residual exceeds the tolerance, two (thirds) where it
 /// exceeds 100 tolerances (bvp4c's rule). Near the end (`predictive`: Newton converged and every
 /// residual below 100 tolerances) an interval is instead split into as many parts as the
-/// residual's h^3 decay asks for (at most 4): the last few intervals, at the kinks of saturated
-/// controls, otherwise take one pass per halving. Returns the new mesh and the guess on it.
-void refine(const std::vector<double>& mesh, const Eigen::MatrixXd& y, const Eigen::MatrixXd& f,
-            const Eigen::VectorXd& rms, double tolerance, bool predictive,
-            std::vector<double>& new_mesh, Eigen::MatrixXd& new_y) {
+/// residual's h^3 decay asks for (at most 4). An interval where a switching function changes sign
+/// gets a node at each sign change instead: past the kink both parts are smooth again. Returns the
+/// new mesh and the guess on it.
+void refine(const BvpProblem& problem, const std::vector<double>& mesh, const Eigen::MatrixXd& y,
+            const Eigen::MatrixXd& f, const Eigen::VectorXd& p, const Eigen::VectorXd& rms,
+            double tolerance, bool predictive, std::vector<double>& new_mesh,
+            Eigen::MatrixXd& new_y) {
+  SwitchingRoots switching(problem, p);
+  if (switching.enabled()) switching.at_nodes(mesh, y);
   new_mesh.clear();
   std::vector<Eigen::VectorXd> columns;
+  const auto insert = [&](const HermiteSegment& seg, std::size_t i, double x) {
+    new_mesh.push_back(x);
+    columns.push_back(seg.value(x, y.col(i), f.col(i), y.col(i + 1), f.col(i + 1)));
+  };
   for (std::size_t i = 0; i + 1 < mesh.size(); ++i) {
     new_mesh.push_back(mesh[i]);
     columns.push_back(y.col(i));
+    if (!(rms[i] > tolerance)) continue;
     const HermiteSegment seg{mesh[i], mesh[i + 1]};
-    int extra = rms[i] >= 100.0 * tolerance ? 2 : rms[i] > tolerance ? 1 : 0;
-    if (predictive && extra > 0)
+    if (below_rounding(seg)) continue;
+    if (switching.enabled()) {
+      const std::vector<double>& kinks = switching.inside(seg, static_cast<int>(i), y, f);
+      for (double x : kinks) insert(seg, i, x);
+      if (!kinks.empty()) continue;
+    }
+    int extra = rms[i] >= 100.0 * tolerance ? 2 : 1;
+    if (predictive)
       extra =
           std::clamp(static_cast<int>(std::ceil(std::cbrt(2.0 * rms[i] / tolerance))), 2, 4) - 1;
-    for (int e = 1; e <= extra; ++e) {
-      const double x = mesh[i] + seg.length() * e / (extra + 1);
-      new_mesh.push_back(x);
-      columns.push_back(seg.value(x, y.col(i), f.col(i), y.col(i + 1), f.col(i + 1)));
-    }
+    for (int e = 1; e <= extra; ++e) insert(seg, i, mesh[i] + seg.length() * e / (extra + 1));
   }
   new_mesh.push_back(mesh.back());
   columns.push_back(y.col(y.cols() - 1));
@@ -348,15 +434,28 @@ bool coarsen(std::vector<double>& mesh, Eigen::MatrixXd& y, const Eigen::VectorX
   return true;
 }
 
+std::string converged_message(const BvpSolution& s) {
+  std::ostringstream message;
+  message.precision(3);
+  message << "converged: max RMS residual " << s.max_rms_residual << " on " << s.mesh.size()
+          << " nodes";
+  return message.str();
+}
+
 }  // namespace
 
-constexpr double kFarResidual = 1.0;  // relative RMS residual: the iterate is no approximation
+constexpr double kFarResidual = 1.0;
+constexpr int kStallPasses = 6;  // relative RMS residual: the iterate is no approximation
 
 BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen::MatrixXd y,
                       Eigen::VectorXd p, const CollocationOptions& options) {
   validate(problem, mesh, y, p, options);
   BvpSolution s;
-  bool coarsened = false;
+  // The converged solution before coarsening: if the coarser mesh misses the tolerance, it is the
+  // answer (refining the coarsened mesh again would only cost passes).
+  std::optional<BvpSolution> before_coarsening;
+  double best_rms = std::numeric_limits<double>::infinity();
+  int best_pass = 0;
   for (int pass = 0; pass < options.max_mesh_iterations; ++pass) {
     Collocation c(problem, mesh);
     const NewtonOutcome newton_outcome = newton(c, y, p, options);
@@ -374,6 +473,14 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
                                                      : std::numeric_limits<double>::quiet_NaN();
     s.log.push_back({static_cast<int>(mesh.size()), newton_outcome.iterations,
                      newton_outcome.converged, s.max_rms_residual, s.bc_residual});
+    const bool met =
+        s.max_rms_residual <= options.tolerance && s.bc_residual <= options.bc_tolerance;
+    if (before_coarsening && !met) {
+      before_coarsening->newton_iterations = s.newton_iterations;
+      before_coarsening->jacobian_evaluations = s.jacobian_evaluations;
+      before_coarsening->log = s.log;
+      return *before_coarsening;
+    }
     if (newton_outcome.singular || !y.allFinite() || !p.allFinite() ||
         !s.rms_residuals.allFinite()) {
       s.status = Status::numerical_failure;
@@ -393,19 +500,18 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
     }
     // As in solve_bvp: the residual of the continuous solution decides, not Newton's own stopping
     // test (which can stall at round-off or at the kinks of saturated controls).
-    if (s.max_rms_residual <= options.tolerance && s.bc_residual <= options.bc_tolerance) {
+    if (met) {
       const bool last_pass = pass + 1 == options.max_mesh_iterations;
-      if (options.coarsen && !coarsened && !last_pass &&
-          coarsen(mesh, y, s.rms_residuals, options.tolerance)) {
-        coarsened = true;
-        continue;
+      if (options.coarsen && !before_coarsening && !last_pass) {
+        before_coarsening = s;
+        if (coarsen(mesh, y, s.rms_residuals, options.tolerance)) {
+          before_coarsening->status = Status::success;
+          before_coarsening->message = converged_message(s);
+          continue;
+        }
       }
       s.status = Status::success;
-      std::ostringstream message;
-      message.precision(3);
-      message << "converged: max RMS residual " << s.max_rms_residual << " on " << mesh.size()
-              << " nodes";
-      s.message = message.str();
+      s.message = converged_message(s);
       return s;
     }
     if (!(s.max_rms_residual > options.tolerance)) {  // residual fine, boundary conditions not met
@@ -418,7 +524,29 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
     Eigen::MatrixXd new_y;
     const bool predictive =
         newton_outcome.converged && s.max_rms_residual < 100.0 * options.tolerance;
-    refine(mesh, y, s.yp, s.rms_residuals, options.tolerance, predictive, new_mesh, new_y);
+    refine(problem, mesh, y, s.yp, p, s.rms_residuals, options.tolerance, predictive, new_mesh,
+           new_y);
+    if (new_mesh.size() == mesh.size()) {
+      s.status = Status::not_converged;
+      s.message =
+          "the tolerance cannot be met in double precision: every interval that misses it "
+          "is already shorter than 1e-10 of its position (max RMS residual " +
+          std::to_string(s.max_rms_residual) + ")";
+      return s;
+    }
+    // bvp4c refines until the node cap; a residual that has not halved in several passes is held
+    // up by something refinement does not fix (rounding, a moving discontinuity).
+    if (s.max_rms_residual < 0.5 * best_rms) {
+      best_rms = s.max_rms_residual;
+      best_pass = pass;
+    } else if (pass - best_pass >= kStallPasses) {
+      s.status = Status::not_converged;
+      s.message = "mesh refinement stalled: the max RMS residual (" +
+                  std::to_string(s.max_rms_residual) + ") has not halved in " +
+                  std::to_string(kStallPasses) + " passes, on " + std::to_string(mesh.size()) +
+                  " nodes";
+      return s;
+    }
     if (static_cast<int>(new_mesh.size()) > options.max_nodes) {
       s.status = Status::mesh_limit;
       s.message = "the tolerance needs more than max_nodes = " + std::to_string(options.max_nodes) +

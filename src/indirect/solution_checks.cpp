@@ -87,4 +87,24 @@ SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
   return checks;
 }
 
+double saturated_time_share(const ocp::TimeEnergyProblem& problem, const IndirectSolution& s,
+                            double margin) {
+  const std::vector<double>& t = s.bvp.mesh;
+  if (t.size() < 2 || s.controls.cols() != static_cast<Eigen::Index>(t.size()))
+    throw InvalidArgument("saturated_time_share: the solution has no controls on its mesh");
+  const Eigen::VectorXd band = margin * (problem.control_upper - problem.control_lower);
+  const auto saturated = [&](std::size_t i) {
+    const auto u = s.controls.col(static_cast<Eigen::Index>(i)).array();
+    return ((u <= (problem.control_lower + band).array()) ||
+            (u >= (problem.control_upper - band).array()))
+                   .all()
+               ? 1.0
+               : 0.0;
+  };
+  double share = 0.0;
+  for (std::size_t i = 0; i + 1 < t.size(); ++i)
+    share += 0.5 * (t[i + 1] - t[i]) * (saturated(i) + saturated(i + 1));
+  return share / (t.back() - t.front());
+}
+
 }  // namespace mintime::indirect

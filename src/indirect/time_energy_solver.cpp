@@ -102,6 +102,20 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
       Jp.col(0).tail(nx).noalias() = -(point->fx.transpose() * point->lam);
     }
   };
+  // The unclamped minimiser minus each bound: u* has a kink where one of them changes sign.
+  P.switching_dim = 2 * nu;
+  P.switching = [point, nx, nu](double, bvp::ConstVectorRef y, bvp::ConstVectorRef,
+                                Eigen::Ref<Eigen::VectorXd> g) {
+    point->x = y.head(nx);
+    point->lam = y.tail(nx);
+    point->dyn.input_matrix(point->x, point->fu);
+    point->sigma.noalias() = point->fu.transpose() * point->lam;
+    for (int j = 0; j < nu; ++j) {
+      const double free = -point->sigma[j] / (point->eps * point->W[j]);
+      g[j] = free - point->lower[j];
+      g[nu + j] = free - point->upper[j];
+    }
+  };
   const Eigen::VectorXd x0 = problem.initial_state, xf = problem.final_state;
   P.boundary = [point, nx, x0, xf, free_time](bvp::ConstVectorRef ya, bvp::ConstVectorRef yb,
                                               bvp::ConstVectorRef, Eigen::Ref<Eigen::VectorXd> r) {
@@ -206,6 +220,14 @@ Eigen::VectorXd fitting_costates(ocp::DifferentiableDynamics& dynamics,
   return lam.allFinite() ? lam : Eigen::VectorXd::Zero(x.size());
 }
 
+/// The collocation options of a step: the final one at options.collocation's tolerance, those
+/// before it at the intermediate tolerance.
+bvp::CollocationOptions collocation_at(const ContinuationOptions& options, bool last) {
+  bvp::CollocationOptions c = options.collocation;
+  if (!last) c.tolerance = std::max(c.tolerance, options.intermediate_tolerance);
+  return c;
+}
+
 /// A free-time PMP solution: converged, with T > 0.
 bool accepted(const bvp::BvpSolution& s) {
   return s.status == Status::success && s.p.size() == 1 && s.p[0] > 0.0;
@@ -276,8 +298,8 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
     Eigen::MatrixXd y_guess = out.bvp.y;
     Eigen::VectorXd p_guess = out.bvp.p;
     if (previous) secant_predictor(*previous, out.eps, out.bvp, eps, y_guess, p_guess);
-    const bvp::BvpSolution s =
-        bvp::solve_bvp(P, out.bvp.mesh, y_guess, p_guess, options.collocation);
+    const bvp::BvpSolution s = bvp::solve_bvp(P, out.bvp.mesh, y_guess, p_guess,
+                                              collocation_at(options, eps <= options.eps_end));
     out.log.push_back(step_of(eps, s));
     if (options.progress) options.progress(out.log.back());
     if (out.log.back().accepted) {
@@ -287,7 +309,9 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
       out.final_time = s.p[0];
       factor = std::max(options.min_factor, factor * factor);
     } else {
-      factor = std::sqrt(factor);
+      // A shorter step; where eps_end clamps it, shorter until it is a different eps at all.
+      do factor = std::sqrt(factor);
+      while (factor <= options.max_factor && std::max(options.eps_end, out.eps * factor) <= eps);
       if (factor > options.max_factor) break;
     }
     eps = std::max(options.eps_end, out.eps * factor);
@@ -337,7 +361,7 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
                                          move / options.final_time_guess);
   }
   // The guess-free start is far from its solutions: let Newton take its smallest steps there.
-  bvp::CollocationOptions permissive = options.collocation;
+  bvp::CollocationOptions permissive = collocation_at(options, false);
   permissive.stop_without_descent = false;
   Eigen::VectorXd p = Eigen::VectorXd::Constant(1, options.final_time_guess);
   double eps = options.eps_start;
@@ -373,7 +397,9 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
   }
   // The first free-time step (still far from its solution when the scaling does not apply).
   const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, eps);
-  out.bvp = bvp::solve_bvp(P, mesh, y, p, permissive);
+  bvp::CollocationOptions first = collocation_at(options, eps <= options.eps_end);
+  first.stop_without_descent = false;
+  out.bvp = bvp::solve_bvp(P, mesh, y, p, first);
   out.log.push_back(step_of(eps, out.bvp));
   if (options.progress) options.progress(out.log.back());
   out.eps = eps;

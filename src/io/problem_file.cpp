@@ -547,13 +547,20 @@ void cost_section(Parser& p, const Entry& e) {
 void solver_section(Parser& p, const Entry& e) {
   ProblemSolver& s = p.out().solver;
   const Map m(p, e,
-              {"tolerance", "bc_tolerance", "max_nodes", "initial_nodes", "max_newton_iterations",
-               "max_mesh_iterations", "final_time_guess", "max_steps", "eps_factor",
-               "min_eps_factor", "max_eps_factor"});
+              {"tolerance", "intermediate_tolerance", "bc_tolerance", "max_nodes", "initial_nodes",
+               "max_newton_iterations", "max_mesh_iterations", "final_time_guess", "max_steps",
+               "eps_factor", "min_eps_factor", "max_eps_factor"});
   if (m.has("tolerance"))
     s.tolerance = in_range(p, m.get("tolerance"), 1e-13, 0.1,
                            "a relative residual: below 1e-13 rounding errors prevent it, above "
                            "0.1 it means nothing");
+  if (m.has("intermediate_tolerance")) {
+    const Entry& e = m.get("intermediate_tolerance");
+    s.intermediate_tolerance = any_number(p, e);
+    if (!(s.intermediate_tolerance == 0.0 ||
+          (s.intermediate_tolerance >= 1e-13 && s.intermediate_tolerance <= 0.1)))
+      p.fail(e, "0 (every step at tolerance) or a relative residual in [1e-13, 0.1]");
+  }
   if (m.has("bc_tolerance"))
     s.bc_tolerance =
         in_range(p, m.get("bc_tolerance"), 1e-14, 1e-3, "below 1e-14 rounding errors prevent it");

@@ -1,5 +1,3 @@
-#include <algorithm>
-
 #include "mintime/indirect/solution_checks.hpp"
 #include "mintime/indirect/time_energy_solver.hpp"
 #include "mintime/models/arm_derivatives.hpp"
@@ -36,11 +34,7 @@ PumaMinimumTime puma_minimum_time(const Eigen::VectorXd& q0, const Eigen::Vector
   const indirect::SolutionChecks checks = indirect::check_solution(dynamics, problem, s);
   out.final_state_error = checks.final_state_error;
   out.max_abs_hamiltonian = checks.max_abs_hamiltonian;
-  int saturated = 0;
-  for (Eigen::Index i = 0; i < s.controls.cols(); ++i)
-    saturated += (s.controls.col(i).cwiseAbs().array() > 0.99 * bound.array()).all() ? 1 : 0;
-  out.saturated_share =
-      static_cast<double>(saturated) / std::max<Eigen::Index>(1, s.controls.cols());
+  out.saturated_share = indirect::saturated_time_share(problem, s);
   return out;
 }
 

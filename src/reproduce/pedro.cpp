@@ -63,6 +63,7 @@ class PedroStudy {
     options.final_time_guess = 2.0;
     options.scaled_start = false;  // the paper's path, eps_start -> eps_end, for T*(eps)
     options.collocation.tolerance = settings_.tolerance;
+    options.intermediate_tolerance = 0.0;  // every T(eps) on the way is a result (Fig. T*(eps))
     options.collocation.max_nodes = settings_.max_nodes;
     if (settings_.progress)
       options.progress = [this](const indirect::ContinuationStep& step) {
@@ -272,13 +273,10 @@ Reproduction reproduce_pedro(const PedroSettings& settings) {
     out.records.push_back({"T* falls monotonically as eps falls (1 = yes)", std::nullopt,
                            monotone ? 1.0 : 0.0, "-", std::nullopt,
                            "over every accepted continuation step"});
-    double saturated = 0.0;
-    for (Eigen::Index i = 0; i < deeper.controls.cols(); ++i)
-      if ((deeper.controls.col(i).cwiseAbs().array() > 0.99 * base.bound).all()) saturated += 1.0;
     out.records.push_back(
-        {"share of nodes with both voltages within 1 % of the bound", std::nullopt,
-         100.0 * saturated / std::max<Eigen::Index>(1, deeper.controls.cols()), "%", std::nullopt,
-         "at the smallest eps: the controls approach bang-bang"});
+        {"share of the time with both voltages within 1 % of the bound", std::nullopt,
+         100.0 * indirect::saturated_time_share(study.problem(base.bound), deeper), "%",
+         std::nullopt, "at the smallest eps: the controls approach bang-bang"});
   }
   return out;
 }

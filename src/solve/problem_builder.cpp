@@ -322,6 +322,7 @@ BuiltProblem build_problem(const io::ProblemFile& f) {
   o.final_time_guess = f.solver.final_time_guess;
   o.initial_nodes = f.solver.initial_nodes;
   o.collocation.tolerance = f.solver.tolerance;
+  o.intermediate_tolerance = f.solver.intermediate_tolerance;
   o.collocation.bc_tolerance = f.solver.bc_tolerance;
   o.collocation.max_nodes = f.solver.max_nodes;
   o.collocation.max_newton_iterations = f.solver.max_newton_iterations;

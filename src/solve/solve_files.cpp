@@ -123,6 +123,7 @@ Json problem_json(const io::ProblemFile& f, const BuiltProblem& built) {
       {"eps_end", o.eps_end},
       {"weights", vec(built.problem.weight_vector(static_cast<int>(built.controls.size())))}};
   j["solver"] = {{"tolerance", o.collocation.tolerance},
+                 {"intermediate_tolerance", o.intermediate_tolerance},
                  {"bc_tolerance", o.collocation.bc_tolerance},
                  {"max_nodes", o.collocation.max_nodes},
                  {"initial_nodes", o.initial_nodes},

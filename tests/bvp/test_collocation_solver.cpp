@@ -2,6 +2,7 @@
 
 #include <boost/math/tools/roots.hpp>
 #include <cmath>
+#include <iostream>
 #include <numbers>
 
 #include "mintime/bvp/collocation_solver.hpp"
@@ -203,6 +204,68 @@ TEST(CollocationSolver, ConvergedOnTheLastPassIsASuccess) {
   EXPECT_EQ(s.status, Status::success) << s.message;
 }
 
+// y' = min(y, 1), y(2) = 3 - ln 2: y = e^t / 2 until it reaches 1 at t = ln 2, then 1 + t - ln 2.
+// f has a kink where y = 1, which the boundary condition at the far end places.
+BvpProblem saturating_growth(bool with_switching) {
+  BvpProblem P;
+  P.state_dim = 1;
+  P.rhs = [](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Vec> f) {
+    f[0] = std::min(y[0], 1.0);
+  };
+  P.rhs_jacobian = [](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Mat> J,
+                      Eigen::Ref<Mat>) { J(0, 0) = y[0] < 1.0 ? 1.0 : 0.0; };
+  P.boundary = [](ConstVectorRef, ConstVectorRef yb, ConstVectorRef, Eigen::Ref<Vec> r) {
+    r[0] = yb[0] - (3.0 - std::log(2.0));
+  };
+  P.boundary_jacobian = [](ConstVectorRef, ConstVectorRef, ConstVectorRef, Eigen::Ref<Mat> A,
+                           Eigen::Ref<Mat> B, Eigen::Ref<Mat>) {
+    A(0, 0) = 0.0;
+    B(0, 0) = 1.0;
+  };
+  if (with_switching) {
+    P.switching_dim = 1;
+    P.switching = [](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Vec> g) {
+      g[0] = y[0] - 1.0;
+    };
+  }
+  return P;
+}
+
+double saturating_growth_error(const BvpSolution& s) {
+  const Trajectory tr = s.trajectory();
+  const double kink = std::log(2.0);
+  double worst = 0.0;
+  for (double t = 0.0; t <= 2.0; t += 1e-4) {
+    const double exact = t < kink ? 0.5 * std::exp(t) : 1.0 + t - kink;
+    worst = std::max(worst, std::abs(tr.state(t)[0] - exact));
+  }
+  return worst;
+}
+
+// A node at the sign change of the switching function restores the smooth-case accuracy on both
+// sides of the kink; without it the kink's interval is halved pass after pass.
+TEST(CollocationSolver, NodesAtSwitchingsReplaceRepeatedHalving) {
+  const auto mesh = uniform_mesh(0.0, 2.0, 5);
+  Mat guess(1, 5);
+  for (int i = 0; i < 5; ++i) guess(0, i) = 0.5 + mesh[i];
+  CollocationOptions options;
+  options.tolerance = 1e-8;
+  const BvpSolution plain = solve_bvp(saturating_growth(false), mesh, guess, Vec(0), options);
+  const BvpSolution kinks = solve_bvp(saturating_growth(true), mesh, guess, Vec(0), options);
+  ASSERT_EQ(plain.status, Status::success) << plain.message;
+  ASSERT_EQ(kinks.status, Status::success) << kinks.message;
+  EXPECT_LT(saturating_growth_error(plain), 1e-7);
+  EXPECT_LT(saturating_growth_error(kinks), 1e-7);
+  double nearest = 1.0;
+  for (double t : kinks.mesh) nearest = std::min(nearest, std::abs(t - std::log(2.0)));
+  EXPECT_LT(nearest, 1e-6);
+  EXPECT_LT(kinks.mesh.size(), plain.mesh.size());
+  EXPECT_LE(2 * kinks.log.size(), plain.log.size());
+  std::cout << "nodes " << plain.mesh.size() << " -> " << kinks.mesh.size() << ", passes "
+            << plain.log.size() << " -> " << kinks.log.size() << ", nearest node to the kink "
+            << nearest << "\n";
+}
+
 TEST(CollocationSolver, RejectsBadInput) {
   const auto mesh = uniform_mesh(0.0, 1.0, 5);
   EXPECT_THROW(solve_bvp(harmonic(), mesh, Mat::Zero(3, 5), Vec(0)), InvalidArgument);
@@ -220,6 +283,9 @@ TEST(CollocationSolver, RejectsBadInput) {
   BvpProblem incomplete = harmonic();
   incomplete.boundary_jacobian = nullptr;
   EXPECT_THROW(solve_bvp(incomplete, mesh, Mat::Zero(2, 5), Vec(0)), InvalidArgument);
+  BvpProblem no_switching = harmonic();
+  no_switching.switching_dim = 1;  // without a switching function
+  EXPECT_THROW(solve_bvp(no_switching, mesh, Mat::Zero(2, 5), Vec(0)), InvalidArgument);
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ TEST(PedroArmIndirect, ContinuationSolutionsCheckThemselves) {
   ContinuationOptions options;
   options.eps_end = 0.01;
   options.final_time_guess = 2.0;
-  options.collocation.tolerance = 1e-4;
+  options.collocation.tolerance = 1e-5;  // at 1e-4 |H| reaches about 5e-6
   const IndirectSolution s = solve_time_energy(dynamics, problem, options);
   ASSERT_EQ(s.status, Status::success) << s.message;
   double previous = 1e9;
@@ -30,6 +30,36 @@ TEST(PedroArmIndirect, ContinuationSolutionsCheckThemselves) {
   EXPECT_LT(checks.max_minimum_condition_violation, 1e-9);
   // The controls saturate somewhere (eps is small enough to press against the 12 V bound).
   EXPECT_NEAR(s.controls.cwiseAbs().maxCoeff(), 12.0, 1e-9);
+}
+
+// Steps before eps_end are solved at intermediate_tolerance, the last at the requested one: the
+// same optimum as with every step at the requested tolerance, on smaller meshes on the way.
+TEST(PedroArmIndirect, IntermediateStepsAtTheLooserTolerance) {
+  auto dynamics = testing::pedro_dynamics();
+  const ocp::TimeEnergyProblem problem = testing::pedro_move();
+  ContinuationOptions options;
+  options.eps_end = 0.01;
+  options.final_time_guess = 2.0;
+  options.collocation.tolerance = 1e-5;
+  options.intermediate_tolerance = 0.0;
+  const IndirectSolution tight = solve_time_energy(dynamics, problem, options);
+  options.intermediate_tolerance = 1e-2;
+  const IndirectSolution loose = solve_time_energy(dynamics, problem, options);
+  ASSERT_EQ(tight.status, Status::success) << tight.message;
+  ASSERT_EQ(loose.status, Status::success) << loose.message;
+  EXPECT_NEAR(loose.final_time, tight.final_time, 1e-6 * tight.final_time);
+  EXPECT_LE(loose.bvp.max_rms_residual, 1e-5);
+  const auto nodes_on_the_way = [](const IndirectSolution& s, double tolerance) {
+    long nodes = 0;
+    for (std::size_t k = 0; k + 1 < s.log.size(); ++k) {
+      if (s.log[k].accepted) {
+        EXPECT_LE(s.log[k].max_rms_residual, tolerance) << s.log[k].eps;
+      }
+      nodes += s.log[k].nodes;
+    }
+    return nodes;
+  };
+  EXPECT_LT(2 * nodes_on_the_way(loose, 1e-2), nodes_on_the_way(tight, 1e-5));
 }
 
 // The paper's own third-order state (q, dq, ddq) and the current form (q, dq, i) describe the same

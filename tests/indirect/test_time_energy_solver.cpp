@@ -82,6 +82,43 @@ TEST(TimeEnergySolver, SolutionsPassTheirChecks) {
   EXPECT_LT(checks.max_minimum_condition_violation, 1e-12);
 }
 
+// The BVP's switching functions (the unclamped minimiser of H minus each bound) change sign exactly
+// where u* = argmin H reaches or leaves a bound.
+TEST(TimeEnergySolver, SwitchingFunctionsMarkTheSaturations) {
+  DoubleIntegrator dynamics;
+  ContinuationOptions options;
+  options.eps_start = 1.0;
+  options.eps_end = 1e-2;
+  options.final_time_guess = 3.0;
+  const auto problem = unit_move();
+  const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, s.eps);
+  ASSERT_EQ(P.switching_dim, 2);
+  Eigen::VectorXd g(2);
+  int saturated = 0;
+  for (Eigen::Index i = 0; i < s.controls.cols(); ++i) {
+    P.switching(s.bvp.mesh[i], s.bvp.y.col(i), s.bvp.p, g);
+    const double u = s.controls(0, i);
+    EXPECT_EQ(g[0] <= 0.0, u <= -1.0) << "node " << i;  // at the lower bound
+    EXPECT_EQ(g[1] >= 0.0, u >= 1.0) << "node " << i;   // at the upper bound
+    saturated += std::abs(u) >= 1.0;
+  }
+  EXPECT_GT(saturated, 0);
+  EXPECT_LT(saturated, s.controls.cols());
+}
+
+// Trapezoidal time share on a hand-made solution: saturated on [0, 0.5], half of [0.5, 1].
+TEST(TimeEnergySolver, SaturatedTimeShareIsTrapezoidalInTime) {
+  IndirectSolution s;
+  s.bvp.mesh = {0.0, 0.5, 1.0};
+  s.controls = Eigen::RowVector3d(1.0, -0.996, 0.2);  // within 0.5 % of the range, then inside
+  EXPECT_DOUBLE_EQ(saturated_time_share(unit_move(), s), 0.75);
+  EXPECT_DOUBLE_EQ(saturated_time_share(unit_move(), s, 1e-3), 0.25);
+  s.controls.resize(1, 2);
+  EXPECT_THROW(saturated_time_share(unit_move(), s), InvalidArgument);
+}
+
 // The eps = 1 problem has a closed form when the bounds are not active: u linear in t, and H = 0
 // gives T; check T against the unconstrained solution of min T + 1/2 int u^2 for a unit move.
 TEST(TimeEnergySolver, UnconstrainedEnergyTimeClosedForm) {

@@ -196,6 +196,13 @@ TEST(ProblemFile, UnreachableTolerance) {
   expect_error(di_with(7, "solver: {tolerance: 2}"), 7, "solver.tolerance", "0.1");
   expect_error(di_with(7, "solver: {tolerance: 0}"), 7, "solver.tolerance");
   expect_error(di_with(7, "solver: {bc_tolerance: 1e-20}"), 7, "solver.bc_tolerance");
+  expect_error(di_with(7, "solver: {intermediate_tolerance: 0.5}"), 7,
+               "solver.intermediate_tolerance", "[1e-13, 0.1]");
+  expect_error(di_with(7, "solver: {intermediate_tolerance: -1e-3}"), 7,
+               "solver.intermediate_tolerance");
+  EXPECT_EQ(parse_problem_string(di_with(7, "solver: {intermediate_tolerance: 0}"), "p.yaml")
+                .solver.intermediate_tolerance,
+            0.0);
 }
 
 TEST(ProblemFile, NonPhysicalParameters) {

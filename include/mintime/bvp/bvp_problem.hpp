@@ -30,8 +30,16 @@ struct BvpProblem {
                      Eigen::Ref<Eigen::MatrixXd> d_ya, Eigen::Ref<Eigen::MatrixXd> d_yb,
                      Eigen::Ref<Eigen::MatrixXd> d_p)>
       boundary_jacobian;
+  /// Optional: g(t, y, p), switching_dim components whose sign changes mark where f is not smooth
+  /// in t (a saturated control reaching or leaving its bound). Refinement then puts a node at each
+  /// sign change inside an interval that fails the tolerance: the collocation error of an interval
+  /// holding a kink decays only like h^2, so halving it takes pass after pass.
+  int switching_dim = 0;
+  std::function<void(double t, ConstVectorRef y, ConstVectorRef p, Eigen::Ref<Eigen::VectorXd> g)>
+      switching;
 
-  /// Throws InvalidArgument for non-positive sizes or missing functions.
+  /// Throws InvalidArgument for non-positive sizes, missing functions, or switching_dim > 0
+  /// without a switching function.
   void validate() const;
 };
 

@@ -55,11 +55,12 @@ struct BvpSolution {
 /// Solves the BVP from an initial mesh and guess (y_guess: state_dim x mesh.size()).
 ///
 /// Three-stage Lobatto IIIa collocation (fourth order) with the C1 cubic interpolant, damped
-/// Newton with an affine-invariant line search reusing one sparse LU factorisation (Eigen
-/// SparseLU: the almost block-diagonal Jacobian costs time linear in the mesh), error control on
-/// the residual of the continuous solution at Lobatto points, node insertion where it is too large
-/// and, once converged, coarsening where it is far below the tolerance. Always returns the last
-/// iterate; the status says whether it is a solution.
+/// Newton with an affine-invariant line search (a block LU of the almost block-diagonal Jacobian
+/// for separated boundary conditions, a sparse LU otherwise: time linear in the mesh), error
+/// control on the residual of the continuous solution at Lobatto points, node insertion where it
+/// is too large (at the sign changes of problem.switching where given) and, once converged,
+/// coarsening where it is far below the tolerance. Always returns the last iterate; the status
+/// says whether it is a solution (docs/derivations/collocation.md).
 BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen::MatrixXd y_guess,
                       Eigen::VectorXd p_guess, const CollocationOptions& options = {});
 

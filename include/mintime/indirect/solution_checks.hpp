@@ -20,4 +20,10 @@ SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
                               const ocp::TimeEnergyProblem& problem,
                               const IndirectSolution& solution);
 
+/// Share of the time, in [0, 1], during which every control is within margin (upper - lower) of
+/// one of its bounds (trapezoidal over the nodes; a share of nodes would follow the mesh, which
+/// clusters at the switchings). Tends to 1 as the controls approach bang-bang.
+double saturated_time_share(const ocp::TimeEnergyProblem& problem, const IndirectSolution& solution,
+                            double margin = 0.005);
+
 }  // namespace mintime::indirect

@@ -35,6 +35,10 @@ struct ContinuationOptions {
   bool scaled_start = true;
   int initial_nodes = 41;
   bvp::CollocationOptions collocation{};
+  /// Collocation tolerance of the steps before eps_end (never below collocation.tolerance): they
+  /// only need to start the next step, and a loose tolerance keeps their meshes small. 0 solves
+  /// every step at collocation.tolerance (when each T(eps) along the way is a result).
+  double intermediate_tolerance = 1e-2;
   /// Called after every attempt (eps, T, nodes, residual); empty for quiet.
   std::function<void(const ContinuationStep&)> progress;
 };

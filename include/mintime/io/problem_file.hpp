@@ -80,8 +80,10 @@ struct ProblemBoundary {
 struct ProblemSolver {
   double tolerance = 1e-6;     ///< RMS relative collocation residual [-], in [1e-13, 0.1]
   double bc_tolerance = 1e-9;  ///< boundary residual [state units], in [1e-14, 1e-3]
-  int max_nodes = 10000;       ///< mesh cap
-  int initial_nodes = 41;      ///< first mesh
+  /// Tolerance of the continuation steps before eps_end, in {0} or [1e-13, 0.1] (0: tolerance)
+  double intermediate_tolerance = 1e-2;
+  int max_nodes = 10000;   ///< mesh cap
+  int initial_nodes = 41;  ///< first mesh
   int max_newton_iterations = 10;
   int max_mesh_iterations = 40;
   double final_time_guess = 1.0;  ///< [s]

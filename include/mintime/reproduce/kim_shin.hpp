@@ -39,7 +39,7 @@ struct PumaMinimumTime {
   int nodes = 0;
   double final_state_error = 0.0;  ///< forward integration of the computed torques [rad, rad/s]
   double max_abs_hamiltonian = 0.0;
-  double saturated_share = 0.0;  ///< share of nodes with every torque within 1 % of its bound
+  double saturated_share = 0.0;  ///< share of the time with every torque within 1 % of its bound
 };
 PumaMinimumTime puma_minimum_time(const Eigen::VectorXd& q0, const Eigen::VectorXd& qf,
                                   double payload = 0.0, double eps_end = 1e-4);

@@ -21,9 +21,10 @@ struct PedroSettings {
   double q2_target_deg = 60.0;  ///< [deg]
   double eps_start = 10.0;      ///< paper: 10 -> 0.002
   double eps_end = 0.002;
-  double tolerance = 1e-4;               ///< collocation residual (bvp4c's default RelTol is 1e-3)
-  double published_final_time = 1.1058;  ///< [s], the paper's t_f* at eps = 0.002
-  bool search_bound = true;              ///< find the bound that gives published_final_time
+  double tolerance =
+      1e-5;  ///< collocation residual; 1e-4 leaves |H| near 5e-6, over the checks' 1e-6
+  double published_final_time = 1.1058;          ///< [s], the paper's t_f* at eps = 0.002
+  bool search_bound = true;                      ///< find the bound that gives published_final_time
   std::vector<double> round_bounds{24.0, 48.0};  ///< [V], besides arm.voltage_bound
   /// Continue below eps_end from the base solution down to this eps (0: skip).
   double eps_floor = 1e-5;
