@@ -9,8 +9,10 @@ With FACTOR (e.g. 0.8) scipy follows the geometric schedule eps_(k+1) = FACTOR e
 Both solve the same Pontryagin boundary value problem (the two-link DC-motor arm of paper 001 in
 the state (q, dq, i), rest to rest (0, 0) -> (45, 60) deg, |u| <= 12 V, rods, elbow motor at the
 elbow, rotor inertia N^2 I_m on the diagonal of M) with the same collocation tolerance, the same
-start (a fixed-time solve at T = 2 s from zero costates) and the same eps sequence: the steps
-mintime accepted, read from its summary.json. scipy gets the costate equations from
+start (a fixed-time solve at T = 2 s and eps_start = 10 from zero costates, then eps and the
+costates scaled together until H = 0, as mintime does) and the same eps sequence: the steps mintime
+accepted, read from its summary.json, each at the same tolerance (the intermediate tolerance before
+eps_end, the requested one at eps_end). scipy gets the costate equations from
 complex-step derivatives of f (exact to rounding, so its own finite-difference Jacobian is clean)
 and builds its Newton Jacobian by finite differences, as solve_bvp does by default. Prints T* and
 wall time of each, and the ratio. Needs python3-numpy and python3-scipy (Debian 12).
@@ -83,10 +85,7 @@ def pmp(eps, fixed_time=None):
     def bc(ya, yb, p=None):
         r = [ya[:6], yb[:6] - TARGET]
         if fixed_time is None:
-            x, lam = yb[:6, None], yb[6:, None]
-            u = control(lam, eps)
-            H = 1 + eps / 2 * np.sum(u**2) + float(np.sum(lam * dynamics(x, u)))
-            r.append([H])
+            r.append([hamiltonian(eps, yb)])
         return np.concatenate(r)
 
     return rhs, bc
@@ -120,17 +119,31 @@ solver: {{tolerance: {tolerance}, max_nodes: {max_nodes}, initial_nodes: 41, fin
     return summary, schedule, wall
 
 
-def run_scipy(schedule, tolerance, max_nodes):
+def hamiltonian(eps, y):
+    x, lam = y[:6, None], y[6:, None]
+    u = control(lam, eps)
+    return 1 + eps / 2 * np.sum(u**2) + float(np.sum(lam * dynamics(x, u)))
+
+
+def run_scipy(schedule, tolerance, intermediate, max_nodes, eps_start=10.0):
     mesh = np.linspace(0, 1, 41)
     y = np.zeros((12, mesh.size))
     y[:6] = TARGET[:, None] * mesh
     start = time.perf_counter()
-    rhs, bc = pmp(schedule[0], fixed_time=2.0)
-    sol = solve_bvp(rhs, bc, mesh, y, tol=tolerance, max_nodes=max_nodes)
+    rhs, bc = pmp(eps_start, fixed_time=2.0)
+    sol = solve_bvp(rhs, bc, mesh, y, tol=max(tolerance, intermediate), max_nodes=max_nodes)
+    if not sol.success:
+        return None, eps_start, time.perf_counter() - start, "fixed-time start: " + sol.message
     mesh, y, p = sol.x, sol.y, np.array([2.0])
-    for eps in schedule:
+    # H = 1 + h0 along the fixed-time solution: scaling eps and the costates by -1 / h0 makes it a
+    # free-time solution at eps_start / -h0 (the first eps of mintime's schedule).
+    h0 = hamiltonian(eps_start, y[:, -1]) - 1.0
+    if h0 < 0:
+        y[6:] *= -1.0 / h0
+    for k, eps in enumerate(schedule):
         rhs, bc = pmp(eps)
-        sol = solve_bvp(rhs, bc, mesh, y, p, tol=tolerance, max_nodes=max_nodes)
+        tol = tolerance if k + 1 == len(schedule) else max(tolerance, intermediate)
+        sol = solve_bvp(rhs, bc, mesh, y, p, tol=tol, max_nodes=max_nodes)
         if not sol.success:
             return None, eps, time.perf_counter() - start, sol.message
         mesh, y, p = sol.x, sol.y, sol.p
@@ -154,7 +167,9 @@ def main(argv):
         steps = int(np.ceil(np.log(schedule[-1] / schedule[0]) / np.log(factor)))
         schedule = list(np.geomspace(schedule[0], schedule[-1], steps + 1))
         print(f"scipy schedule: {len(schedule)} geometric steps")
-    T, eps, theirs, message = run_scipy(schedule, tolerance, max_nodes)
+    intermediate = summary["problem"]["solver"].get("intermediate_tolerance", 0.0)
+    print(f"intermediate tolerance {intermediate:g}")
+    T, eps, theirs, message = run_scipy(schedule, tolerance, intermediate, max_nodes)
     if T is None:
         print(f"scipy solve_bvp failed at eps = {eps:g} after {theirs:.1f} s: {message}")
         return 1

@@ -200,11 +200,11 @@ struct NewtonOutcome {
 /// Jacobian every iteration: keeping it after full steps (BVP_SOLVER, solve_bvp) let the iterates
 /// of paper 001's continuation wander off (T -> 0.3 s from 16 s) where full Newton converges.
 NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
-                     const CollocationOptions& options) {
+                     const CollocationOptions& options, Eigen::VectorXd& F) {
   constexpr double sigma = 0.2, tau = 0.5;
   constexpr int trials = 4;
   NewtonOutcome out;
-  Eigen::VectorXd z = c.pack(y, p), F, step, next, z_new;
+  Eigen::VectorXd z = c.pack(y, p), step, next, z_new;
   c.residuals(y, p, F);
   // Separated boundary conditions (the usual case) use the block LU; others the sparse LU.
   detail::AlmostBlockDiagonalLu blocks_lu;
@@ -458,11 +458,11 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
   int best_pass = 0;
   for (int pass = 0; pass < options.max_mesh_iterations; ++pass) {
     Collocation c(problem, mesh);
-    const NewtonOutcome newton_outcome = newton(c, y, p, options);
+    // On return F, and the rates in c, are those of the final (y, p).
+    Eigen::VectorXd F;
+    const NewtonOutcome newton_outcome = newton(c, y, p, options, F);
     s.newton_iterations += newton_outcome.iterations;
     s.jacobian_evaluations += newton_outcome.factorisations;
-    Eigen::VectorXd F;
-    c.residuals(y, p, F);
     s.mesh = mesh;
     s.y = y;
     s.yp = c.node_rates();

@@ -16,10 +16,10 @@ struct Evaluator {
   const Trajectory trajectory;  // of y = (x, lam) in s
   double eps;
   Eigen::VectorXd W, f;
-  Eigen::MatrixXd fx, fu;
+  Eigen::MatrixXd fu;
 
   ocp::ControlLaw control_at(const Eigen::VectorXd& x, const Eigen::VectorXd& lam) {
-    dyn.jacobians(x, Eigen::VectorXd::Zero(dyn.control_dim()), f, fx, fu);
+    dyn.input_matrix(x, fu);
     return ocp::minimise_hamiltonian(fu.transpose() * lam, eps, W, problem.control_lower,
                                      problem.control_upper);
   }
@@ -33,7 +33,7 @@ SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
   problem.validate(nx, nu);
   if (s.bvp.mesh.size() < 2 || !(s.final_time > 0.0))
     throw InvalidArgument("check_solution: the solution has no trajectory to check");
-  Evaluator e{dynamics, problem, s.bvp.trajectory(), s.eps, problem.weight_vector(nu), {}, {}, {}};
+  Evaluator e{dynamics, problem, s.bvp.trajectory(), s.eps, problem.weight_vector(nu), {}, {}};
   const double T = s.final_time;
 
   // Forward integration with the open-loop control read off the solution.
@@ -44,10 +44,8 @@ SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
       [&](double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> dx) {
         const Eigen::VectorXd y = e.trajectory.state(std::clamp(t / T, 0.0, 1.0));
         u = e.control_at(y.head(nx), y.tail(nx)).u;
-        Eigen::VectorXd f;
-        Eigen::MatrixXd fx, fu;
-        dynamics.jacobians(Eigen::VectorXd(x), u, f, fx, fu);
-        dx = f;
+        dynamics.value(Eigen::VectorXd(x), u, e.f);
+        dx = e.f;
       },
       nx, options);
   integrator.initialize(0.0, problem.initial_state);
@@ -66,12 +64,9 @@ SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
     const Eigen::VectorXd y = e.trajectory.state(p);
     const Eigen::VectorXd x = y.head(nx), lam = y.tail(nx);
     const ocp::ControlLaw law = e.control_at(x, lam);
-    const Eigen::VectorXd sigma = e.fu.transpose() * lam;
-    Eigen::VectorXd f;
-    Eigen::MatrixXd fx, fu;
-    dynamics.jacobians(x, law.u, f, fx, fu);
-    checks.max_abs_hamiltonian =
-        std::max(checks.max_abs_hamiltonian, std::abs(ocp::hamiltonian(s.eps, e.W, law.u, lam, f)));
+    dynamics.value(x, law.u, e.f);
+    checks.max_abs_hamiltonian = std::max(checks.max_abs_hamiltonian,
+                                          std::abs(ocp::hamiltonian(s.eps, e.W, law.u, lam, e.f)));
   }
   for (Eigen::Index i = 0; i < s.controls.cols(); ++i) {
     for (int j = 0; j < nu; ++j) {

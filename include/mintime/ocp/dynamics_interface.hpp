@@ -15,6 +15,11 @@ class DifferentiableDynamics {
   virtual int control_dim() const = 0;
   virtual void jacobians(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f,
                          Eigen::MatrixXd& fx, Eigen::MatrixXd& fu) = 0;
+  /// f alone; the default evaluates every Jacobian, models override it when f is cheaper.
+  virtual void value(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f) {
+    Eigen::MatrixXd fx, fu;
+    jacobians(x, u, f, fx, fu);
+  }
   /// Gradient and Hessian of lam' f over z = (x, u).
   virtual void lagrangian_hessian(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                                   const Eigen::VectorXd& lam, Eigen::VectorXd& gradient,
@@ -37,7 +42,8 @@ class DifferentiableDynamics {
 };
 
 /// Adapts any derivative engine with jacobians() and lagrangian_hessian() (ArmDerivatives,
-/// DynamicsDerivatives<ModelTpl>), and its input_matrix() and second_order() where it has them.
+/// DynamicsDerivatives<ModelTpl>), and its value(), input_matrix() and second_order() where it has
+/// them.
 template <class Engine>
 class DynamicsAdapter final : public DifferentiableDynamics {
  public:
@@ -52,6 +58,12 @@ class DynamicsAdapter final : public DifferentiableDynamics {
                           const Eigen::VectorXd& lam, Eigen::VectorXd& gradient,
                           Eigen::MatrixXd& hessian) override {
     engine_.lagrangian_hessian(x, u, lam, gradient, hessian);
+  }
+  void value(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f) override {
+    if constexpr (requires { engine_.value(x, u, f); })
+      engine_.value(x, u, f);
+    else
+      DifferentiableDynamics::value(x, u, f);
   }
   void input_matrix(const Eigen::VectorXd& x, Eigen::MatrixXd& fu) override {
     if constexpr (requires { engine_.input_matrix(x, fu); })
