@@ -1,6 +1,7 @@
 // Paper 001's whole energy-perturbation continuation (eps 10 -> 0.002, +-12 V, rest to rest
-// (0, 0) -> (45, 60) deg) on one core, at two collocation tolerances; counters report the final
-// mesh, the continuation attempts and the Newton iterations of the last BVP.
+// (0, 0) -> (45, 60) deg) on one core, at three collocation tolerances (steps before eps_end at
+// the default intermediate tolerance 1e-2); counters report the final mesh, the continuation
+// attempts, the Newton iterations of the last BVP and the model evaluations of the whole run.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -12,16 +13,55 @@ namespace {
 
 using namespace mintime;
 
+/// Counts the calls that cost: f with its Jacobians (the right-hand side) and with the Hessian of
+/// lam' f (the collocation Jacobian).
+class CountingDynamics final : public ocp::DifferentiableDynamics {
+ public:
+  explicit CountingDynamics(ocp::DifferentiableDynamics& inner) : inner_(inner) {}
+  long first_order = 0, second_order_calls = 0;
+
+  int state_dim() const override { return inner_.state_dim(); }
+  int control_dim() const override { return inner_.control_dim(); }
+  void value(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f) override {
+    inner_.value(x, u, f);
+  }
+  void jacobians(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f,
+                 Eigen::MatrixXd& fx, Eigen::MatrixXd& fu) override {
+    ++first_order;
+    inner_.jacobians(x, u, f, fx, fu);
+  }
+  void lagrangian_hessian(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                          const Eigen::VectorXd& lam, Eigen::VectorXd& g,
+                          Eigen::MatrixXd& H) override {
+    inner_.lagrangian_hessian(x, u, lam, g, H);
+  }
+  void input_matrix(const Eigen::VectorXd& x, Eigen::MatrixXd& fu) override {
+    inner_.input_matrix(x, fu);
+  }
+  void second_order(const Eigen::VectorXd& x, const Eigen::VectorXd& u, const Eigen::VectorXd& lam,
+                    Eigen::VectorXd& f, Eigen::MatrixXd& fx, Eigen::MatrixXd& fu,
+                    Eigen::VectorXd& g, Eigen::MatrixXd& H) override {
+    ++second_order_calls;
+    inner_.second_order(x, u, lam, f, fx, fu, g, H);
+  }
+
+ private:
+  ocp::DifferentiableDynamics& inner_;
+};
+
 void BM_PedroContinuation(benchmark::State& state) {
   const double tolerance = std::pow(10.0, -static_cast<double>(state.range(0)));
-  auto dynamics = testing::pedro_dynamics();
+  auto model = testing::pedro_dynamics();
+  CountingDynamics dynamics(model);
   const ocp::TimeEnergyProblem problem = testing::pedro_move();
   indirect::ContinuationOptions options;
   options.final_time_guess = 2.0;
   options.collocation.tolerance = tolerance;
   indirect::IndirectSolution s;
+  long runs = 0;
   for (auto _ : state) {
     s = indirect::solve_time_energy(dynamics, problem, options);
+    ++runs;
     // A pointer, not the double: benchmark 1.7's DoNotOptimize(T&) may clobber a double lvalue.
     benchmark::DoNotOptimize(s.states.data());
   }
@@ -30,8 +70,15 @@ void BM_PedroContinuation(benchmark::State& state) {
   state.counters["nodes"] = static_cast<double>(s.bvp.mesh.size());
   state.counters["attempts"] = static_cast<double>(s.log.size());
   state.counters["newton_last_bvp"] = s.bvp.newton_iterations;
+  state.counters["rhs_evals"] = static_cast<double>(dynamics.first_order) / runs;
+  state.counters["hessian_evals"] = static_cast<double>(dynamics.second_order_calls) / runs;
 }
 // Arg: -log10 of the collocation tolerance.
-BENCHMARK(BM_PedroContinuation)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_PedroContinuation)
+    ->Arg(3)
+    ->Arg(4)
+    ->Arg(5)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 }  // namespace
