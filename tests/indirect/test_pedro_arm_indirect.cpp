@@ -9,13 +9,19 @@
 namespace mintime::indirect {
 namespace {
 
+/// The paper's continuation from eps = 10, with T = 2 s as the first guess.
+ContinuationOptions from_eps_ten(double eps_end, double tolerance) {
+  ContinuationOptions options;
+  options.eps_end = eps_end;
+  options.final_time_guess = 2.0;
+  options.collocation.tolerance = tolerance;
+  return options;
+}
+
 TEST(PedroArmIndirect, ContinuationSolutionsCheckThemselves) {
   auto dynamics = testing::pedro_dynamics();
   const ocp::TimeEnergyProblem problem = testing::pedro_move();
-  ContinuationOptions options;
-  options.eps_end = 0.01;
-  options.final_time_guess = 2.0;
-  options.collocation.tolerance = 1e-5;  // at 1e-4 |H| reaches about 5e-6
+  const ContinuationOptions options = from_eps_ten(0.01, 1e-5);  // at 1e-4 |H| reaches 5e-6
   const IndirectSolution s = solve_time_energy(dynamics, problem, options);
   ASSERT_EQ(s.status, Status::success) << s.message;
   double previous = 1e9;
@@ -37,10 +43,7 @@ TEST(PedroArmIndirect, ContinuationSolutionsCheckThemselves) {
 TEST(PedroArmIndirect, IntermediateStepsAtTheLooserTolerance) {
   auto dynamics = testing::pedro_dynamics();
   const ocp::TimeEnergyProblem problem = testing::pedro_move();
-  ContinuationOptions options;
-  options.eps_end = 0.01;
-  options.final_time_guess = 2.0;
-  options.collocation.tolerance = 1e-5;
+  ContinuationOptions options = from_eps_ten(0.01, 1e-5);
   options.intermediate_tolerance = 0.0;
   const IndirectSolution tight = solve_time_energy(dynamics, problem, options);
   options.intermediate_tolerance = 1e-2;
@@ -69,11 +72,7 @@ TEST(PedroArmIndirect, JerkAndCurrentFormsReachTheSameOptimum) {
   const auto solve = [](models::ArmStateForm form) {
     auto dynamics = testing::pedro_dynamics(form);
     const ocp::TimeEnergyProblem problem = testing::pedro_move();
-    ContinuationOptions options;
-    options.eps_end = 0.002;
-    options.final_time_guess = 2.0;
-    options.collocation.tolerance = 1e-4;
-    const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+    const IndirectSolution s = solve_time_energy(dynamics, problem, from_eps_ten(0.002, 1e-4));
     EXPECT_EQ(s.status, Status::success) << s.message;
     EXPECT_LT(check_solution(dynamics, problem, s).final_state_error, 1e-6);
     return s.final_time;

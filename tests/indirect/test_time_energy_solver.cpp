@@ -36,14 +36,20 @@ ocp::TimeEnergyProblem unit_move() {
           {}};
 }
 
+/// The continuation from eps = 1 with T = 3 s as the first guess.
+ContinuationOptions from_eps_one(double eps_end) {
+  ContinuationOptions options;
+  options.eps_start = 1.0;
+  options.eps_end = eps_end;
+  options.final_time_guess = 3.0;
+  return options;
+}
+
 // As eps -> 0 the time-energy optimum tends to the bang-bang minimum time 2 sqrt(d / a) = 2 s,
 // from above and monotonically; the control approaches +-1 with one switch at T/2.
 TEST(TimeEnergySolver, DoubleIntegratorApproachesTheMinimumTime) {
   DoubleIntegrator dynamics;
-  ContinuationOptions options;
-  options.eps_start = 1.0;
-  options.eps_end = 1e-4;
-  options.final_time_guess = 3.0;
+  ContinuationOptions options = from_eps_one(1e-4);
   const IndirectSolution s = solve_time_energy(dynamics, unit_move(), options);
   ASSERT_EQ(s.status, Status::success) << s.message;
   EXPECT_NEAR(s.final_time, 2.0, 2e-3);
@@ -69,12 +75,8 @@ TEST(TimeEnergySolver, DoubleIntegratorApproachesTheMinimumTime) {
 // H = 0 along the solution; the controls satisfy the minimum condition against the costates.
 TEST(TimeEnergySolver, SolutionsPassTheirChecks) {
   DoubleIntegrator dynamics;
-  ContinuationOptions options;
-  options.eps_start = 1.0;
-  options.eps_end = 1e-2;
-  options.final_time_guess = 3.0;
   const auto problem = unit_move();
-  const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+  const IndirectSolution s = solve_time_energy(dynamics, problem, from_eps_one(1e-2));
   ASSERT_EQ(s.status, Status::success) << s.message;
   const SolutionChecks checks = check_solution(dynamics, problem, s);
   EXPECT_LT(checks.final_state_error, 1e-6);
@@ -86,12 +88,8 @@ TEST(TimeEnergySolver, SolutionsPassTheirChecks) {
 // where u* = argmin H reaches or leaves a bound.
 TEST(TimeEnergySolver, SwitchingFunctionsMarkTheSaturations) {
   DoubleIntegrator dynamics;
-  ContinuationOptions options;
-  options.eps_start = 1.0;
-  options.eps_end = 1e-2;
-  options.final_time_guess = 3.0;
   const auto problem = unit_move();
-  const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+  const IndirectSolution s = solve_time_energy(dynamics, problem, from_eps_one(1e-2));
   ASSERT_EQ(s.status, Status::success) << s.message;
   const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, s.eps);
   ASSERT_EQ(P.switching_dim, 2);
@@ -139,10 +137,7 @@ TEST(TimeEnergySolver, UnconstrainedEnergyTimeClosedForm) {
 // Continuing an earlier solution reaches the same optimum as one continuation all the way.
 TEST(TimeEnergySolver, ContinuingFromASolutionEqualsOneContinuation) {
   DoubleIntegrator dynamics;
-  ContinuationOptions options;
-  options.eps_start = 1.0;
-  options.eps_end = 1e-3;
-  options.final_time_guess = 3.0;
+  ContinuationOptions options = from_eps_one(1e-3);
   const IndirectSolution whole = solve_time_energy(dynamics, unit_move(), options);
   ASSERT_EQ(whole.status, Status::success) << whole.message;
   options.eps_end = 0.1;
@@ -160,10 +155,7 @@ TEST(TimeEnergySolver, ContinuingFromASolutionEqualsOneContinuation) {
 // with eps small T scales close to 1 / sqrt(U); the warm-started solve must equal a fresh one.
 TEST(TimeEnergySolver, WarmStartForAnotherBoundEqualsAFreshSolve) {
   DoubleIntegrator dynamics;
-  ContinuationOptions options;
-  options.eps_start = 1.0;
-  options.eps_end = 1e-3;
-  options.final_time_guess = 3.0;
+  ContinuationOptions options = from_eps_one(1e-3);
   const IndirectSolution base = solve_time_energy(dynamics, unit_move(), options);
   ASSERT_EQ(base.status, Status::success) << base.message;
   auto stronger = unit_move();
