@@ -407,7 +407,8 @@ void refine(const BvpProblem& problem, const std::vector<double>& mesh, const Ei
   for (std::size_t i = 0; i < columns.size(); ++i) new_y.col(i) = columns[i];
 }
 
-/// Removes every node shared by two intervals that are both below tolerance / 1000.
+/// Removes every node shared by two intervals that are both below tolerance / 1000, if that removes
+/// at least a tenth of the nodes.
 bool coarsen(std::vector<double>& mesh, Eigen::MatrixXd& y, const Eigen::VectorXd& rms,
              double tolerance) {
   std::vector<int> keep;
@@ -422,7 +423,9 @@ bool coarsen(std::vector<double>& mesh, Eigen::MatrixXd& y, const Eigen::VectorX
     keep.push_back(static_cast<int>(i));
   }
   keep.push_back(static_cast<int>(mesh.size()) - 1);
-  if (!removed || keep.size() < 3) return false;
+  // The merged mesh costs one more solve: worth it only when it is markedly smaller.
+  if (!removed || keep.size() < 3 || keep.size() > 0.9 * static_cast<double>(mesh.size()))
+    return false;
   std::vector<double> new_mesh;
   Eigen::MatrixXd new_y(y.rows(), static_cast<Eigen::Index>(keep.size()));
   for (std::size_t j = 0; j < keep.size(); ++j) {
