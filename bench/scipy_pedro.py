@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Paper 001's continuation side by side: `mintime solve` against scipy.integrate.solve_bvp.
 
-Usage: python3 bench/scipy_pedro.py MINTIME_BINARY [TOLERANCE] [MAX_NODES] [FACTOR]
+Usage: python3 bench/scipy_pedro.py MINTIME_BINARY [TOLERANCE] [MAX_NODES] [FACTOR] [INTERMEDIATE]
 
 With FACTOR (e.g. 0.8) scipy follows the geometric schedule eps_(k+1) = FACTOR eps_k from 10 to
-0.002 instead of mintime's accepted steps (scipy's undamped-acceptance Newton cannot take them).
+0.002 instead of mintime's accepted steps (- keeps mintime's). INTERMEDIATE sets the tolerance of
+the steps before eps_end for both (default: mintime's default, 1e-2; 0: every step at TOLERANCE).
 
 Both solve the same Pontryagin boundary value problem (the two-link DC-motor arm of paper 001 in
 the state (q, dq, i), rest to rest (0, 0) -> (45, 60) deg, |u| <= 12 V, rods, elbow motor at the
@@ -91,7 +92,7 @@ def pmp(eps, fixed_time=None):
     return rhs, bc
 
 
-def run_mintime(binary, tolerance, max_nodes, directory):
+def run_mintime(binary, tolerance, max_nodes, intermediate, directory):
     problem = os.path.join(directory, "pedro.yaml")
     with open(problem, "w") as f:
         f.write(f"""angle_unit: deg
@@ -103,7 +104,7 @@ bounds: {{lower: [-{BOUND}, -{BOUND}], upper: [{BOUND}, {BOUND}]}}
 start: {{q: [0, 0], dq: [0, 0]}}
 target: {{q: [45, 60], dq: [0, 0]}}
 cost: {{type: time_energy, eps_start: 10, eps_end: 0.002}}
-solver: {{tolerance: {tolerance}, max_nodes: {max_nodes}, initial_nodes: 41, final_time_guess: 2.0}}
+solver: {{tolerance: {tolerance}, max_nodes: {max_nodes}, initial_nodes: 41, final_time_guess: 2.0{intermediate}}}
 """)
     out = os.path.join(directory, "out")
     start = time.perf_counter()
@@ -157,9 +158,11 @@ def main(argv):
     binary = argv[1]
     tolerance = float(argv[2]) if len(argv) > 2 else 1e-4
     max_nodes = int(argv[3]) if len(argv) > 3 else 5000
-    factor = float(argv[4]) if len(argv) > 4 else None
+    factor = float(argv[4]) if len(argv) > 4 and argv[4] != "-" else None
+    intermediate = f", intermediate_tolerance: {argv[5]}" if len(argv) > 5 else ""
     with tempfile.TemporaryDirectory() as directory:
-        summary, schedule, ours = run_mintime(binary, tolerance, max_nodes, directory)
+        summary, schedule, ours = run_mintime(binary, tolerance, max_nodes, intermediate,
+                                              directory)
     print(f"tolerance {tolerance:g}, eps schedule {', '.join(f'{e:.4g}' for e in schedule)}")
     print(f"mintime: T* = {summary['final_time']:.6f} s on {summary['nodes']} nodes, "
           f"solve {summary['solve_seconds']:.3f} s, wall {ours:.3f} s")
