@@ -1,5 +1,6 @@
 // Rigid-body dynamics: forward dynamics (RNEA + CRBA + Cholesky) and its exact Jacobians by
-// forward-mode AD for 2, 3, 6 and 7 joints; the costate Hessian of paper 001's jerk-form arm.
+// forward-mode AD for 2, 3, 6 and 7 joints; the costate Hessian of paper 001's jerk-form arm; the
+// Jacobians and costate Hessians of the current form (what the indirect solver calls per node).
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -125,5 +126,43 @@ void BM_PedroJerkLagrangianHessian(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PedroJerkLagrangianHessian)->Unit(benchmark::kMicrosecond);
+
+/// The arm of paper 001 in the current form (what the indirect solver calls) or, with a dof
+/// argument other than 2, a DC-motor chain of that size in the same form.
+ArmDynamics current_form_arm(int dof) {
+  if (dof == 2) return pedro(ArmStateForm::voltage_current);
+  const SerialChain chain = chain_with(dof);
+  const auto motor = pedro_two_link_arm().motors.front();
+  return ArmDynamics(chain, std::vector<DcMotor>(dof, motor), ArmStateForm::voltage_current, true);
+}
+
+void BM_CurrentFormJacobians(benchmark::State& state) {
+  ArmDerivatives derivatives(current_form_arm(static_cast<int>(state.range(0))));
+  const int nx = derivatives.state_dim(), nu = derivatives.control_dim();
+  const Eigen::VectorXd x = random_vector(nx, 6), u = random_vector(nu, 7);
+  Eigen::VectorXd f;
+  Eigen::MatrixXd fx, fu;
+  for (auto _ : state) {
+    derivatives.jacobians(x, u, f, fx, fu);
+    benchmark::DoNotOptimize(fx.data());
+    benchmark::DoNotOptimize(fu.data());
+  }
+}
+BENCHMARK(BM_CurrentFormJacobians)->Arg(2)->Arg(6)->Unit(benchmark::kMicrosecond);
+
+void BM_CurrentFormSecondOrder(benchmark::State& state) {
+  ArmDerivatives derivatives(current_form_arm(static_cast<int>(state.range(0))));
+  const int nx = derivatives.state_dim(), nu = derivatives.control_dim();
+  const Eigen::VectorXd x = random_vector(nx, 6), u = random_vector(nu, 7),
+                        lam = random_vector(nx, 8);
+  Eigen::VectorXd f, g;
+  Eigen::MatrixXd fx, fu, H;
+  for (auto _ : state) {
+    derivatives.second_order(x, u, lam, f, fx, fu, g, H);
+    benchmark::DoNotOptimize(g.data());
+    benchmark::DoNotOptimize(H.data());
+  }
+}
+BENCHMARK(BM_CurrentFormSecondOrder)->Arg(2)->Arg(6)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
