@@ -16,7 +16,7 @@ std::unique_ptr<ArmDerivativeEngine> make_engine_dynamic(const ArmDynamics& mode
     throw InvalidArgument("ArmDerivatives: " + std::to_string(model.dof()) +
                           " joints exceed the derivative capacity (" + std::to_string(kCapacity) +
                           " directions)");
-  return std::make_unique<ArmDerivativeEngineImpl<First, Inner, Second, First>>(model);
+  return std::make_unique<ArmDerivativeEngineImpl<First, Inner, Second>>(model);
 }
 
 std::unique_ptr<ArmDerivativeEngine> make_arm_derivative_engine(const ArmDynamics& model) {

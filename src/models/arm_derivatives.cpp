@@ -10,12 +10,15 @@ struct ArmDerivatives::Impl {
   ArmDynamics::Data data;
   SerialChainData<double> chain_data;
   InverseDynamicsTangents<double> tangents;
+  InverseDynamicsAdjoints<double> adjoints;
   std::unique_ptr<detail::ArmDerivativeEngine> engine;
   Eigen::MatrixXd Dq, Ddq;  // d ID / d q, d ID / d dq
   Eigen::VectorXd gain;     // B
   Eigen::MatrixXd A;        // da/dz, n x (nx + nu)
   Eigen::VectorXd f;
   Eigen::VectorXd a, column;  // highest derivative at (x, u); scratch for the M_eff solves
+  Eigen::VectorXd mu;         // M_eff^-1 lam_a
+  Eigen::MatrixXd W, WA;      // Hessian of mu' R_nl over (m, a); its (m, a) block times A
 
   explicit Impl(ArmDynamics m)
       : model(std::move(m)),
@@ -157,22 +160,34 @@ void ArmDerivatives::second_order(const Eigen::VectorXd& x, const Eigen::VectorX
   Impl& m = *impl_;
   check::size("ArmDerivatives lam", m.nx(), lam.size());
   jacobians(x, u, f, fx, fu);
-  const int n = m.n(), nx = m.nx(), nu = m.nu(), nm = m.nm(), nz = nx + nu, d = nm + n;
+  const int n = m.n(), nx = m.nx(), nu = m.nu(), nm = m.nm(), nz = nx + nu;
   gradient.resize(nz);
   gradient << fx.transpose() * lam, fu.transpose() * lam;
 
-  // mu = M_eff^-1 lam_a, then the Hessian of phi(w) = mu' R_nl(w) over w = (m, a).
+  // mu = M_eff^-1 lam_a, then the Hessian W of phi(w) = mu' R_nl(w) over w = (m, a).
   const int a_row = m.a_row();
-  Eigen::VectorXd mu = lam.segment(a_row, n);
-  m.model.effective_mass_factor(m.data).solve_in_place(mu);
-  const Eigen::VectorXd a = f.segment(a_row, n);
-  Eigen::MatrixXd W;
-  m.engine->residual_hessian(x.head(nm), a, mu, W);
-  // P = dw/dz: m is the first nm components of z, a has Jacobian A.
-  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(d, nz);
-  P.topLeftCorner(nm, nm).setIdentity();
-  P.bottomRows(n) = m.A;
-  hessian = -P.transpose() * (0.5 * (W + W.transpose())) * P;
+  m.mu = lam.segment(a_row, n);
+  m.model.effective_mass_factor(m.data).solve_in_place(m.mu);
+  const bool jerk = m.model.form() == ArmStateForm::voltage_jerk;
+  if (jerk) {
+    m.engine->residual_hessian(x.head(nm), m.a, m.mu, m.W);
+  } else {
+    // R_nl = ID + terms linear in (dq, a); jacobians() left the tangents of ID at (q, dq, a).
+    inverse_dynamics_hessian(m.model.chain(), m.chain_data, m.tangents, m.adjoints, x.segment(n, n),
+                             m.mu, m.W);
+  }
+  // hessian = -P' W P with P = dw/dz = [E; A], E = [I 0] picking m out of z. R_nl is linear in a,
+  // so W's a-a block is zero and P' W P = E' W_mm E + E' W_ma A + (E' W_ma A)'; W is symmetric
+  // up to rounding, its two (m, a) blocks are averaged.
+  m.W.topRightCorner(nm, n) =
+      0.5 * (m.W.topRightCorner(nm, n) + m.W.bottomLeftCorner(n, nm).transpose());
+  hessian.resize(nz, nz);
+  hessian.setZero();
+  hessian.topLeftCorner(nm, nm) =
+      -0.5 * (m.W.topLeftCorner(nm, nm) + m.W.topLeftCorner(nm, nm).transpose());
+  m.WA.noalias() = m.W.topRightCorner(nm, n) * m.A;
+  hessian.topRows(nm) -= m.WA;
+  hessian.leftCols(nm) -= m.WA.transpose();
 }
 
 }  // namespace mintime::models

@@ -3,6 +3,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <unsupported/Eigen/AutoDiff>
 
 #include "mintime/models/inverse_dynamics_derivatives.hpp"
 #include "mintime/models/serial_chain_algorithms.hpp"
@@ -212,6 +213,93 @@ TEST_P(ChainDerivatives, InverseDynamicsDerivativesMatchCentralDifferences) {
       EXPECT_LT((by_q - Dq.col(c)).norm(), 1e-6 * (1.0 + Dq.norm())) << "q column " << c;
       EXPECT_LT((by_dq - Ddq.col(c)).norm(), 1e-6 * (1.0 + Ddq.norm())) << "dq column " << c;
     }
+  }
+}
+
+// The reverse sweep against the rows of the tangent recursion and the mass matrix: mu' dID/dq,
+// mu' dID/d dq and M mu, with and without gravity.
+TEST_P(ChainDerivatives, InverseDynamicsGradientMatchesTheTangentRecursion) {
+  const SerialChain& chain = GetParam().chain;
+  SerialChainData<double> data(chain);
+  InverseDynamicsAdjoints<double> adjoints;
+  std::mt19937 rng(testing::kSeed + 8);
+  const int n = chain.dof();
+  for (int trial = 0; trial < 5; ++trial) {
+    const bool gravity = trial % 2 == 0;
+    const Eigen::VectorXd q = testing::random_configuration(chain, rng);
+    const Eigen::VectorXd dq = testing::random_vector(n, 2.0, rng);
+    const Eigen::VectorXd ddq = testing::random_vector(n, 5.0, rng);
+    const Eigen::VectorXd mu = testing::random_vector(n, 1.0, rng);
+    Eigen::MatrixXd Dq, Ddq;
+    inverse_dynamics_derivatives(chain, data, q, dq, ddq, Dq, Ddq, gravity);
+    const Eigen::MatrixXd M = mass_matrix(chain, data, q);
+    Eigen::VectorXd g_q, g_dq, g_ddq;
+    inverse_dynamics_gradient(chain, data, adjoints, q, dq, ddq, mu, g_q, g_dq, g_ddq, gravity);
+    const double scale = 1.0 + Dq.norm() + Ddq.norm() + M.norm();
+    EXPECT_LT((g_q - Dq.transpose() * mu).norm(), 1e-12 * scale) << "trial " << trial;
+    EXPECT_LT((g_dq - Ddq.transpose() * mu).norm(), 1e-12 * scale) << "trial " << trial;
+    EXPECT_LT((g_ddq - M * mu).norm(), 1e-12 * scale) << "trial " << trial;
+  }
+}
+
+// The tangent of the reverse sweep against central differences of the sweep (an independent
+// check) and against forward-mode AD of it (exact, so a tight bound), with and without gravity.
+TEST_P(ChainDerivatives, InverseDynamicsHessianMatchesDerivativesOfTheGradient) {
+  using AD = Eigen::AutoDiffScalar<Eigen::VectorXd>;
+  using VectorAD = Eigen::Matrix<AD, Eigen::Dynamic, 1>;
+  const SerialChain& chain = GetParam().chain;
+  const SerialChainTpl<AD> chain_ad = chain.cast<AD>();
+  SerialChainData<double> data(chain);
+  SerialChainData<AD> data_ad(chain_ad);
+  InverseDynamicsTangents<double> tangents;
+  InverseDynamicsAdjoints<double> adjoints;
+  InverseDynamicsAdjoints<AD> adjoints_ad;
+  std::mt19937 rng(testing::kSeed + 9);
+  const int n = chain.dof(), d = 3 * n;
+  const double h = 1e-6;
+  for (int trial = 0; trial < 4; ++trial) {
+    const bool gravity = trial % 2 == 0;
+    Eigen::VectorXd w(d);
+    w << testing::random_configuration(chain, rng), testing::random_vector(n, 2.0, rng),
+        testing::random_vector(n, 5.0, rng);
+    const Eigen::VectorXd mu = testing::random_vector(n, 1.0, rng);
+    const auto gradient = [&](const Eigen::VectorXd& at) {
+      Eigen::VectorXd g_q, g_dq, g_ddq, g(d);
+      inverse_dynamics_gradient(chain, data, adjoints, at.head(n), at.segment(n, n), at.tail(n), mu,
+                                g_q, g_dq, g_ddq, gravity);
+      g << g_q, g_dq, g_ddq;
+      return g;
+    };
+    Eigen::MatrixXd Dq, Ddq, H;
+    const Eigen::VectorXd q = w.head(n), dq = w.segment(n, n), ddq = w.tail(n);
+    inverse_dynamics_derivatives(chain, data, tangents, q, dq, ddq, Dq, Ddq, gravity);
+    inverse_dynamics_hessian(chain, data, tangents, adjoints, dq, mu, H);
+    ASSERT_EQ(H.rows(), d);
+    ASSERT_EQ(H.cols(), d);
+    for (int c = 0; c < d; ++c) {
+      Eigen::VectorXd wp = w, wm = w;
+      wp[c] += h;
+      wm[c] -= h;
+      const Eigen::VectorXd numeric = (gradient(wp) - gradient(wm)) / (2 * h);
+      EXPECT_LT((numeric - H.col(c)).norm(), 1e-6 * (1.0 + H.norm()))
+          << "column " << c << ", trial " << trial;
+    }
+    VectorAD q_ad(n), dq_ad(n), ddq_ad(n), mu_ad(n), g_q, g_dq, g_ddq;
+    for (int j = 0; j < n; ++j) {
+      q_ad[j] = AD(q[j], d, j);
+      dq_ad[j] = AD(dq[j], d, n + j);
+      ddq_ad[j] = AD(ddq[j], d, 2 * n + j);
+      mu_ad[j] = AD(mu[j], Eigen::VectorXd::Zero(d));
+    }
+    inverse_dynamics_gradient(chain_ad, data_ad, adjoints_ad, q_ad, dq_ad, ddq_ad, mu_ad, g_q, g_dq,
+                              g_ddq, gravity);
+    Eigen::MatrixXd exact(d, d);
+    for (int j = 0; j < n; ++j) {
+      exact.row(j) = g_q[j].derivatives().transpose();
+      exact.row(n + j) = g_dq[j].derivatives().transpose();
+      exact.row(2 * n + j) = g_ddq[j].derivatives().transpose();
+    }
+    EXPECT_LT((exact - H).norm(), 1e-11 * (1.0 + H.norm())) << "trial " << trial;
   }
 }
 

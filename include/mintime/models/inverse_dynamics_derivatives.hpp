@@ -92,6 +92,183 @@ void inverse_dynamics_derivatives(
   }
 }
 
+/// Scratch space of inverse_dynamics_gradient: per body, the velocity w the joint rates mu would
+/// give and the parent's acceleration seen in the body frame. Sized on first use, then reused.
+/// inverse_dynamics_hessian adds the tangents of w along the q directions and of the sweep's
+/// adjoints along (q, dq).
+template <class S>
+struct InverseDynamicsAdjoints {
+  using Matrix6X = Eigen::Matrix<S, 6, Eigen::Dynamic>;
+  std::vector<spatial::Vector6<S>> w, moved_a;
+  std::vector<Matrix6X> dw;
+  Matrix6X da_bar, dv_bar, child_da_bar, child_dv_bar;
+
+  void resize(int n) {
+    if (static_cast<int>(w.size()) == n && (n == 0 || dw[0].cols() == n)) return;
+    w.assign(n, spatial::Vector6<S>::Zero());
+    moved_a.assign(n, spatial::Vector6<S>::Zero());
+    dw.assign(n, Matrix6X::Zero(6, n));
+    da_bar = child_da_bar = Matrix6X::Zero(6, n);
+    dv_bar = child_dv_bar = Matrix6X::Zero(6, 2 * n);
+  }
+};
+
+/// Gradient of the scalar phi = mu' ID(q, dq, ddq) with respect to q, dq and ddq (the last is
+/// M(q) mu), by one reverse sweep over Newton-Euler written as the virtual power sum_k w_k' f_k
+/// (docs/derivations/inverse_dynamics_derivatives.md): O(n) work where the rows of
+/// inverse_dynamics_derivatives cost O(n^2). Generic in the scalar: with forward-mode AD scalars on
+/// (q, dq) it gives the Hessian of mu' ID in one pass.
+template <class S>
+void inverse_dynamics_gradient(const SerialChainTpl<S>& model, SerialChainData<S>& data,
+                               InverseDynamicsAdjoints<S>& adjoints,
+                               const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& q,
+                               const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& dq,
+                               const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& ddq,
+                               const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& mu,
+                               Eigen::Matrix<S, Eigen::Dynamic, 1>& g_q,
+                               Eigen::Matrix<S, Eigen::Dynamic, 1>& g_dq,
+                               Eigen::Matrix<S, Eigen::Dynamic, 1>& g_ddq,
+                               bool with_gravity = true) {
+  using spatial::cross_force;
+  using spatial::cross_motion;
+  using V6 = spatial::Vector6<S>;
+  detail::require_size(model, "mu", mu);
+  inverse_dynamics(model, data, q, dq, ddq, with_gravity);  // X, S, v, a; f: the totals F
+  const int n = model.dof();
+  adjoints.resize(n);
+  auto &w = adjoints.w, &moved_a = adjoints.moved_a;
+  V6 base = V6::Zero();
+  if (with_gravity) base.template tail<3>() = -model.gravity;
+  for (int i = 0; i < n; ++i) {
+    const V6 Smu = data.motion[i] * mu[i];
+    w[i] = i == 0 ? Smu : V6(data.X[i].apply(w[i - 1]) + Smu);
+    moved_a[i] = data.X[i].apply(i == 0 ? base : data.a[i - 1]);
+  }
+  g_q.resize(n);
+  g_dq.resize(n);
+  g_ddq.resize(n);
+  // a_bar, v_bar: d phi / d a_i and d phi / d v_i, accumulated from the tip; d phi / d w_i = F_i.
+  V6 a_bar = V6::Zero(), v_bar = V6::Zero();
+  for (int i = n - 1; i >= 0; --i) {
+    const V6& Si = data.motion[i];
+    const auto& I = model.bodies[i].spatial_inertia;
+    const V6& v = data.v[i];
+    if (i < n - 1) {
+      a_bar = data.X[i + 1].apply_transpose_force(a_bar);
+      v_bar = data.X[i + 1].apply_transpose_force(v_bar);
+    }
+    // f_i = I a_i + v_i x* I v_i, weighted by w_i; a_i contains v_i x (S_i dq_i).
+    a_bar += I.apply(w[i]);
+    v_bar += I.apply(cross_motion<S>(w[i], v)) - cross_force<S>(w[i], I.apply(v)) +
+             cross_force<S>(V6(Si * dq[i]), a_bar);
+    g_ddq[i] = Si.dot(a_bar);
+    g_dq[i] = Si.dot(v_bar) - Si.dot(cross_force<S>(v, a_bar));
+    // d (X_i y) / d q_i = -S_i x (X_i y), and S_i x (X_i v_p) = S_i x v_i (same for w).
+    g_q[i] = -(cross_motion<S>(Si, moved_a[i]).dot(a_bar) + cross_motion<S>(Si, v).dot(v_bar) +
+               cross_motion<S>(Si, w[i]).dot(data.f[i]));
+  }
+}
+
+/// Hessian of phi = mu' ID(q, dq, ddq) over (q, dq, ddq), 3n square, at the point of the last
+/// inverse_dynamics_derivatives call on `data` and `tangents` (which it reads, with the same
+/// gravity setting): the tangent of inverse_dynamics_gradient's reverse sweep along (q, dq),
+/// written out like the tangent recursion (docs/derivations/inverse_dynamics_derivatives.md).
+/// Costs about as much as that recursion again, where AD over the sweep costs several times more.
+/// The ddq-ddq and ddq-dq blocks are zero (ID is linear in ddq and M does not depend on dq).
+template <class S>
+void inverse_dynamics_hessian(const SerialChainTpl<S>& model, const SerialChainData<S>& data,
+                              const InverseDynamicsTangents<S>& tangents,
+                              InverseDynamicsAdjoints<S>& adjoints,
+                              const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& dq,
+                              const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& mu,
+                              Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& hessian) {
+  using spatial::cross_force;
+  using spatial::cross_motion;
+  using V6 = spatial::Vector6<S>;
+  const int n = model.dof(), nd = 2 * n;
+  detail::require_size(model, "mu", mu);
+  adjoints.resize(n);
+  auto& w = adjoints.w;
+  auto& dw = adjoints.dw;
+  // w_i (velocities for joint rates mu) depends on q alone: n tangent columns.
+  for (int i = 0; i < n; ++i) {
+    const auto& X = data.X[i];
+    const V6& Si = data.motion[i];
+    if (i == 0) {
+      w[i] = Si * mu[i];
+      dw[i].setZero();
+    } else {
+      w[i] = X.apply(w[i - 1]) + Si * mu[i];
+      for (int c = 0; c < i; ++c) dw[i].col(c) = X.apply(V6(dw[i - 1].col(c)));
+      dw[i].rightCols(n - i).setZero();
+    }
+    dw[i].col(i) = -cross_motion<S>(Si, w[i]);  // S_i x (X_i w_p) = S_i x w_i
+  }
+  hessian.setZero(3 * n, 3 * n);
+  auto &dA = adjoints.da_bar, &dV = adjoints.dv_bar;
+  auto &child_dA = adjoints.child_da_bar, &child_dV = adjoints.child_dv_bar;
+  V6 a_bar = V6::Zero(), v_bar = V6::Zero();
+  for (int i = n - 1; i >= 0; --i) {
+    const V6& Si = data.motion[i];
+    const auto& I = model.bodies[i].spatial_inertia;
+    const V6 &v = data.v[i], &F = data.f[i];
+    const auto &dv = tangents.dv[i], &da = tangents.da[i], &dF = tangents.df[i];
+    const V6 vJ = Si * dq[i];
+    // Bring the child's adjoints and their tangents into this frame; d/dq_c (X_c' y) =
+    // X_c' (S_c x* y).
+    if (i < n - 1) {
+      const auto& Xc = data.X[i + 1];
+      const V6& Sc = data.motion[i + 1];
+      child_dA = dA;
+      child_dV = dV;
+      for (int c = 0; c < n; ++c) dA.col(c) = Xc.apply_transpose_force(V6(child_dA.col(c)));
+      for (int c = 0; c < nd; ++c) dV.col(c) = Xc.apply_transpose_force(V6(child_dV.col(c)));
+      dA.col(i + 1) += Xc.apply_transpose_force(cross_force<S>(Sc, a_bar));
+      dV.col(i + 1) += Xc.apply_transpose_force(cross_force<S>(Sc, v_bar));
+      a_bar = Xc.apply_transpose_force(a_bar);
+      v_bar = Xc.apply_transpose_force(v_bar);
+    } else {
+      dA.setZero();
+      dV.setZero();
+    }
+    const V6 Iv = I.apply(v);
+    a_bar += I.apply(w[i]);
+    for (int c = 0; c <= i; ++c) dA.col(c) += I.apply(V6(dw[i].col(c)));
+    v_bar +=
+        I.apply(cross_motion<S>(w[i], v)) - cross_force<S>(w[i], Iv) + cross_force<S>(vJ, a_bar);
+    for (int c = 0; c < nd; ++c) {
+      const V6 dvc = dv.col(c);
+      V6 term = I.apply(cross_motion<S>(w[i], dvc)) - cross_force<S>(w[i], I.apply(dvc));
+      if (c < n) {
+        const V6 dwc = dw[i].col(c);
+        term += I.apply(cross_motion<S>(dwc, v)) - cross_force<S>(dwc, Iv) +
+                cross_force<S>(vJ, V6(dA.col(c)));
+      }
+      dV.col(c) += term;
+    }
+    dV.col(n + i) += cross_force<S>(Si, a_bar);  // d vJ / d dq_i = S_i
+    // Rows of the Hessian: d g_ddq_i (q columns), d g_dq_i (all), d g_q_i (q columns; the q-dq
+    // block follows by symmetry).
+    const V6 ma = data.a[i] - cross_motion<S>(v, vJ);  // X_i a_p up to S_i ddq_i
+    const V6 S_ma = cross_motion<S>(Si, ma), S_v = cross_motion<S>(Si, v),
+             S_w = cross_motion<S>(Si, w[i]);
+    for (int c = 0; c < nd; ++c) {
+      const V6 dvc = dv.col(c);
+      const V6 dAc = c < n ? V6(dA.col(c)) : V6(V6::Zero());
+      hessian(n + i, c) =
+          Si.dot(dV.col(c)) - Si.dot(cross_force<S>(dvc, a_bar) + cross_force<S>(v, dAc));
+      if (c >= n) continue;
+      hessian(2 * n + i, c) = Si.dot(dAc);
+      V6 dma = V6(da.col(c)) - cross_motion<S>(dvc, vJ);
+      hessian(i, c) = -(cross_motion<S>(Si, dma).dot(a_bar) + S_ma.dot(dAc) +
+                        cross_motion<S>(Si, dvc).dot(v_bar) + S_v.dot(dV.col(c)) +
+                        cross_motion<S>(Si, V6(dw[i].col(c))).dot(F) + S_w.dot(dF.col(c)));
+    }
+  }
+  hessian.block(0, n, n, n) = hessian.block(n, 0, n, n).transpose();
+  hessian.block(0, 2 * n, n, n) = hessian.block(2 * n, 0, n, n).transpose();
+}
+
 /// The same with a scratch space of its own (allocates on every call).
 inline void inverse_dynamics_derivatives(const SerialChain& model, SerialChainData<double>& data,
                                          const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
