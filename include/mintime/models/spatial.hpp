@@ -17,6 +17,14 @@ using Vector6 = Eigen::Matrix<S, 6, 1>;
 template <class S>
 using Matrix6 = Eigen::Matrix<S, 6, 6>;
 
+/// a x b component by component: Eigen's cross() on 3-blocks of 6-vectors is not inlined by GCC,
+/// and these products are most of the work of every recursion here.
+template <class S, class A, class B>
+EIGEN_ALWAYS_INLINE Vector3<S> cross3(const A& a, const B& b) {
+  return Vector3<S>(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                    a[0] * b[1] - a[1] * b[0]);
+}
+
 template <class S>
 Matrix3<S> skew(const Vector3<S>& v) {
   Matrix3<S> m;
@@ -45,17 +53,17 @@ struct Transform {
   }
 
   /// Motion vector from A to B.
-  Vector6<S> apply(const Vector6<S>& m) const {
+  EIGEN_ALWAYS_INLINE Vector6<S> apply(const Vector6<S>& m) const {
     Vector6<S> out;
     out.template head<3>() = E * m.template head<3>();
-    out.template tail<3>() = E * (m.template tail<3>() - r.cross(m.template head<3>()));
+    out.template tail<3>() = E * (m.template tail<3>() - cross3<S>(r, m.template head<3>()));
     return out;
   }
   /// Force vector from B back to A: (B_X_A)^T f.
-  Vector6<S> apply_transpose_force(const Vector6<S>& f) const {
+  EIGEN_ALWAYS_INLINE Vector6<S> apply_transpose_force(const Vector6<S>& f) const {
     Vector6<S> out;
     const Vector3<S> lin = E.transpose() * f.template tail<3>();
-    out.template head<3>() = E.transpose() * f.template head<3>() + r.cross(lin);
+    out.template head<3>() = E.transpose() * f.template head<3>() + cross3<S>(r, lin);
     out.template tail<3>() = lin;
     return out;
   }
@@ -74,21 +82,21 @@ struct Transform {
 
 /// Spatial cross product for motion vectors: v x m.
 template <class S>
-Vector6<S> cross_motion(const Vector6<S>& v, const Vector6<S>& m) {
+EIGEN_ALWAYS_INLINE Vector6<S> cross_motion(const Vector6<S>& v, const Vector6<S>& m) {
   Vector6<S> out;
   const Vector3<S> w = v.template head<3>(), vl = v.template tail<3>();
-  out.template head<3>() = w.cross(m.template head<3>());
-  out.template tail<3>() = w.cross(m.template tail<3>()) + vl.cross(m.template head<3>());
+  out.template head<3>() = cross3<S>(w, m.template head<3>());
+  out.template tail<3>() = cross3<S>(w, m.template tail<3>()) + cross3<S>(vl, m.template head<3>());
   return out;
 }
 
 /// Spatial cross product for force vectors: v x* f.
 template <class S>
-Vector6<S> cross_force(const Vector6<S>& v, const Vector6<S>& f) {
+EIGEN_ALWAYS_INLINE Vector6<S> cross_force(const Vector6<S>& v, const Vector6<S>& f) {
   Vector6<S> out;
   const Vector3<S> w = v.template head<3>(), vl = v.template tail<3>();
-  out.template head<3>() = w.cross(f.template head<3>()) + vl.cross(f.template tail<3>());
-  out.template tail<3>() = w.cross(f.template tail<3>());
+  out.template head<3>() = cross3<S>(w, f.template head<3>()) + cross3<S>(vl, f.template tail<3>());
+  out.template tail<3>() = cross3<S>(w, f.template tail<3>());
   return out;
 }
 
@@ -106,11 +114,11 @@ struct Inertia {
     return {m, m * c, Ic + m * C * C.transpose()};
   }
   /// I v for a motion vector v = (w, v).
-  Vector6<S> apply(const Vector6<S>& v) const {
+  EIGEN_ALWAYS_INLINE Vector6<S> apply(const Vector6<S>& v) const {
     const Vector3<S> w = v.template head<3>(), lin = v.template tail<3>();
     Vector6<S> out;
-    out.template head<3>() = Ibar * w + h.cross(lin);
-    out.template tail<3>() = m * lin - h.cross(w);
+    out.template head<3>() = Ibar * w + cross3<S>(h, lin);
+    out.template tail<3>() = m * lin - cross3<S>(h, w);
     return out;
   }
   Inertia& operator+=(const Inertia& other) {
