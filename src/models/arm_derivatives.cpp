@@ -8,11 +8,10 @@ namespace mintime::models {
 struct ArmDerivatives::Impl {
   ArmDynamics model;
   ArmDynamics::Data data;
-  SerialChainData<double> chain_data;
   InverseDynamicsTangents<double> tangents;
   InverseDynamicsAdjoints<double> adjoints;
   std::unique_ptr<detail::ArmDerivativeEngine> engine;
-  Eigen::MatrixXd Dq, Ddq;  // d ID / d q, d ID / d dq
+  Eigen::MatrixXd Dq, Ddq;  // d ID / d q, d ID / d dq (Dq: dR_nl/dm in the jerk form)
   Eigen::VectorXd gain;     // B
   Eigen::MatrixXd A;        // da/dz, n x (nx + nu)
   Eigen::VectorXd f;
@@ -23,7 +22,6 @@ struct ArmDerivatives::Impl {
   explicit Impl(ArmDynamics m)
       : model(std::move(m)),
         data(model),
-        chain_data(model.chain()),
         engine(detail::make_arm_derivative_engine(model)),
         gain(model.input_gain()) {}
 
@@ -44,13 +42,13 @@ struct ArmDerivatives::Impl {
     a = f.segment(a_row(), n);
     A.setZero(n, nz);
     if (model.form() == ArmStateForm::voltage_jerk) {
-      Eigen::MatrixXd Rm;
-      engine->residual_jacobian(x.head(nm), a, Rm);
-      A.leftCols(nm) = -Rm;
+      engine->residual_jacobian(x.head(nm), a, Dq);
+      A.leftCols(nm) = -Dq;
     } else {
-      // R_nl = ID(q, dq, a) + J a (+ N Kt N Ke / R dq for L = 0): the tangent recursion.
-      inverse_dynamics_derivatives(model.chain(), chain_data, tangents, x.head(n), x.segment(n, n),
-                                   a, Dq, Ddq);
+      // R_nl = ID(q, dq, a) + J a (+ N Kt N Ke / R dq for L = 0): the tangent recursion, on the
+      // joint transforms dynamics() left in data at q (and data.dq = dq).
+      detail::inverse_dynamics_derivatives_pass(model.chain(), data.chain, tangents, data.dq, a, Dq,
+                                                Ddq, true);
       A.leftCols(n) = -Dq;
       A.middleCols(n, n) = -Ddq;
       if (model.form() == ArmStateForm::voltage_static) {
@@ -66,12 +64,15 @@ struct ArmDerivatives::Impl {
       A.setConstant(std::numeric_limits<double>::quiet_NaN());
       return;
     }
+    // Only dR/dm and the linear columns are nonzero; the rest of A stays zero.
     column.resize(n);
-    for (int c = 0; c < nz; ++c) {
+    const auto solve = [&](int c) {
       column = A.col(c);
       factor.solve_in_place(column);
       A.col(c) = column;
-    }
+    };
+    for (int c = 0; c < nm; ++c) solve(c);
+    for (int r = 0; r < n; ++r) solve(linear_index(r));
   }
 };
 
@@ -173,8 +174,8 @@ void ArmDerivatives::second_order(const Eigen::VectorXd& x, const Eigen::VectorX
     m.engine->residual_hessian(x.head(nm), m.a, m.mu, m.W);
   } else {
     // R_nl = ID + terms linear in (dq, a); jacobians() left the tangents of ID at (q, dq, a).
-    inverse_dynamics_hessian(m.model.chain(), m.chain_data, m.tangents, m.adjoints, x.segment(n, n),
-                             m.mu, m.W);
+    inverse_dynamics_hessian(m.model.chain(), m.data.chain, m.tangents, m.adjoints, m.data.dq, m.mu,
+                             m.W);
   }
   // hessian = -P' W P with P = dw/dz = [E; A], E = [I 0] picking m out of z. R_nl is linear in a,
   // so W's a-a block is zero and P' W P = E' W_mm E + E' W_ma A + (E' W_ma A)'; W is symmetric

@@ -21,59 +21,58 @@ struct InverseDynamicsTangents {
   }
 };
 
-/// Partial derivatives of inverse dynamics, d tau / d q and d tau / d dq (n x n each), at
-/// (q, dq, ddq), by differentiating the Newton-Euler recursion analytically (a tangent recursion
-/// with all 2n directions at once, docs/derivations/inverse_dynamics_derivatives.md); d tau / d ddq
-/// is the mass matrix. Faster than AD scalars by a wide margin. Generic in the scalar: with
-/// forward-mode AD scalars it gives second derivatives of inverse dynamics exactly, at the cost of
-/// one AD pass over this first-order recursion instead of nested AD over Newton-Euler.
+namespace detail {
+
+/// inverse_dynamics_derivatives with the kinematics of q already in data (update_kinematics, or
+/// any pass that ran it at q).
 template <class S>
-void inverse_dynamics_derivatives(
-    const SerialChainTpl<S>& model, SerialChainData<S>& data, InverseDynamicsTangents<S>& tangents,
-    const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& q,
-    const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& dq,
-    const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& ddq,
-    Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& dtau_dq,
-    Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& dtau_dv, bool with_gravity = true) {
+void inverse_dynamics_derivatives_pass(const SerialChainTpl<S>& model, SerialChainData<S>& data,
+                                       InverseDynamicsTangents<S>& tangents,
+                                       const Eigen::Matrix<S, Eigen::Dynamic, 1>& dq,
+                                       const Eigen::Matrix<S, Eigen::Dynamic, 1>& ddq,
+                                       Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& dtau_dq,
+                                       Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& dtau_dv,
+                                       bool with_gravity) {
   using spatial::cross_force;
   using spatial::cross_motion;
   using V6 = spatial::Vector6<S>;
-  inverse_dynamics(model, data, q, dq, ddq, with_gravity);  // values: X, S, v, a, f (totals)
+  newton_euler_pass(model, data, dq, ddq, with_gravity);  // values: v, a, f (totals)
   const int n = model.dof(), nd = 2 * n;
   tangents.resize(n);
   auto &dv = tangents.dv, &da = tangents.da, &df = tangents.df;
-  // Columns 0..n-1: directions q_j; n..2n-1: directions dq_j.
+  // Columns 0..n-1: directions q_j; n..2n-1: directions dq_j. Going out, body i depends on
+  // q_j, dq_j for j <= i only: the other columns stay zero and are skipped.
   V6 base = V6::Zero();
   if (with_gravity) base.template tail<3>() = -model.gravity;
-  const auto apply_columns = [nd](const spatial::Transform<S>& X, const auto& in, auto& out) {
-    for (int c = 0; c < nd; ++c) out.col(c) = X.apply(V6(in.col(c)));
-  };
   for (int i = 0; i < n; ++i) {
     const auto& X = data.X[i];
     const V6& Si = data.motion[i];
     const V6 vJ = Si * dq[i];
-    const V6 moved_v = i == 0 ? V6(V6::Zero()) : X.apply(data.v[i - 1]);
-    const V6 moved_a = X.apply(i == 0 ? base : data.a[i - 1]);
-    if (i > 0) {
-      apply_columns(X, dv[i - 1], dv[i]);
-      apply_columns(X, da[i - 1], da[i]);
-    } else {
-      dv[i].setZero();
-      da[i].setZero();
+    dv[i].setZero();
+    da[i].setZero();
+    df[i].setZero();
+    for (int k = 0; k < i; ++k) {
+      for (const int c : {k, n + k}) {
+        dv[i].col(c) = X.apply(V6(dv[i - 1].col(c)));
+        da[i].col(c) = X.apply(V6(da[i - 1].col(c)));
+      }
     }
     // d/dq_i (X y) = -S x (X y)
-    dv[i].col(i) -= cross_motion<S>(Si, moved_v);
-    dv[i].col(n + i) += Si;
-    da[i].col(i) -= cross_motion<S>(Si, moved_a);
+    if (i > 0) dv[i].col(i) = -cross_motion<S>(Si, X.apply(data.v[i - 1]));
+    dv[i].col(n + i) = Si;
+    da[i].col(i) = -cross_motion<S>(Si, X.apply(i == 0 ? base : data.a[i - 1]));
     // v x vJ: dv x vJ + v x dvJ, with dvJ = S along dq_i.
-    for (int c = 0; c < nd; ++c) da[i].col(c) += cross_motion<S>(V6(dv[i].col(c)), vJ);
-    da[i].col(n + i) += cross_motion<S>(data.v[i], Si);
+    da[i].col(n + i) = cross_motion<S>(data.v[i], Si);
     const auto& I = model.bodies[i].spatial_inertia;
     const V6 Iv = I.apply(data.v[i]);
-    for (int c = 0; c < nd; ++c) {
-      const V6 dvc = dv[i].col(c);
-      df[i].col(c) = I.apply(V6(da[i].col(c))) + cross_force<S>(dvc, Iv) +
-                     cross_force<S>(data.v[i], I.apply(dvc));
+    for (int k = 0; k <= i; ++k) {
+      for (const int c : {k, n + k}) {
+        const V6 dvc = dv[i].col(c);
+        const V6 dac = V6(da[i].col(c)) + cross_motion<S>(dvc, vJ);
+        da[i].col(c) = dac;
+        df[i].col(c) =
+            I.apply(dac) + cross_force<S>(dvc, Iv) + cross_force<S>(data.v[i], I.apply(dvc));
+      }
     }
   }
   dtau_dq.resize(n, n);
@@ -90,6 +89,29 @@ void inverse_dynamics_derivatives(
     // d/dq_i (X' f) = X' (S x* f), f the total force of body i.
     df[i - 1].col(i) += X.apply_transpose_force(cross_force<S>(Si, data.f[i]));
   }
+}
+
+}  // namespace detail
+
+/// Partial derivatives of inverse dynamics, d tau / d q and d tau / d dq (n x n each), at
+/// (q, dq, ddq), by differentiating the Newton-Euler recursion analytically (a tangent recursion
+/// with all 2n directions at once, docs/derivations/inverse_dynamics_derivatives.md); d tau / d ddq
+/// is the mass matrix. Faster than AD scalars by a wide margin. Generic in the scalar: with
+/// forward-mode AD scalars it gives second derivatives of inverse dynamics exactly, at the cost of
+/// one AD pass over this first-order recursion instead of nested AD over Newton-Euler.
+template <class S>
+void inverse_dynamics_derivatives(
+    const SerialChainTpl<S>& model, SerialChainData<S>& data, InverseDynamicsTangents<S>& tangents,
+    const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& q,
+    const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& dq,
+    const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& ddq,
+    Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& dtau_dq,
+    Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& dtau_dv, bool with_gravity = true) {
+  detail::require_size(model, "dq", dq);
+  detail::require_size(model, "ddq", ddq);
+  update_kinematics(model, data, q);
+  detail::inverse_dynamics_derivatives_pass(model, data, tangents, dq, ddq, dtau_dq, dtau_dv,
+                                            with_gravity);
 }
 
 /// Scratch space of inverse_dynamics_gradient: per body, the velocity w the joint rates mu would
