@@ -29,7 +29,7 @@ bool AlmostBlockDiagonalLu::factorize(const CollocationBlocks& b) {
     carry.row(i).tail(k) = b.Bp.row(left_rows_[i]);
   }
   for (int j = 0; j + 1 < m_; ++j) {
-    Eigen::MatrixXd& W = window_[j];
+    RowMajorMatrix& W = window_[j];
     W.setZero(window_rows, width);
     W.topLeftCorner(left_, n) = carry.leftCols(n);
     W.topRightCorner(left_, k) = carry.rightCols(k);
@@ -76,7 +76,7 @@ void AlmostBlockDiagonalLu::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x
   for (int i = 0; i < left_; ++i) carry[i] = rhs[bc_row + left_rows_[i]];
   // Forward: the pivot rows' right-hand sides go into x's y_j slots until back substitution.
   for (int j = 0; j + 1 < m; ++j) {
-    const Eigen::MatrixXd& W = window_[j];
+    const RowMajorMatrix& W = window_[j];
     window.head(left_) = carry;
     window.tail(n) = rhs.segment(j * n, n);
     for (int r = 0; r < window_rows; ++r) permuted[r] = window[permutation_[j][r]];
@@ -93,7 +93,7 @@ void AlmostBlockDiagonalLu::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x
   x.segment((m - 1) * n, n) = end.head(n);
   x.tail(k) = end.tail(k);
   for (int j = m - 2; j >= 0; --j) {
-    const Eigen::MatrixXd& W = window_[j];
+    const RowMajorMatrix& W = window_[j];
     Eigen::VectorXd v = x.segment(j * n, n) -
                         W.topRows(n).middleCols(n, n) * x.segment((j + 1) * n, n) -
                         W.topRows(n).rightCols(k) * x.tail(k);

@@ -37,7 +37,9 @@ class AlmostBlockDiagonalLu {
   std::vector<int> left_rows_, right_rows_;  // boundary rows by kind
   // Per stage j: the window (left_ + n rows) after elimination, columns [y_j | y_{j+1} | p],
   // multipliers below the diagonal of the y_j block, and the row permutation applied.
-  std::vector<Eigen::MatrixXd> window_;
+  // Row-major: elimination works on rows.
+  using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  std::vector<RowMajorMatrix> window_;
   std::vector<std::vector<int>> permutation_;
   Eigen::MatrixXd last_;  // final (n + k) square system in (y_{m-1}, p)
   Eigen::PartialPivLU<Eigen::MatrixXd> last_lu_;

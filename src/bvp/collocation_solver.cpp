@@ -36,7 +36,8 @@ namespace {
 
 using Sparse = Eigen::SparseMatrix<double>;
 
-/// The collocation equations on one mesh: residuals, Jacobian, error estimates.
+/// The collocation equations on the current mesh: residuals, Jacobian, error estimates. One
+/// instance serves every pass of a solve, so its buffers are allocated once.
 class Collocation {
  public:
   Collocation(const BvpProblem& problem, const std::vector<double>& mesh)
@@ -45,6 +46,9 @@ class Collocation {
         n(problem.state_dim),
         k(problem.parameter_dim),
         m(static_cast<int>(mesh.size())) {}
+
+  /// After the mesh (the vector given to the constructor) has changed.
+  void remesh() { m = static_cast<int>(t.size()); }
 
   int unknowns() const { return n * m + k; }
 
@@ -78,33 +82,45 @@ class Collocation {
     F.tail(n + k) = bc;
   }
 
-  /// The blocks of the Jacobian of residuals() at the same point (call residuals() first).
+  /// The blocks of the Jacobian of residuals() at the same point (call residuals() first). With
+  /// y_mid = (y_i + y_{i+1}) / 2 - h / 8 (f_{i+1} - f_i) and F_i = y_{i+1} - y_i - h / 6 (f_i +
+  /// 4 f_mid + f_{i+1}), written out so that each interval costs two n x n products and no
+  /// temporaries.
   const detail::CollocationBlocks& jacobian(const Eigen::MatrixXd& y, const Eigen::VectorXd& p) {
     blocks.n = n;
     blocks.k = k;
     blocks.m = m;
-    J.resize(m, Eigen::MatrixXd(n, n));
-    Jp.resize(m, Eigen::MatrixXd(n, k));
+    J.resize(m);
+    Jp.resize(m);
     // Callbacks may write only the non-zeros: hand them zeroed buffers.
     for (int i = 0; i < m; ++i) {
-      J[i].setZero();
-      Jp[i].setZero();
+      J[i].setZero(n, n);
+      Jp[i].setZero(n, k);
       P.rhs_jacobian(t[i], y.col(i), p, J[i], Jp[i]);
     }
     blocks.A.resize(m - 1);
     blocks.B.resize(m - 1);
     blocks.C.resize(m - 1);
-    Eigen::MatrixXd Jm(n, n), Jpm(n, k);
-    const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+    Jm.resize(n, n);
+    Jpm.resize(n, k);
+    product.resize(n, n);
     for (int i = 0; i + 1 < m; ++i) {
-      const double h = t[i + 1] - t[i];
+      const double h = t[i + 1] - t[i], h2 = h * h / 12.0;
       Jm.setZero();
       Jpm.setZero();
       P.rhs_jacobian(t[i] + 0.5 * h, y_mid.col(i), p, Jm, Jpm);
-      blocks.A[i] = -I - h / 6.0 * (J[i] + 4.0 * Jm * (0.5 * I + h / 8.0 * J[i]));
-      blocks.B[i] = I - h / 6.0 * (4.0 * Jm * (0.5 * I - h / 8.0 * J[i + 1]) + J[i + 1]);
-      const Eigen::MatrixXd dymid_dp = -h / 8.0 * (Jp[i + 1] - Jp[i]);
-      blocks.C[i] = -h / 6.0 * (Jp[i] + 4.0 * (Jm * dymid_dp + Jpm) + Jp[i + 1]);
+      Eigen::MatrixXd &A = blocks.A[i], &B = blocks.B[i], &C = blocks.C[i];
+      // A = -I - h/6 J_i - h/3 Jm - h^2/12 Jm J_i
+      product.noalias() = Jm.lazyProduct(J[i]);
+      A = (-h / 6.0) * J[i] - (h / 3.0) * Jm - h2 * product;
+      A.diagonal().array() -= 1.0;
+      // B = I - h/6 J_{i+1} - h/3 Jm + h^2/12 Jm J_{i+1}
+      product.noalias() = Jm.lazyProduct(J[i + 1]);
+      B = (-h / 6.0) * J[i + 1] - (h / 3.0) * Jm + h2 * product;
+      B.diagonal().array() += 1.0;
+      // C = -h/6 (Jp_i + 4 Jpm + Jp_{i+1}) + h^2/12 Jm (Jp_{i+1} - Jp_i)
+      C = (-h / 6.0) * (Jp[i] + 4.0 * Jpm + Jp[i + 1]);
+      C.noalias() += h2 * Jm.lazyProduct(Jp[i + 1] - Jp[i]);
     }
     blocks.Ba.setZero(n + k, n);
     blocks.Bb.setZero(n + k, n);
@@ -183,6 +199,7 @@ class Collocation {
   Eigen::MatrixXd f, y_mid, f_mid;
   std::vector<Eigen::Triplet<double>> entries;
   std::vector<Eigen::MatrixXd> J, Jp;  // rhs Jacobians at the nodes
+  Eigen::MatrixXd Jm, Jpm, product;    // at the midpoint; scratch
   detail::CollocationBlocks blocks;
   Sparse A;
 };
@@ -200,14 +217,14 @@ struct NewtonOutcome {
 /// Jacobian every iteration: keeping it after full steps (BVP_SOLVER, solve_bvp) let the iterates
 /// of paper 001's continuation wander off (T -> 0.3 s from 16 s) where full Newton converges.
 NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
-                     const CollocationOptions& options, Eigen::VectorXd& F) {
+                     const CollocationOptions& options, detail::AlmostBlockDiagonalLu& blocks_lu,
+                     Eigen::VectorXd& F) {
   constexpr double sigma = 0.2, tau = 0.5;
   constexpr int trials = 4;
   NewtonOutcome out;
   Eigen::VectorXd z = c.pack(y, p), step, next, z_new;
   c.residuals(y, p, F);
   // Separated boundary conditions (the usual case) use the block LU; others the sparse LU.
-  detail::AlmostBlockDiagonalLu blocks_lu;
   Eigen::SparseLU<Sparse> sparse_lu;
   bool structured = false, analysed = false;
   const auto solve = [&](const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
@@ -457,13 +474,15 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
   // The converged solution before coarsening: if the coarser mesh misses the tolerance, it is the
   // answer (refining the coarsened mesh again would only cost passes).
   std::optional<BvpSolution> before_coarsening;
+  Collocation c(problem, mesh);
+  detail::AlmostBlockDiagonalLu blocks_lu;  // block LU storage, reused from pass to pass
+  Eigen::VectorXd F;
   double best_rms = std::numeric_limits<double>::infinity();
   int best_pass = 0;
   for (int pass = 0; pass < options.max_mesh_iterations; ++pass) {
-    Collocation c(problem, mesh);
+    c.remesh();
     // On return F, and the rates in c, are those of the final (y, p).
-    Eigen::VectorXd F;
-    const NewtonOutcome newton_outcome = newton(c, y, p, options, F);
+    const NewtonOutcome newton_outcome = newton(c, y, p, options, blocks_lu, F);
     s.newton_iterations += newton_outcome.iterations;
     s.jacobian_evaluations += newton_outcome.factorisations;
     s.mesh = mesh;
