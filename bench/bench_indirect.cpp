@@ -13,8 +13,8 @@ namespace {
 
 using namespace mintime;
 
-/// Counts the calls that cost: f with its Jacobians (the right-hand side) and with the Hessian of
-/// lam' f (the collocation Jacobian).
+/// Counts the calls that cost: f with fx' lam or its Jacobians (the right-hand side) and with the
+/// Hessian of lam' f (the collocation Jacobian).
 class CountingDynamics final : public ocp::DifferentiableDynamics {
  public:
   explicit CountingDynamics(ocp::DifferentiableDynamics& inner) : inner_(inner) {}
@@ -29,6 +29,12 @@ class CountingDynamics final : public ocp::DifferentiableDynamics {
                  Eigen::MatrixXd& fx, Eigen::MatrixXd& fu) override {
     ++first_order;
     inner_.jacobians(x, u, f, fx, fu);
+  }
+  void value_and_adjoint(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                         const Eigen::VectorXd& lam, Eigen::VectorXd& f,
+                         Eigen::VectorXd& adjoint) override {
+    ++first_order;
+    inner_.value_and_adjoint(x, u, lam, f, adjoint);
   }
   void lagrangian_hessian(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                           const Eigen::VectorXd& lam, Eigen::VectorXd& g,

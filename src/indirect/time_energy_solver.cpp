@@ -24,23 +24,26 @@ class PmpPoint {
         lower(problem.control_lower),
         upper(problem.control_upper) {}
 
-  /// u*, f, fx, fu at (x, lam); with second_order also the Hessian of lam' f over (x, u).
+  /// u*, f, fu and adjoint = fx' lam at (x, lam); with second_order also fx and the Hessian of
+  /// lam' f over (x, u).
   void evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& lam, bool second_order = false) {
     // The system is control-affine: fu does not depend on u, so u* comes first.
     dyn.input_matrix(x, fu);
     sigma.noalias() = fu.transpose() * lam;
     ocp::minimise_hamiltonian(sigma, eps, W, lower, upper, law);
-    if (second_order)
+    if (second_order) {
       dyn.second_order(x, law.u, lam, f, fx, fu, gradient, H);
-    else
-      dyn.jacobians(x, law.u, f, fx, fu);
+      adjoint = gradient.head(nx);
+    } else {
+      dyn.value_and_adjoint(x, law.u, lam, f, adjoint);
+    }
   }
 
   ocp::DifferentiableDynamics& dyn;
   int nx, nu;
   double eps;
   Eigen::VectorXd W, lower, upper;
-  Eigen::VectorXd f, sigma;
+  Eigen::VectorXd f, sigma, adjoint;
   Eigen::MatrixXd fx, fu;
   ocp::ControlLaw law;
   Eigen::VectorXd gradient;
@@ -74,7 +77,7 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
     point->evaluate(point->x, point->lam);
     const double T = final_time(p);
     dy.head(nx) = T * point->f;
-    dy.tail(nx).noalias() = -T * (point->fx.transpose() * point->lam);
+    dy.tail(nx) = -T * point->adjoint;
   };
   P.rhs_jacobian = [point, nx, nu, final_time, free_time](
                        double, bvp::ConstVectorRef y, bvp::ConstVectorRef p,
@@ -99,7 +102,7 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
     J *= T;
     if (free_time) {
       Jp.col(0).head(nx) = point->f;
-      Jp.col(0).tail(nx).noalias() = -(point->fx.transpose() * point->lam);
+      Jp.col(0).tail(nx) = -point->adjoint;
     }
   };
   // The unclamped minimiser minus each bound: u* has a kink where one of them changes sign.
@@ -139,7 +142,7 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
     const Eigen::VectorXd x = yb.head(nx), lam = yb.tail(nx);
     point->evaluate(x, lam);
     // Envelope theorem: dH/du = 0 (or u saturated and fixed) at the minimiser.
-    B.row(2 * nx).head(nx) = (point->fx.transpose() * lam).transpose();
+    B.row(2 * nx).head(nx) = point->adjoint.transpose();
     B.row(2 * nx).tail(nx) = point->f.transpose();
   };
   return P;

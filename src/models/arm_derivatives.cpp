@@ -10,6 +10,8 @@ struct ArmDerivatives::Impl {
   ArmDynamics::Data data;
   InverseDynamicsTangents<double> tangents;
   InverseDynamicsAdjoints<double> adjoints;
+  SerialChainData<double> chain_data;  // for the reverse sweep, apart from data's
+  Eigen::VectorXd g_q, g_dq, g_ddq;    // its gradient
   std::unique_ptr<detail::ArmDerivativeEngine> engine;
   Eigen::MatrixXd Dq, Ddq;  // d ID / d q, d ID / d dq (Dq: dR_nl/dm in the jerk form)
   Eigen::VectorXd gain;     // B
@@ -22,6 +24,7 @@ struct ArmDerivatives::Impl {
   explicit Impl(ArmDynamics m)
       : model(std::move(m)),
         data(model),
+        chain_data(model.chain()),
         engine(detail::make_arm_derivative_engine(model)),
         gain(model.input_gain()) {}
 
@@ -118,6 +121,49 @@ void ArmDerivatives::jacobians(const Eigen::VectorXd& x, const Eigen::VectorXd& 
       fx(2 * n + j, n + j) = -motor.joint_back_emf() / motor.inductance;
       fx(2 * n + j, 2 * n + j) = -motor.resistance / motor.inductance;
       fu(2 * n + j, j) = 1.0 / motor.inductance;
+    }
+  }
+}
+
+void ArmDerivatives::value_and_adjoint(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                                       const Eigen::VectorXd& lam, Eigen::VectorXd& f,
+                                       Eigen::VectorXd& adjoint) {
+  Impl& m = *impl_;
+  check::size("ArmDerivatives x", m.nx(), x.size());
+  check::size("ArmDerivatives u", m.nu(), u.size());
+  check::size("ArmDerivatives lam", m.nx(), lam.size());
+  if (m.model.form() == ArmStateForm::voltage_jerk) {
+    Eigen::MatrixXd fx, fu;
+    jacobians(x, u, f, fx, fu);
+    adjoint.noalias() = fx.transpose() * lam;
+    return;
+  }
+  const int n = m.n(), nx = m.nx();
+  m.model.dynamics(m.data, x, u, f);  // factorises M_eff
+  const auto& factor = m.model.effective_mass_factor(m.data);
+  if (!factor.ok()) {
+    adjoint.setConstant(nx, std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  m.a = f.segment(n, n);
+  m.mu = lam.segment(n, n);
+  factor.solve_in_place(m.mu);
+  // d(mu' R_nl)/dz over the rows of a: R_nl = ID(q, dq, a) + J a (+ the static form's back-emf).
+  inverse_dynamics_gradient(m.model.chain(), m.chain_data, m.adjoints, x.head(n), x.segment(n, n),
+                            m.a, m.mu, m.g_q, m.g_dq, m.g_ddq);
+  adjoint.setZero(nx);
+  adjoint.head(n) = -m.g_q;
+  adjoint.segment(n, n) = lam.head(n) - m.g_dq;  // dq/dt = dq contributes lam_q
+  if (m.model.form() == ArmStateForm::torque) return;
+  for (int j = 0; j < n; ++j) {
+    const DcMotor& motor = m.model.motors()[j];
+    if (m.model.form() == ArmStateForm::voltage_static) {
+      adjoint[n + j] -=
+          motor.joint_torque_per_amp() * motor.joint_back_emf() / motor.resistance * m.mu[j];
+    } else {  // current form: a = M_eff^-1 (N Kt i - R_nl), L di/dt = u - R i - N Ke dq
+      const double lam_i = lam[2 * n + j];
+      adjoint[2 * n + j] += m.gain[j] * m.mu[j] - motor.resistance / motor.inductance * lam_i;
+      adjoint[n + j] -= motor.joint_back_emf() / motor.inductance * lam_i;
     }
   }
 }

@@ -20,6 +20,15 @@ class DifferentiableDynamics {
     Eigen::MatrixXd fx, fu;
     jacobians(x, u, f, fx, fu);
   }
+  /// f and fx' lam (the PMP right-hand side's costate part); the default goes through
+  /// jacobians(), models override it when a reverse sweep is cheaper than fx.
+  virtual void value_and_adjoint(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                                 const Eigen::VectorXd& lam, Eigen::VectorXd& f,
+                                 Eigen::VectorXd& adjoint) {
+    Eigen::MatrixXd fx, fu;
+    jacobians(x, u, f, fx, fu);
+    adjoint.noalias() = fx.transpose() * lam;
+  }
   /// Gradient and Hessian of lam' f over z = (x, u).
   virtual void lagrangian_hessian(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                                   const Eigen::VectorXd& lam, Eigen::VectorXd& gradient,
@@ -42,8 +51,8 @@ class DifferentiableDynamics {
 };
 
 /// Adapts any derivative engine with jacobians() and lagrangian_hessian() (ArmDerivatives,
-/// DynamicsDerivatives<ModelTpl>), and its value(), input_matrix() and second_order() where it has
-/// them.
+/// DynamicsDerivatives<ModelTpl>), and its value(), value_and_adjoint(), input_matrix() and
+/// second_order() where it has them.
 template <class Engine>
 class DynamicsAdapter final : public DifferentiableDynamics {
  public:
@@ -64,6 +73,14 @@ class DynamicsAdapter final : public DifferentiableDynamics {
       engine_.value(x, u, f);
     else
       DifferentiableDynamics::value(x, u, f);
+  }
+  void value_and_adjoint(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                         const Eigen::VectorXd& lam, Eigen::VectorXd& f,
+                         Eigen::VectorXd& adjoint) override {
+    if constexpr (requires { engine_.value_and_adjoint(x, u, lam, f, adjoint); })
+      engine_.value_and_adjoint(x, u, lam, f, adjoint);
+    else
+      DifferentiableDynamics::value_and_adjoint(x, u, lam, f, adjoint);
   }
   void input_matrix(const Eigen::VectorXd& x, Eigen::MatrixXd& fu) override {
     if constexpr (requires { engine_.input_matrix(x, fu); })
