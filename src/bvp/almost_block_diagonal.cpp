@@ -5,7 +5,7 @@
 
 namespace mintime::bvp::detail {
 
-bool AlmostBlockDiagonalLu::factorize(const CollocationBlocks& b) {
+AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(const CollocationBlocks& b) {
   n_ = b.n;
   k_ = b.k;
   m_ = b.m;
@@ -14,11 +14,11 @@ bool AlmostBlockDiagonalLu::factorize(const CollocationBlocks& b) {
   right_rows_.clear();
   for (int r = 0; r < rows_bc; ++r) {
     const bool on_start = b.Ba.row(r).any(), on_end = b.Bb.row(r).any() || b.Bp.row(r).any();
-    if (on_start && on_end) return false;  // not separated
+    if (on_start && on_end) return Outcome::not_separated;
     (on_start ? left_rows_ : right_rows_).push_back(r);
   }
   left_ = static_cast<int>(left_rows_.size());
-  if (left_ > n || m_ < 2) return false;
+  if (left_ > n || m_ < 2) return Outcome::not_separated;
   const int window_rows = left_ + n;
   window_.resize(m_ - 1);
   permutation_.resize(m_ - 1);
@@ -43,7 +43,7 @@ bool AlmostBlockDiagonalLu::factorize(const CollocationBlocks& b) {
       int pivot = c;
       for (int r = c + 1; r < window_rows; ++r)
         if (std::abs(W(r, c)) > std::abs(W(pivot, c))) pivot = r;
-      if (!(std::abs(W(pivot, c)) > 0.0)) return false;
+      if (!(std::abs(W(pivot, c)) > 0.0)) return Outcome::singular;
       if (pivot != c) {
         W.row(c).swap(W.row(pivot));
         std::swap(perm[c], perm[pivot]);
@@ -66,7 +66,7 @@ bool AlmostBlockDiagonalLu::factorize(const CollocationBlocks& b) {
   }
   last_lu_.compute(last_);
   const double rcond = last_lu_.rcond();
-  return std::isfinite(rcond) && rcond > 1e-15;
+  return std::isfinite(rcond) && rcond > 1e-15 ? Outcome::factorised : Outcome::singular;
 }
 
 void AlmostBlockDiagonalLu::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) const {

@@ -26,9 +26,12 @@ struct CollocationBlocks {
 
 class AlmostBlockDiagonalLu {
  public:
-  /// False when the boundary conditions are not separated (a row couples y_0 with y_{m-1} or p)
-  /// or the matrix is singular; the caller then uses a general sparse LU.
-  bool factorize(const CollocationBlocks& blocks);
+  enum class Outcome {
+    factorised,
+    not_separated,  ///< a boundary row couples y_0 with y_{m-1} or p: use a general sparse LU
+    singular,       ///< a zero pivot, or the last block's reciprocal condition below 1e-15
+  };
+  Outcome factorize(const CollocationBlocks& blocks);
   /// Solves J x = rhs, rhs in the collocation's row order (intervals, then boundary rows).
   void solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) const;
 

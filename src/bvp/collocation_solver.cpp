@@ -238,7 +238,15 @@ NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
       out.converged = true;
       break;
     }
-    structured = blocks_lu.factorize(c.jacobian(y, p));
+    // A singular block LU is not retried with the sparse LU: the same matrix, the same verdict (it
+    // happens on iterates far from any solution, which the continuation then abandons).
+    const auto blocks = blocks_lu.factorize(c.jacobian(y, p));
+    if (blocks == detail::AlmostBlockDiagonalLu::Outcome::singular) {
+      ++out.factorisations;
+      out.singular = true;
+      return out;
+    }
+    structured = blocks == detail::AlmostBlockDiagonalLu::Outcome::factorised;
     if (!structured) {
       const Sparse& J = c.sparse_jacobian();
       if (!analysed) {

@@ -5,8 +5,8 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-#include <vector>
 #include <random>
+#include <vector>
 
 #include "bvp/almost_block_diagonal.hpp"
 #include "mintime/bvp/collocation_solver.hpp"
@@ -68,7 +68,8 @@ TEST(AlmostBlockDiagonalLu, EqualsADenseLuOnRandomSeparatedSystems) {
       }
     }
     detail::AlmostBlockDiagonalLu lu;
-    ASSERT_TRUE(lu.factorize(b)) << "seed " << seed << " trial " << trial;
+    ASSERT_EQ(lu.factorize(b), detail::AlmostBlockDiagonalLu::Outcome::factorised)
+        << "seed " << seed << " trial " << trial;
     const Eigen::MatrixXd J = dense(b);
     const Eigen::VectorXd rhs = random(n * m + k, 1);
     Eigen::VectorXd x;
@@ -92,10 +93,11 @@ TEST(AlmostBlockDiagonalLu, RefusesCoupledBoundaryRowsAndSingularMatrices) {
   b.Bb = Eigen::MatrixXd::Constant(1, 1, 1.0);  // y(0) + y(1): not separated
   b.Bp.resize(1, 0);
   detail::AlmostBlockDiagonalLu lu;
-  EXPECT_FALSE(lu.factorize(b));
+  using Outcome = detail::AlmostBlockDiagonalLu::Outcome;
+  EXPECT_EQ(lu.factorize(b), Outcome::not_separated);
   b.Bb.setZero();
   b.Ba.setZero();  // a zero boundary row: singular
-  EXPECT_FALSE(lu.factorize(b));
+  EXPECT_EQ(lu.factorize(b), Outcome::singular);
 }
 
 // y' = y with y(0) + y(1) = 1 + e couples both ends: the solver falls back to the sparse LU and
@@ -120,8 +122,7 @@ TEST(CollocationSolver, NonSeparatedBoundaryConditionsStillSolve) {
   for (int i = 0; i < 11; ++i) mesh[i] = i / 10.0;
   const BvpSolution s = solve_bvp(P, mesh, Eigen::MatrixXd::Zero(1, 11), Eigen::VectorXd(0));
   ASSERT_EQ(s.status, Status::success) << s.message;
-  for (std::size_t i = 0; i < s.mesh.size(); ++i)
-    EXPECT_NEAR(s.y(0, i), std::exp(s.mesh[i]), 1e-6);
+  for (std::size_t i = 0; i < s.mesh.size(); ++i) EXPECT_NEAR(s.y(0, i), std::exp(s.mesh[i]), 1e-6);
 }
 
 }  // namespace
