@@ -72,7 +72,11 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(const Collocatio
 void AlmostBlockDiagonalLu::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) const {
   const int n = n_, k = k_, m = m_, window_rows = left_ + n, bc_row = (m - 1) * n;
   x.resize(n * m + k);
-  Eigen::VectorXd carry(left_), window(window_rows), permuted(window_rows);
+  Eigen::VectorXd &carry = carry_, &window = window_rhs_, &permuted = permuted_, &v = back_;
+  carry.resize(left_);
+  window.resize(window_rows);
+  permuted.resize(window_rows);
+  v.resize(n);
   for (int i = 0; i < left_; ++i) carry[i] = rhs[bc_row + left_rows_[i]];
   // Forward: the pivot rows' right-hand sides go into x's y_j slots until back substitution.
   for (int j = 0; j + 1 < m; ++j) {
@@ -85,18 +89,20 @@ void AlmostBlockDiagonalLu::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x
     x.segment(j * n, n) = permuted.head(n);
     carry = permuted.tail(left_);
   }
-  Eigen::VectorXd last(n + k);
+  Eigen::VectorXd& last = last_rhs_;
+  last.resize(n + k);
   last.head(left_) = carry;
   for (int i = 0; i < static_cast<int>(right_rows_.size()); ++i)
     last[left_ + i] = rhs[bc_row + right_rows_[i]];
-  const Eigen::VectorXd end = last_lu_.solve(last);
+  Eigen::VectorXd& end = last_solution_;
+  end = last_lu_.solve(last);
   x.segment((m - 1) * n, n) = end.head(n);
   x.tail(k) = end.tail(k);
   for (int j = m - 2; j >= 0; --j) {
     const RowMajorMatrix& W = window_[j];
-    Eigen::VectorXd v = x.segment(j * n, n) -
-                        W.topRows(n).middleCols(n, n) * x.segment((j + 1) * n, n) -
-                        W.topRows(n).rightCols(k) * x.tail(k);
+    v = x.segment(j * n, n);
+    v.noalias() -= W.topRows(n).middleCols(n, n) * x.segment((j + 1) * n, n);
+    v.noalias() -= W.topRows(n).rightCols(k) * x.tail(k);
     W.topLeftCorner(n, n).triangularView<Eigen::Upper>().solveInPlace(v);
     x.segment(j * n, n) = v;
   }

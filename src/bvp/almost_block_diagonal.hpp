@@ -46,6 +46,8 @@ class AlmostBlockDiagonalLu {
   std::vector<std::vector<int>> permutation_;
   Eigen::MatrixXd last_;  // final (n + k) square system in (y_{m-1}, p)
   Eigen::PartialPivLU<Eigen::MatrixXd> last_lu_;
+  // solve()'s scratch (a Newton iteration solves several times with one factorisation).
+  mutable Eigen::VectorXd carry_, window_rhs_, permuted_, back_, last_rhs_, last_solution_;
 };
 
 }  // namespace mintime::bvp::detail

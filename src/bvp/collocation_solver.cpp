@@ -6,6 +6,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include "almost_block_diagonal.hpp"
 #include "mintime/core/error.hpp"
@@ -168,23 +169,28 @@ class Collocation {
   /// RMS of the relative residual of the cubic on each interval (5-point Lobatto quadrature).
   Eigen::VectorXd rms_residuals(const Eigen::MatrixXd& y, const Eigen::VectorXd& p) {
     Eigen::VectorXd out(m - 1);
-    Eigen::VectorXd f1(n), f2(n);
+    point_y.resize(n);
+    point_dy.resize(n);
+    point_f.resize(n);
+    const auto relative = [](const auto& dy, const auto& fx) {
+      return ((dy - fx).array() / (1.0 + fx.array().abs())).matrix().squaredNorm();
+    };
     for (int i = 0; i + 1 < m; ++i) {
       const HermiteSegment seg{t[i], t[i + 1]};
       const double h = seg.length(), mid = t[i] + 0.5 * h, s = 0.5 * h * std::sqrt(3.0 / 7.0);
-      const auto residual_at = [&](double x, Eigen::VectorXd& fx) {
-        const Eigen::VectorXd yx = seg.value(x, y.col(i), f.col(i), y.col(i + 1), f.col(i + 1));
-        const Eigen::VectorXd dyx =
-            seg.derivative(x, y.col(i), f.col(i), y.col(i + 1), f.col(i + 1));
-        P.rhs(x, yx, p, fx);
-        return ((dyx - fx).array() / (1.0 + fx.array().abs())).matrix().squaredNorm();
+      const auto y0 = y.col(i), y1 = y.col(i + 1);
+      const auto f0 = std::as_const(f).col(i), f1 = std::as_const(f).col(i + 1);
+      const auto residual_at = [&](double x) {
+        const auto w = seg.weights(x), dw = seg.derivative_weights(x);
+        point_y = w[0] * y0 + w[1] * f0 + w[2] * y1 + w[3] * f1;
+        point_dy = dw[0] * y0 + dw[1] * f0 + dw[2] * y1 + dw[3] * f1;
+        P.rhs(x, point_y, p, point_f);
+        return relative(point_dy, point_f);
       };
-      const Eigen::VectorXd dmid =
-          seg.derivative(mid, y.col(i), f.col(i), y.col(i + 1), f.col(i + 1));
-      const double r_mid = ((dmid - f_mid.col(i)).array() / (1.0 + f_mid.col(i).array().abs()))
-                               .matrix()
-                               .squaredNorm();
-      const double r1 = residual_at(mid + s, f1), r2 = residual_at(mid - s, f2);
+      const auto dw = seg.derivative_weights(mid);
+      point_dy = dw[0] * y0 + dw[1] * f0 + dw[2] * y1 + dw[3] * f1;
+      const double r_mid = relative(point_dy, f_mid.col(i));
+      const double r1 = residual_at(mid + s), r2 = residual_at(mid - s);
       out[i] = std::sqrt(0.5 * (32.0 / 45.0 * r_mid + 49.0 / 90.0 * (r1 + r2)));
     }
     return out;
@@ -198,8 +204,9 @@ class Collocation {
   int n, k, m;
   Eigen::MatrixXd f, y_mid, f_mid;
   std::vector<Eigen::Triplet<double>> entries;
-  std::vector<Eigen::MatrixXd> J, Jp;  // rhs Jacobians at the nodes
-  Eigen::MatrixXd Jm, Jpm, product;    // at the midpoint; scratch
+  std::vector<Eigen::MatrixXd> J, Jp;          // rhs Jacobians at the nodes
+  Eigen::MatrixXd Jm, Jpm, product;            // at the midpoint; scratch
+  Eigen::VectorXd point_y, point_dy, point_f;  // the cubic and f at one quadrature point
   detail::CollocationBlocks blocks;
   Sparse A;
 };
