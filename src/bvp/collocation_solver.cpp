@@ -102,12 +102,13 @@ class Collocation {
     blocks.A.resize(m - 1);
     blocks.B.resize(m - 1);
     blocks.C.resize(m - 1);
-    Jm.resize(n, n);
+    Jmid.resize(m - 1);
     Jpm.resize(n, k);
     product.resize(n, n);
     for (int i = 0; i + 1 < m; ++i) {
       const double h = t[i + 1] - t[i], h2 = h * h / 12.0;
-      Jm.setZero();
+      Eigen::MatrixXd& Jm = Jmid[i];
+      Jm.setZero(n, n);
       Jpm.setZero();
       P.rhs_jacobian(t[i] + 0.5 * h, y_mid.col(i), p, Jm, Jpm);
       Eigen::MatrixXd &A = blocks.A[i], &B = blocks.B[i], &C = blocks.C[i];
@@ -128,6 +129,27 @@ class Collocation {
     blocks.Bp.setZero(n + k, k);
     P.boundary_jacobian(y.col(0), y.col(m - 1), p, blocks.Ba, blocks.Bb, blocks.Bp);
     return blocks;
+  }
+
+  /// d F / d lambda for a scalar lambda the rhs and boundary conditions depend on, at the point of
+  /// the last residuals() and jacobian() calls: g = df/dlambda at fixed (y, p) enters each
+  /// interval directly and through y_mid.
+  void parameter_derivative(const Eigen::MatrixXd& y, const Eigen::VectorXd& p,
+                            const RhsDerivative& g, const BoundaryDerivative& bc_derivative,
+                            Eigen::VectorXd& dF) {
+    dF.resize(unknowns());
+    Eigen::MatrixXd G(n, m);
+    for (int i = 0; i < m; ++i) g(t[i], y.col(i), p, G.col(i));
+    Eigen::VectorXd g_mid(n);
+    for (int i = 0; i + 1 < m; ++i) {
+      const double h = t[i + 1] - t[i];
+      g(t[i] + 0.5 * h, y_mid.col(i), p, g_mid);
+      g_mid.noalias() += Jmid[i] * (-h / 8.0 * (G.col(i + 1) - G.col(i)));
+      dF.segment(i * n, n) = -h / 6.0 * (G.col(i) + 4.0 * g_mid + G.col(i + 1));
+    }
+    Eigen::VectorXd bc(n + k);
+    bc_derivative(y.col(0), y.col(m - 1), p, bc);
+    dF.tail(n + k) = bc;
   }
 
   /// jacobian()'s blocks as one sparse matrix. Every entry of every block is stored, zero or not,
@@ -205,7 +227,8 @@ class Collocation {
   Eigen::MatrixXd f, y_mid, f_mid;
   std::vector<Eigen::Triplet<double>> entries;
   std::vector<Eigen::MatrixXd> J, Jp;          // rhs Jacobians at the nodes
-  Eigen::MatrixXd Jm, Jpm, product;            // at the midpoint; scratch
+  std::vector<Eigen::MatrixXd> Jmid;           // rhs Jacobians at the midpoints
+  Eigen::MatrixXd Jpm, product;                // scratch
   Eigen::VectorXd point_y, point_dy, point_f;  // the cubic and f at one quadrature point
   detail::CollocationBlocks blocks;
   Sparse A;
@@ -597,6 +620,40 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
   s.message = "mesh refinement did not finish in max_mesh_iterations = " +
               std::to_string(options.max_mesh_iterations) + " passes";
   return s;
+}
+
+SolutionDerivative solution_derivative(const BvpProblem& problem, const BvpSolution& solution,
+                                       const RhsDerivative& rhs_derivative,
+                                       const BoundaryDerivative& boundary_derivative) {
+  problem.validate();
+  if (!rhs_derivative || !boundary_derivative)
+    throw InvalidArgument("solution_derivative: both derivative functions are required");
+  const std::vector<double>& mesh = solution.mesh;
+  if (mesh.size() < 2 || solution.y.rows() != problem.state_dim ||
+      solution.y.cols() != static_cast<Eigen::Index>(mesh.size()) ||
+      solution.p.size() != problem.parameter_dim)
+    throw InvalidArgument("solution_derivative: the solution does not fit the problem");
+  SolutionDerivative out;
+  Collocation c(problem, mesh);
+  Eigen::VectorXd F, dF, dz;
+  c.residuals(solution.y, solution.p, F);
+  const detail::CollocationBlocks& blocks = c.jacobian(solution.y, solution.p);
+  c.parameter_derivative(solution.y, solution.p, rhs_derivative, boundary_derivative, dF);
+  detail::AlmostBlockDiagonalLu lu;
+  const auto outcome = lu.factorize(blocks);
+  if (outcome == detail::AlmostBlockDiagonalLu::Outcome::singular) return out;
+  if (outcome == detail::AlmostBlockDiagonalLu::Outcome::factorised) {
+    lu.solve(-dF, dz);
+  } else {
+    Eigen::SparseLU<Sparse> sparse;
+    sparse.compute(c.sparse_jacobian());
+    if (sparse.info() != Eigen::Success) return out;
+    dz = sparse.solve(-dF);
+  }
+  if (!dz.allFinite()) return out;
+  c.unpack(dz, out.dy, out.dp);
+  out.status = Status::success;
+  return out;
 }
 
 }  // namespace mintime::bvp

@@ -148,6 +148,41 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
   return P;
 }
 
+/// d/d(log eps) of the PMP right-hand side and boundary conditions at fixed (y, T), for the
+/// tangent predictor: u* = clamp(-sigma / (eps W)) moves by du = -u on its free components, and
+/// f and fx' lam are affine in u, so one more evaluation at u + du gives their change exactly; H(1)
+/// changes by eps u'Wu / 2 (the envelope theorem).
+std::pair<bvp::RhsDerivative, bvp::BoundaryDerivative> pmp_log_eps_derivative(
+    ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergyProblem& problem, double eps) {
+  const int nx = dynamics.state_dim();
+  auto point = std::make_shared<PmpPoint>(dynamics, problem, eps);
+  auto moved = std::make_shared<std::pair<Eigen::VectorXd, Eigen::VectorXd>>();  // f, fx' lam
+  bvp::RhsDerivative rhs = [point, moved, nx](double, bvp::ConstVectorRef y, bvp::ConstVectorRef p,
+                                              Eigen::Ref<Eigen::VectorXd> g) {
+    point->x = y.head(nx);
+    point->lam = y.tail(nx);
+    point->evaluate(point->x, point->lam);
+    const Eigen::VectorXd du =
+        (point->law.du_dsigma.array() != 0.0).select(-point->law.u, 0.0 * point->law.u);
+    if (!(du.array() != 0.0).any()) {
+      g.setZero();
+      return;
+    }
+    point->dyn.value_and_adjoint(point->x, point->law.u + du, point->lam, moved->first,
+                                 moved->second);
+    g.head(nx) = p[0] * (moved->first - point->f);
+    g.tail(nx) = -p[0] * (moved->second - point->adjoint);
+  };
+  bvp::BoundaryDerivative bc = [point, nx](bvp::ConstVectorRef, bvp::ConstVectorRef yb,
+                                           bvp::ConstVectorRef, Eigen::Ref<Eigen::VectorXd> d) {
+    d.setZero();
+    const Eigen::VectorXd x = yb.head(nx), lam = yb.tail(nx);
+    point->evaluate(x, lam);
+    d[2 * nx] = 0.5 * point->eps * point->law.u.dot(point->W.cwiseProduct(point->law.u));
+  };
+  return {rhs, bc};
+}
+
 namespace {
 
 void validate_continuation(const ContinuationOptions& options) {
@@ -296,17 +331,36 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
   double eps = std::max(options.eps_end, from.eps * factor);
   // The solution before out.bvp, for the secant predictor in log eps.
   std::optional<std::pair<double, bvp::BvpSolution>> previous;
+  std::optional<bvp::SolutionDerivative> tangent;  // of out.bvp in log eps
   for (int step = 0; step < options.max_steps && out.eps > options.eps_end; ++step) {
     const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, eps);
     Eigen::MatrixXd y_guess = out.bvp.y;
     Eigen::VectorXd p_guess = out.bvp.p;
-    if (previous) secant_predictor(*previous, out.eps, out.bvp, eps, y_guess, p_guess);
+    if (options.predictor == Predictor::tangent) {
+      if (!tangent) {
+        const auto [rhs, bc] = pmp_log_eps_derivative(dynamics, problem, out.eps);
+        tangent = bvp::solution_derivative(pmp_boundary_value_problem(dynamics, problem, out.eps),
+                                           out.bvp, rhs, bc);
+      }
+      if (tangent->status == Status::success) {
+        const double step_log = std::log(eps / out.eps);
+        y_guess += step_log * tangent->dy;
+        p_guess += step_log * tangent->dp;
+        if (!(p_guess[0] > 0.0) || !y_guess.allFinite()) {
+          y_guess = out.bvp.y;
+          p_guess = out.bvp.p;
+        }
+      }
+    } else if (previous) {
+      secant_predictor(*previous, out.eps, out.bvp, eps, y_guess, p_guess);
+    }
     const bvp::BvpSolution s = bvp::solve_bvp(P, out.bvp.mesh, y_guess, p_guess,
                                               collocation_at(options, eps <= options.eps_end));
     out.log.push_back(step_of(eps, s));
     if (options.progress) options.progress(out.log.back());
     if (out.log.back().accepted) {
       previous.emplace(out.eps, std::move(out.bvp));
+      tangent.reset();
       out.bvp = s;
       out.eps = eps;
       out.final_time = s.p[0];

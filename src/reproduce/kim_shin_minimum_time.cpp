@@ -22,7 +22,7 @@ PumaMinimumTime puma_minimum_time(const Eigen::VectorXd& q0, const Eigen::Vector
   options.eps_end = eps_end;
   options.final_time_guess = 0.5;
   options.max_steps = 80;
-  options.collocation.tolerance = 1e-5;
+  options.collocation.tolerance = 1e-6;  // |H| stays well inside the checks' 1e-6
   const indirect::IndirectSolution s = indirect::solve_time_energy(dynamics, problem, options);
   PumaMinimumTime out;
   out.status = s.status;

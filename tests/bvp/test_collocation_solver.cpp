@@ -266,6 +266,41 @@ TEST(CollocationSolver, NodesAtSwitchingsReplaceRepeatedHalving) {
             << nearest << "\n";
 }
 
+// y'' + lambda exp(y) = 0 (Bratu with a parameter): the derivative of the solution in lambda equals
+// central differences of two solves on the same mesh.
+TEST(CollocationSolver, SolutionDerivativeEqualsDifferencesOfSolves) {
+  const auto bratu = [](double lambda) {
+    BvpProblem P = testing::bratu_problem();
+    P.rhs = [lambda](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Vec> f) {
+      f << y[1], -lambda * std::exp(y[0]);
+    };
+    P.rhs_jacobian = [lambda](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Mat> J,
+                              Eigen::Ref<Mat>) { J << 0, 1, -lambda * std::exp(y[0]), 0; };
+    return P;
+  };
+  const auto mesh = uniform_mesh(0.0, 1.0, 21);
+  const BvpSolution s = solve_bvp(bratu(1.0), mesh, Mat::Zero(2, 21), Vec(0));
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  const SolutionDerivative d = solution_derivative(
+      bratu(1.0), s,
+      [](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Vec> g) { g << 0, -std::exp(y[0]); },
+      [](ConstVectorRef, ConstVectorRef, ConstVectorRef, Eigen::Ref<Vec> r) { r.setZero(); });
+  ASSERT_EQ(d.status, Status::success);
+  CollocationOptions fixed_mesh;
+  fixed_mesh.max_mesh_iterations = 1;
+  fixed_mesh.coarsen = false;
+  // One pass: Newton converges tightly on this mesh, the refinement after it is not taken.
+  fixed_mesh.tolerance = 1e-10;
+  const double delta = 1e-5;
+  const BvpSolution up = solve_bvp(bratu(1.0 + delta), s.mesh, s.y, Vec(0), fixed_mesh);
+  const BvpSolution down = solve_bvp(bratu(1.0 - delta), s.mesh, s.y, Vec(0), fixed_mesh);
+  ASSERT_EQ(up.mesh.size(), s.mesh.size());
+  ASSERT_EQ(down.mesh.size(), s.mesh.size());
+  const Mat differences = (up.y - down.y) / (2.0 * delta);
+  EXPECT_GT(d.dy.cwiseAbs().maxCoeff(), 0.01);
+  EXPECT_LT((d.dy - differences).cwiseAbs().maxCoeff(), 1e-6);
+}
+
 TEST(CollocationSolver, RejectsBadInput) {
   const auto mesh = uniform_mesh(0.0, 1.0, 5);
   EXPECT_THROW(solve_bvp(harmonic(), mesh, Mat::Zero(3, 5), Vec(0)), InvalidArgument);

@@ -65,6 +65,37 @@ TEST(PedroArmIndirect, IntermediateStepsAtTheLooserTolerance) {
   EXPECT_LT(2 * nodes_on_the_way(loose, 1e-2), nodes_on_the_way(tight, 1e-5));
 }
 
+// The tangent predictor's derivative in log eps equals central differences of two solves on the
+// same mesh, at an eps where the voltages saturate on part of the move.
+TEST(PedroArmIndirect, LogEpsDerivativeEqualsDifferencesOfSolves) {
+  auto dynamics = testing::pedro_dynamics();
+  const ocp::TimeEnergyProblem problem = testing::pedro_move();
+  const IndirectSolution s = solve_time_energy(dynamics, problem, from_eps_ten(0.01, 1e-4));
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  ASSERT_NEAR(s.controls.cwiseAbs().maxCoeff(), 12.0, 1e-9);  // saturated somewhere
+  ASSERT_LT(s.controls.cwiseAbs().minCoeff(), 11.0);          // and free somewhere
+  const auto [rhs, bc] = pmp_log_eps_derivative(dynamics, problem, s.eps);
+  const bvp::SolutionDerivative d = bvp::solution_derivative(
+      pmp_boundary_value_problem(dynamics, problem, s.eps), s.bvp, rhs, bc);
+  ASSERT_EQ(d.status, Status::success);
+  bvp::CollocationOptions one_pass;  // Newton converges tightly; the refinement is not taken
+  one_pass.max_mesh_iterations = 1;
+  one_pass.coarsen = false;
+  one_pass.tolerance = 1e-10;
+  const double delta = 1e-4;
+  const auto at = [&](double log_step) {
+    return bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, s.eps * std::exp(log_step)),
+                          s.bvp.mesh, s.bvp.y, s.bvp.p, one_pass);
+  };
+  const bvp::BvpSolution up = at(delta), down = at(-delta);
+  ASSERT_EQ(up.mesh.size(), s.bvp.mesh.size());
+  const double dT = (up.p[0] - down.p[0]) / (2.0 * delta);
+  EXPECT_GT(std::abs(d.dp[0]), 1e-3);
+  EXPECT_NEAR(d.dp[0], dT, 1e-3 * std::abs(dT));
+  const Eigen::MatrixXd dy = (up.y - down.y) / (2.0 * delta);
+  EXPECT_LT((d.dy - dy).cwiseAbs().maxCoeff(), 1e-3 * dy.cwiseAbs().maxCoeff());
+}
+
 // The paper's own third-order state (q, dq, ddq) and the current form (q, dq, i) describe the same
 // motion, so their optima must agree: two models, two derivative engines (nested AD for the jerk
 // form, the tangent recursion for the current form), one T*.

@@ -7,6 +7,13 @@ namespace mintime::bvp {
 
 using ConstVectorRef = const Eigen::Ref<const Eigen::VectorXd>&;
 
+/// df/dlambda at fixed (t, y, p) for a scalar lambda a problem depends on (written into g).
+using RhsDerivative = std::function<void(double t, ConstVectorRef y, ConstVectorRef p,
+                                         Eigen::Ref<Eigen::VectorXd> g)>;
+/// d bc / d lambda at fixed (ya, yb, p).
+using BoundaryDerivative = std::function<void(ConstVectorRef ya, ConstVectorRef yb,
+                                              ConstVectorRef p, Eigen::Ref<Eigen::VectorXd> d)>;
+
 /// A two-point boundary value problem with unknown parameters:
 ///   dy/dt = f(t, y, p) on [a, b],   bc(y(a), y(b), p) = 0  (state_dim + parameter_dim equations).
 /// Problem-agnostic: free final time enters by scaling time to [0, 1] (dy/ds = T f) with T a

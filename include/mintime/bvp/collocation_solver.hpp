@@ -64,4 +64,17 @@ struct BvpSolution {
 BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen::MatrixXd y_guess,
                       Eigen::VectorXd p_guess, const CollocationOptions& options = {});
 
+/// How a collocation solution moves with a scalar lambda the problem depends on: the linearised
+/// collocation equations J (dy, dp) = -dF/dlambda on the solution's mesh (one Jacobian and one
+/// factorisation), dF/dlambda from df/dlambda and dbc/dlambda. The Euler predictor of a
+/// continuation in lambda.
+struct SolutionDerivative {
+  Status status = Status::numerical_failure;  ///< success, or the Jacobian is singular
+  Eigen::MatrixXd dy;                         ///< state_dim x nodes
+  Eigen::VectorXd dp;                         ///< parameter_dim
+};
+SolutionDerivative solution_derivative(const BvpProblem& problem, const BvpSolution& solution,
+                                       const RhsDerivative& rhs_derivative,
+                                       const BoundaryDerivative& boundary_derivative);
+
 }  // namespace mintime::bvp

@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mintime/bvp/collocation_solver.hpp"
@@ -18,6 +19,12 @@ struct ContinuationStep {
   double max_rms_residual;
   std::string message;
   bool fixed_time = false;  ///< the fixed-time start (T = final_time_guess, not a result)
+};
+
+/// How a continuation step guesses the next solution from the last one.
+enum class Predictor {
+  tangent,  ///< Euler step along d(solution)/d(log eps) (one extra Jacobian per accepted step)
+  secant,   ///< linear extrapolation in log eps through the last two solutions
 };
 
 struct ContinuationOptions {
@@ -39,6 +46,7 @@ struct ContinuationOptions {
   /// only need to start the next step, and a loose tolerance keeps their meshes small. 0 solves
   /// every step at collocation.tolerance (when each T(eps) along the way is a result).
   double intermediate_tolerance = 1e-2;
+  Predictor predictor = Predictor::tangent;
   /// Called after every attempt (eps, T, nodes, residual); empty for quiet.
   std::function<void(const ContinuationStep&)> progress;
 };
@@ -64,6 +72,11 @@ struct IndirectSolution {
 bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics,
                                            const ocp::TimeEnergyProblem& problem, double eps,
                                            double fixed_time = 0.0);
+
+/// d/d(log eps) of pmp_boundary_value_problem's right-hand side and boundary conditions (free
+/// final time) at fixed (y, T), for bvp::solution_derivative: the tangent predictor.
+std::pair<bvp::RhsDerivative, bvp::BoundaryDerivative> pmp_log_eps_derivative(
+    ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergyProblem& problem, double eps);
 
 /// Energy-perturbation continuation eps_start -> eps_end (paper 001), each step started from the
 /// previous solution. No costate guess is needed: the first step solves the fixed-time
