@@ -1,6 +1,7 @@
 // Rigid-body dynamics: forward dynamics (RNEA + CRBA + Cholesky) and its exact Jacobians by
 // forward-mode AD for 2, 3, 6 and 7 joints; the costate Hessian of paper 001's jerk-form arm; the
-// Jacobians and costate Hessians of the current form (what the indirect solver calls per node).
+// Jacobians, costate adjoints (value_and_adjoint) and costate Hessians of the current form (what
+// the indirect solver calls per node).
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -149,6 +150,20 @@ void BM_CurrentFormJacobians(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CurrentFormJacobians)->Arg(2)->Arg(6)->Unit(benchmark::kMicrosecond);
+
+void BM_CurrentFormValueAndAdjoint(benchmark::State& state) {
+  ArmDerivatives derivatives(current_form_arm(static_cast<int>(state.range(0))));
+  const int nx = derivatives.state_dim(), nu = derivatives.control_dim();
+  const Eigen::VectorXd x = random_vector(nx, 6), u = random_vector(nu, 7),
+                        lam = random_vector(nx, 8);
+  Eigen::VectorXd f, adjoint;
+  for (auto _ : state) {
+    derivatives.value_and_adjoint(x, u, lam, f, adjoint);
+    benchmark::DoNotOptimize(f.data());
+    benchmark::DoNotOptimize(adjoint.data());
+  }
+}
+BENCHMARK(BM_CurrentFormValueAndAdjoint)->Arg(2)->Arg(6)->Unit(benchmark::kMicrosecond);
 
 void BM_CurrentFormSecondOrder(benchmark::State& state) {
   ArmDerivatives derivatives(current_form_arm(static_cast<int>(state.range(0))));
