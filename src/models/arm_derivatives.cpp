@@ -10,8 +10,7 @@ struct ArmDerivatives::Impl {
   ArmDynamics::Data data;
   InverseDynamicsTangents<double> tangents;
   InverseDynamicsAdjoints<double> adjoints;
-  SerialChainData<double> chain_data;  // for the reverse sweep, apart from data's
-  Eigen::VectorXd g_q, g_dq, g_ddq;    // its gradient
+  Eigen::VectorXd g_q, g_dq, g_ddq;  // its gradient
   std::unique_ptr<detail::ArmDerivativeEngine> engine;
   Eigen::MatrixXd Dq, Ddq;  // d ID / d q, d ID / d dq (Dq: dR_nl/dm in the jerk form)
   Eigen::VectorXd gain;     // B
@@ -24,7 +23,6 @@ struct ArmDerivatives::Impl {
   explicit Impl(ArmDynamics m)
       : model(std::move(m)),
         data(model),
-        chain_data(model.chain()),
         engine(detail::make_arm_derivative_engine(model)),
         gain(model.input_gain()) {}
 
@@ -49,9 +47,11 @@ struct ArmDerivatives::Impl {
       A.leftCols(nm) = -Dq;
     } else {
       // R_nl = ID(q, dq, a) + J a (+ N Kt N Ke / R dq for L = 0): the tangent recursion, on the
-      // joint transforms dynamics() left in data at q (and data.dq = dq).
-      detail::inverse_dynamics_derivatives_pass(model.chain(), data.chain, tangents, data.dq, a, Dq,
-                                                Ddq, true);
+      // joint transforms and Newton-Euler values at ddq = 0 that dynamics() left in data (and
+      // data.dq = dq), moved to ddq = a.
+      detail::add_acceleration_terms(model.chain(), data.chain, a);
+      detail::inverse_dynamics_tangent_pass(model.chain(), data.chain, tangents, data.dq, Dq, Ddq,
+                                            true);
       A.leftCols(n) = -Dq;
       A.middleCols(n, n) = -Ddq;
       if (model.form() == ArmStateForm::voltage_static) {
@@ -148,9 +148,11 @@ void ArmDerivatives::value_and_adjoint(const Eigen::VectorXd& x, const Eigen::Ve
   m.a = f.segment(n, n);
   m.mu = lam.segment(n, n);
   factor.solve_in_place(m.mu);
-  // d(mu' R_nl)/dz over the rows of a: R_nl = ID(q, dq, a) + J a (+ the static form's back-emf).
-  inverse_dynamics_gradient(m.model.chain(), m.chain_data, m.adjoints, x.head(n), x.segment(n, n),
-                            m.a, m.mu, m.g_q, m.g_dq, m.g_ddq);
+  // d(mu' R_nl)/dz over the rows of a: R_nl = ID(q, dq, a) + J a (+ the static form's back-emf),
+  // on dynamics()'s kinematics and Newton-Euler values at ddq = 0, moved to ddq = a.
+  detail::add_acceleration_terms(m.model.chain(), m.data.chain, m.a);
+  detail::inverse_dynamics_gradient_pass(m.model.chain(), m.data.chain, m.adjoints, m.data.dq, m.mu,
+                                         m.g_q, m.g_dq, m.g_ddq, true);
   adjoint.setZero(nx);
   adjoint.head(n) = -m.g_q;
   adjoint.segment(n, n) = lam.head(n) - m.g_dq;  // dq/dt = dq contributes lam_q

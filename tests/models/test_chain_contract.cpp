@@ -125,6 +125,37 @@ TEST_P(ChainContract, InverseDynamicsRateMatchesFiniteDifferences) {
   }
 }
 
+// Newton-Euler at ddq = 0 moved to ddq by add_acceleration_terms (what ArmDerivatives does
+// instead of a second pass) against a pass at ddq: every body's v, a, total force f and tau.
+TEST_P(ChainContract, AccelerationTermsMoveNewtonEulerToAnyAcceleration) {
+  const SerialChain& chain = GetParam().chain;
+  const int n = chain.dof();
+  SerialChainData<double> moved(chain), direct(chain);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  std::mt19937 rng(kSeed);
+  for (int trial = 0; trial < 10; ++trial) {
+    const bool gravity = trial % 2 == 0;
+    const Eigen::VectorXd q = testing::random_configuration(chain, rng);
+    const Eigen::VectorXd dq = testing::random_vector(n, 2.0, rng);
+    const Eigen::VectorXd ddq = testing::random_vector(n, 5.0, rng);
+    inverse_dynamics(chain, moved, q, dq, zero, gravity);
+    const Eigen::VectorXd at_zero = moved.tau;
+    detail::add_acceleration_terms(chain, moved, ddq);
+    inverse_dynamics(chain, direct, q, dq, ddq, gravity);
+    // The acceleration part must matter, or the comparison proves nothing.
+    ASSERT_GT((direct.tau - at_zero).norm(), 1e-3 * (1.0 + direct.tau.norm()));
+    const double scale = 1e-12 * (1.0 + direct.tau.norm());
+    EXPECT_LT((moved.tau - direct.tau).norm(), scale) << "seed " << kSeed << " trial " << trial;
+    for (int i = 0; i < n; ++i) {
+      EXPECT_EQ(moved.v[i], direct.v[i]) << "body " << i;
+      EXPECT_LT((moved.a[i] - direct.a[i]).norm(), 1e-12 * (1.0 + direct.a[i].norm()))
+          << "body " << i << " trial " << trial;
+      EXPECT_LT((moved.f[i] - direct.f[i]).norm(), 1e-12 * (1.0 + direct.f[i].norm()))
+          << "body " << i << " trial " << trial;
+    }
+  }
+}
+
 // Unforced, frictionless motion under gravity conserves T + U (relative drift < 1e-8 over 2 s).
 TEST_P(ChainContract, EnergyIsConservedInUnforcedMotion) {
   const SerialChain& chain = GetParam().chain;

@@ -23,20 +23,18 @@ struct InverseDynamicsTangents {
 
 namespace detail {
 
-/// inverse_dynamics_derivatives with the kinematics of q already in data (update_kinematics, or
-/// any pass that ran it at q).
+/// inverse_dynamics_derivatives with the kinematics and the Newton-Euler values (v, a, f totals)
+/// at (q, dq, ddq) already in data, from the same gravity setting.
 template <class S>
-void inverse_dynamics_derivatives_pass(const SerialChainTpl<S>& model, SerialChainData<S>& data,
-                                       InverseDynamicsTangents<S>& tangents,
-                                       const Eigen::Matrix<S, Eigen::Dynamic, 1>& dq,
-                                       const Eigen::Matrix<S, Eigen::Dynamic, 1>& ddq,
-                                       Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& dtau_dq,
-                                       Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& dtau_dv,
-                                       bool with_gravity) {
+void inverse_dynamics_tangent_pass(const SerialChainTpl<S>& model, SerialChainData<S>& data,
+                                   InverseDynamicsTangents<S>& tangents,
+                                   const Eigen::Matrix<S, Eigen::Dynamic, 1>& dq,
+                                   Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& dtau_dq,
+                                   Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& dtau_dv,
+                                   bool with_gravity) {
   using spatial::cross_force;
   using spatial::cross_motion;
   using V6 = spatial::Vector6<S>;
-  newton_euler_pass(model, data, dq, ddq, with_gravity);  // values: v, a, f (totals)
   const int n = model.dof(), nd = 2 * n;
   tangents.resize(n);
   auto &dv = tangents.dv, &da = tangents.da, &df = tangents.df;
@@ -91,6 +89,20 @@ void inverse_dynamics_derivatives_pass(const SerialChainTpl<S>& model, SerialCha
   }
 }
 
+/// inverse_dynamics_derivatives with the kinematics of q already in data (update_kinematics, or
+/// any pass that ran it at q).
+template <class S>
+void inverse_dynamics_derivatives_pass(const SerialChainTpl<S>& model, SerialChainData<S>& data,
+                                       InverseDynamicsTangents<S>& tangents,
+                                       const Eigen::Matrix<S, Eigen::Dynamic, 1>& dq,
+                                       const Eigen::Matrix<S, Eigen::Dynamic, 1>& ddq,
+                                       Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& dtau_dq,
+                                       Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& dtau_dv,
+                                       bool with_gravity) {
+  newton_euler_pass(model, data, dq, ddq, with_gravity);
+  inverse_dynamics_tangent_pass(model, data, tangents, dq, dtau_dq, dtau_dv, with_gravity);
+}
+
 }  // namespace detail
 
 /// Partial derivatives of inverse dynamics, d tau / d q and d tau / d dq (n x n each), at
@@ -135,27 +147,21 @@ struct InverseDynamicsAdjoints {
   }
 };
 
-/// Gradient of the scalar phi = mu' ID(q, dq, ddq) with respect to q, dq and ddq (the last is
-/// M(q) mu), by one reverse sweep over Newton-Euler written as the virtual power sum_k w_k' f_k
-/// (docs/derivations/inverse_dynamics_derivatives.md): O(n) work where the rows of
-/// inverse_dynamics_derivatives cost O(n^2). Generic in the scalar: with forward-mode AD scalars on
-/// (q, dq) it gives the Hessian of mu' ID in one pass.
+namespace detail {
+
+/// inverse_dynamics_gradient with the kinematics and the Newton-Euler values (v, a, f totals) at
+/// (q, dq, ddq) already in data, from the same gravity setting.
 template <class S>
-void inverse_dynamics_gradient(const SerialChainTpl<S>& model, SerialChainData<S>& data,
-                               InverseDynamicsAdjoints<S>& adjoints,
-                               const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& q,
-                               const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& dq,
-                               const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& ddq,
-                               const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& mu,
-                               Eigen::Matrix<S, Eigen::Dynamic, 1>& g_q,
-                               Eigen::Matrix<S, Eigen::Dynamic, 1>& g_dq,
-                               Eigen::Matrix<S, Eigen::Dynamic, 1>& g_ddq,
-                               bool with_gravity = true) {
+void inverse_dynamics_gradient_pass(const SerialChainTpl<S>& model, const SerialChainData<S>& data,
+                                    InverseDynamicsAdjoints<S>& adjoints,
+                                    const Eigen::Matrix<S, Eigen::Dynamic, 1>& dq,
+                                    const Eigen::Matrix<S, Eigen::Dynamic, 1>& mu,
+                                    Eigen::Matrix<S, Eigen::Dynamic, 1>& g_q,
+                                    Eigen::Matrix<S, Eigen::Dynamic, 1>& g_dq,
+                                    Eigen::Matrix<S, Eigen::Dynamic, 1>& g_ddq, bool with_gravity) {
   using spatial::cross_force;
   using spatial::cross_motion;
   using V6 = spatial::Vector6<S>;
-  detail::require_size(model, "mu", mu);
-  inverse_dynamics(model, data, q, dq, ddq, with_gravity);  // X, S, v, a; f: the totals F
   const int n = model.dof();
   adjoints.resize(n);
   auto &w = adjoints.w, &moved_a = adjoints.moved_a;
@@ -189,6 +195,30 @@ void inverse_dynamics_gradient(const SerialChainTpl<S>& model, SerialChainData<S
     g_q[i] = -(cross_motion<S>(Si, moved_a[i]).dot(a_bar) + cross_motion<S>(Si, v).dot(v_bar) +
                cross_motion<S>(Si, w[i]).dot(data.f[i]));
   }
+}
+
+}  // namespace detail
+
+/// Gradient of the scalar phi = mu' ID(q, dq, ddq) with respect to q, dq and ddq (the last is
+/// M(q) mu), by one reverse sweep over Newton-Euler written as the virtual power sum_k w_k' f_k
+/// (docs/derivations/inverse_dynamics_derivatives.md): O(n) work where the rows of
+/// inverse_dynamics_derivatives cost O(n^2). Generic in the scalar: with forward-mode AD scalars on
+/// (q, dq) it gives the Hessian of mu' ID in one pass.
+template <class S>
+void inverse_dynamics_gradient(const SerialChainTpl<S>& model, SerialChainData<S>& data,
+                               InverseDynamicsAdjoints<S>& adjoints,
+                               const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& q,
+                               const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& dq,
+                               const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& ddq,
+                               const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& mu,
+                               Eigen::Matrix<S, Eigen::Dynamic, 1>& g_q,
+                               Eigen::Matrix<S, Eigen::Dynamic, 1>& g_dq,
+                               Eigen::Matrix<S, Eigen::Dynamic, 1>& g_ddq,
+                               bool with_gravity = true) {
+  detail::require_size(model, "mu", mu);
+  inverse_dynamics(model, data, q, dq, ddq, with_gravity);  // X, S, v, a; f: the totals F
+  detail::inverse_dynamics_gradient_pass(model, data, adjoints, dq, mu, g_q, g_dq, g_ddq,
+                                         with_gravity);
 }
 
 /// Hessian of phi = mu' ID(q, dq, ddq) over (q, dq, ddq), 3n square, at the point of the last

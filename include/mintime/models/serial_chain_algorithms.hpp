@@ -33,6 +33,7 @@ struct SerialChainData {
         tau_rate(model.dof()),
         a_rate(model.dof()),
         f_rate(model.dof()),
+        f_ddq(model.dof()),
         cholesky(model.dof()) {}
 
   std::vector<spatial::Transform<S>> X;     ///< parent -> body i
@@ -45,6 +46,7 @@ struct SerialChainData {
   VectorX ddq;                          ///< after forward_dynamics()
   VectorX tau_rate;                     ///< after inverse_dynamics_rate()
   std::vector<spatial::Vector6<S>> a_rate, f_rate;
+  std::vector<spatial::Vector6<S>> f_ddq;  ///< scratch of add_acceleration_terms
   SmallCholesky<S> cholesky;
 };
 
@@ -115,6 +117,27 @@ void newton_euler_pass(const SerialChainTpl<S>& model, SerialChainData<S>& data,
   for (int i = n - 1; i >= 0; --i) {
     data.tau[i] = data.motion[i].dot(data.f[i]);
     if (i > 0) data.f[i - 1] += data.X[i].apply_transpose_force(data.f[i]);
+  }
+}
+
+/// Turns the values of a Newton-Euler pass at (q, dq, 0) in data (a, f, tau) into those at
+/// (q, dq, ddq); v and the kinematics stay. Newton-Euler is linear in ddq: body i gains the
+/// acceleration X_i a'_p + S_i ddq_i and the force I_i a'_i, with no velocity products, so this
+/// costs about half a pass and needs no sines, where a second pass at ddq would redo both.
+template <class S>
+void add_acceleration_terms(const SerialChainTpl<S>& model, SerialChainData<S>& data,
+                            const Eigen::Matrix<S, Eigen::Dynamic, 1>& ddq) {
+  const int n = model.dof();
+  spatial::Vector6<S> a = spatial::Vector6<S>::Zero();
+  for (int i = 0; i < n; ++i) {
+    a = (i == 0 ? a : data.X[i].apply(a)) + data.motion[i] * ddq[i];
+    data.a[i] += a;
+    data.f_ddq[i] = model.bodies[i].spatial_inertia.apply(a);
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    if (i < n - 1) data.f_ddq[i] += data.X[i + 1].apply_transpose_force(data.f_ddq[i + 1]);
+    data.f[i] += data.f_ddq[i];
+    data.tau[i] += data.motion[i].dot(data.f_ddq[i]);
   }
 }
 
