@@ -211,7 +211,9 @@ void ArmDerivatives::second_order(const Eigen::VectorXd& x, const Eigen::VectorX
   jacobians(x, u, f, fx, fu);
   const int n = m.n(), nx = m.nx(), nu = m.nu(), nm = m.nm(), nz = nx + nu;
   gradient.resize(nz);
-  gradient << fx.transpose() * lam, fu.transpose() * lam;
+  // Written per segment: products inside a comma initializer go through heap temporaries.
+  gradient.head(nx).noalias() = fx.transpose() * lam;
+  gradient.tail(nu).noalias() = fu.transpose() * lam;
 
   // mu = M_eff^-1 lam_a, then the Hessian W of phi(w) = mu' R_nl(w) over w = (m, a).
   const int a_row = m.a_row();
