@@ -288,13 +288,21 @@ void inverse_dynamics_hessian(const SerialChainTpl<S>& model, const SerialChainD
     for (int c = 0; c <= i; ++c) dA.col(c) += I.apply(V6(dw[i].col(c)));
     v_bar +=
         I.apply(cross_motion<S>(w[i], v)) - cross_force<S>(w[i], Iv) + cross_force<S>(vJ, a_bar);
+    // Body i's own tangents (dv, da, dw) vanish along the joints after it (c % n > i): those
+    // columns only carry what the adjoints brought from the children.
     for (int c = 0; c < nd; ++c) {
-      const V6 dvc = dv.col(c);
-      V6 term = I.apply(cross_motion<S>(w[i], dvc)) - cross_force<S>(w[i], I.apply(dvc));
+      const bool moves = c % n <= i;
+      V6 term = V6::Zero();
+      if (moves) {
+        const V6 dvc = dv.col(c);
+        term = I.apply(cross_motion<S>(w[i], dvc)) - cross_force<S>(w[i], I.apply(dvc));
+      }
       if (c < n) {
-        const V6 dwc = dw[i].col(c);
-        term += I.apply(cross_motion<S>(dwc, v)) - cross_force<S>(dwc, Iv) +
-                cross_force<S>(vJ, V6(dA.col(c)));
+        if (moves) {
+          const V6 dwc = dw[i].col(c);
+          term += I.apply(cross_motion<S>(dwc, v)) - cross_force<S>(dwc, Iv);
+        }
+        term += cross_force<S>(vJ, V6(dA.col(c)));
       }
       dV.col(c) += term;
     }
@@ -305,16 +313,25 @@ void inverse_dynamics_hessian(const SerialChainTpl<S>& model, const SerialChainD
     const V6 S_ma = cross_motion<S>(Si, ma), S_v = cross_motion<S>(Si, v),
              S_w = cross_motion<S>(Si, w[i]);
     for (int c = 0; c < nd; ++c) {
-      const V6 dvc = dv.col(c);
-      const V6 dAc = c < n ? V6(dA.col(c)) : V6(V6::Zero());
-      hessian(n + i, c) =
-          Si.dot(dV.col(c)) - Si.dot(cross_force<S>(dvc, a_bar) + cross_force<S>(v, dAc));
-      if (c >= n) continue;
+      const bool moves = c % n <= i;
+      if (c >= n) {  // dA is zero along dq
+        const S own = moves ? S(Si.dot(cross_force<S>(V6(dv.col(c)), a_bar))) : S(0);
+        hessian(n + i, c) = Si.dot(dV.col(c)) - own;
+        continue;
+      }
+      const V6 dAc = dA.col(c);
+      S h_dq = Si.dot(dV.col(c)) - Si.dot(cross_force<S>(v, dAc));
+      S h_q = S_ma.dot(dAc) + S_v.dot(dV.col(c)) + S_w.dot(dF.col(c));
+      if (moves) {
+        const V6 dvc = dv.col(c);
+        h_dq -= Si.dot(cross_force<S>(dvc, a_bar));
+        const V6 dma = V6(da.col(c)) - cross_motion<S>(dvc, vJ);
+        h_q += cross_motion<S>(Si, dma).dot(a_bar) + cross_motion<S>(Si, dvc).dot(v_bar) +
+               cross_motion<S>(Si, V6(dw[i].col(c))).dot(F);
+      }
+      hessian(n + i, c) = h_dq;
       hessian(2 * n + i, c) = Si.dot(dAc);
-      V6 dma = V6(da.col(c)) - cross_motion<S>(dvc, vJ);
-      hessian(i, c) = -(cross_motion<S>(Si, dma).dot(a_bar) + S_ma.dot(dAc) +
-                        cross_motion<S>(Si, dvc).dot(v_bar) + S_v.dot(dV.col(c)) +
-                        cross_motion<S>(Si, V6(dw[i].col(c))).dot(F) + S_w.dot(dF.col(c)));
+      hessian(i, c) = -h_q;
     }
   }
   hessian.block(0, n, n, n) = hessian.block(n, 0, n, n).transpose();
