@@ -23,20 +23,18 @@ struct InverseDynamicsTangents {
 
 namespace detail {
 
-/// inverse_dynamics_derivatives with the kinematics of q already in data (update_kinematics, or
-/// any pass that ran it at q).
+/// inverse_dynamics_derivatives with the kinematics and the Newton-Euler values (v, a, f totals)
+/// at (q, dq, ddq) already in data, from the same gravity setting.
 template <class S>
-void inverse_dynamics_derivatives_pass(const SerialChainTpl<S>& model, SerialChainData<S>& data,
-                                       InverseDynamicsTangents<S>& tangents,
-                                       const Eigen::Matrix<S, Eigen::Dynamic, 1>& dq,
-                                       const Eigen::Matrix<S, Eigen::Dynamic, 1>& ddq,
-                                       Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& dtau_dq,
-                                       Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& dtau_dv,
-                                       bool with_gravity) {
+void inverse_dynamics_tangent_pass(const SerialChainTpl<S>& model, SerialChainData<S>& data,
+                                   InverseDynamicsTangents<S>& tangents,
+                                   const Eigen::Matrix<S, Eigen::Dynamic, 1>& dq,
+                                   Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& dtau_dq,
+                                   Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& dtau_dv,
+                                   bool with_gravity) {
   using spatial::cross_force;
   using spatial::cross_motion;
   using V6 = spatial::Vector6<S>;
-  newton_euler_pass(model, data, dq, ddq, with_gravity);  // values: v, a, f (totals)
   const int n = model.dof(), nd = 2 * n;
   tangents.resize(n);
   auto &dv = tangents.dv, &da = tangents.da, &df = tangents.df;
@@ -91,6 +89,20 @@ void inverse_dynamics_derivatives_pass(const SerialChainTpl<S>& model, SerialCha
   }
 }
 
+/// inverse_dynamics_derivatives with the kinematics of q already in data (update_kinematics, or
+/// any pass that ran it at q).
+template <class S>
+void inverse_dynamics_derivatives_pass(const SerialChainTpl<S>& model, SerialChainData<S>& data,
+                                       InverseDynamicsTangents<S>& tangents,
+                                       const Eigen::Matrix<S, Eigen::Dynamic, 1>& dq,
+                                       const Eigen::Matrix<S, Eigen::Dynamic, 1>& ddq,
+                                       Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& dtau_dq,
+                                       Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& dtau_dv,
+                                       bool with_gravity) {
+  newton_euler_pass(model, data, dq, ddq, with_gravity);
+  inverse_dynamics_tangent_pass(model, data, tangents, dq, dtau_dq, dtau_dv, with_gravity);
+}
+
 }  // namespace detail
 
 /// Partial derivatives of inverse dynamics, d tau / d q and d tau / d dq (n x n each), at
@@ -135,27 +147,21 @@ struct InverseDynamicsAdjoints {
   }
 };
 
-/// Gradient of the scalar phi = mu' ID(q, dq, ddq) with respect to q, dq and ddq (the last is
-/// M(q) mu), by one reverse sweep over Newton-Euler written as the virtual power sum_k w_k' f_k
-/// (docs/derivations/inverse_dynamics_derivatives.md): O(n) work where the rows of
-/// inverse_dynamics_derivatives cost O(n^2). Generic in the scalar: with forward-mode AD scalars on
-/// (q, dq) it gives the Hessian of mu' ID in one pass.
+namespace detail {
+
+/// inverse_dynamics_gradient with the kinematics and the Newton-Euler values (v, a, f totals) at
+/// (q, dq, ddq) already in data, from the same gravity setting.
 template <class S>
-void inverse_dynamics_gradient(const SerialChainTpl<S>& model, SerialChainData<S>& data,
-                               InverseDynamicsAdjoints<S>& adjoints,
-                               const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& q,
-                               const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& dq,
-                               const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& ddq,
-                               const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& mu,
-                               Eigen::Matrix<S, Eigen::Dynamic, 1>& g_q,
-                               Eigen::Matrix<S, Eigen::Dynamic, 1>& g_dq,
-                               Eigen::Matrix<S, Eigen::Dynamic, 1>& g_ddq,
-                               bool with_gravity = true) {
+void inverse_dynamics_gradient_pass(const SerialChainTpl<S>& model, const SerialChainData<S>& data,
+                                    InverseDynamicsAdjoints<S>& adjoints,
+                                    const Eigen::Matrix<S, Eigen::Dynamic, 1>& dq,
+                                    const Eigen::Matrix<S, Eigen::Dynamic, 1>& mu,
+                                    Eigen::Matrix<S, Eigen::Dynamic, 1>& g_q,
+                                    Eigen::Matrix<S, Eigen::Dynamic, 1>& g_dq,
+                                    Eigen::Matrix<S, Eigen::Dynamic, 1>& g_ddq, bool with_gravity) {
   using spatial::cross_force;
   using spatial::cross_motion;
   using V6 = spatial::Vector6<S>;
-  detail::require_size(model, "mu", mu);
-  inverse_dynamics(model, data, q, dq, ddq, with_gravity);  // X, S, v, a; f: the totals F
   const int n = model.dof();
   adjoints.resize(n);
   auto &w = adjoints.w, &moved_a = adjoints.moved_a;
@@ -189,6 +195,30 @@ void inverse_dynamics_gradient(const SerialChainTpl<S>& model, SerialChainData<S
     g_q[i] = -(cross_motion<S>(Si, moved_a[i]).dot(a_bar) + cross_motion<S>(Si, v).dot(v_bar) +
                cross_motion<S>(Si, w[i]).dot(data.f[i]));
   }
+}
+
+}  // namespace detail
+
+/// Gradient of the scalar phi = mu' ID(q, dq, ddq) with respect to q, dq and ddq (the last is
+/// M(q) mu), by one reverse sweep over Newton-Euler written as the virtual power sum_k w_k' f_k
+/// (docs/derivations/inverse_dynamics_derivatives.md): O(n) work where the rows of
+/// inverse_dynamics_derivatives cost O(n^2). Generic in the scalar: with forward-mode AD scalars on
+/// (q, dq) it gives the Hessian of mu' ID in one pass.
+template <class S>
+void inverse_dynamics_gradient(const SerialChainTpl<S>& model, SerialChainData<S>& data,
+                               InverseDynamicsAdjoints<S>& adjoints,
+                               const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& q,
+                               const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& dq,
+                               const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& ddq,
+                               const std::type_identity_t<Eigen::Matrix<S, Eigen::Dynamic, 1>>& mu,
+                               Eigen::Matrix<S, Eigen::Dynamic, 1>& g_q,
+                               Eigen::Matrix<S, Eigen::Dynamic, 1>& g_dq,
+                               Eigen::Matrix<S, Eigen::Dynamic, 1>& g_ddq,
+                               bool with_gravity = true) {
+  detail::require_size(model, "mu", mu);
+  inverse_dynamics(model, data, q, dq, ddq, with_gravity);  // X, S, v, a; f: the totals F
+  detail::inverse_dynamics_gradient_pass(model, data, adjoints, dq, mu, g_q, g_dq, g_ddq,
+                                         with_gravity);
 }
 
 /// Hessian of phi = mu' ID(q, dq, ddq) over (q, dq, ddq), 3n square, at the point of the last
@@ -258,13 +288,21 @@ void inverse_dynamics_hessian(const SerialChainTpl<S>& model, const SerialChainD
     for (int c = 0; c <= i; ++c) dA.col(c) += I.apply(V6(dw[i].col(c)));
     v_bar +=
         I.apply(cross_motion<S>(w[i], v)) - cross_force<S>(w[i], Iv) + cross_force<S>(vJ, a_bar);
+    // Body i's own tangents (dv, da, dw) vanish along the joints after it (c % n > i): those
+    // columns only carry what the adjoints brought from the children.
     for (int c = 0; c < nd; ++c) {
-      const V6 dvc = dv.col(c);
-      V6 term = I.apply(cross_motion<S>(w[i], dvc)) - cross_force<S>(w[i], I.apply(dvc));
+      const bool moves = c % n <= i;
+      V6 term = V6::Zero();
+      if (moves) {
+        const V6 dvc = dv.col(c);
+        term = I.apply(cross_motion<S>(w[i], dvc)) - cross_force<S>(w[i], I.apply(dvc));
+      }
       if (c < n) {
-        const V6 dwc = dw[i].col(c);
-        term += I.apply(cross_motion<S>(dwc, v)) - cross_force<S>(dwc, Iv) +
-                cross_force<S>(vJ, V6(dA.col(c)));
+        if (moves) {
+          const V6 dwc = dw[i].col(c);
+          term += I.apply(cross_motion<S>(dwc, v)) - cross_force<S>(dwc, Iv);
+        }
+        term += cross_force<S>(vJ, V6(dA.col(c)));
       }
       dV.col(c) += term;
     }
@@ -275,16 +313,25 @@ void inverse_dynamics_hessian(const SerialChainTpl<S>& model, const SerialChainD
     const V6 S_ma = cross_motion<S>(Si, ma), S_v = cross_motion<S>(Si, v),
              S_w = cross_motion<S>(Si, w[i]);
     for (int c = 0; c < nd; ++c) {
-      const V6 dvc = dv.col(c);
-      const V6 dAc = c < n ? V6(dA.col(c)) : V6(V6::Zero());
-      hessian(n + i, c) =
-          Si.dot(dV.col(c)) - Si.dot(cross_force<S>(dvc, a_bar) + cross_force<S>(v, dAc));
-      if (c >= n) continue;
+      const bool moves = c % n <= i;
+      if (c >= n) {  // dA is zero along dq
+        const S own = moves ? S(Si.dot(cross_force<S>(V6(dv.col(c)), a_bar))) : S(0);
+        hessian(n + i, c) = Si.dot(dV.col(c)) - own;
+        continue;
+      }
+      const V6 dAc = dA.col(c);
+      S h_dq = Si.dot(dV.col(c)) - Si.dot(cross_force<S>(v, dAc));
+      S h_q = S_ma.dot(dAc) + S_v.dot(dV.col(c)) + S_w.dot(dF.col(c));
+      if (moves) {
+        const V6 dvc = dv.col(c);
+        h_dq -= Si.dot(cross_force<S>(dvc, a_bar));
+        const V6 dma = V6(da.col(c)) - cross_motion<S>(dvc, vJ);
+        h_q += cross_motion<S>(Si, dma).dot(a_bar) + cross_motion<S>(Si, dvc).dot(v_bar) +
+               cross_motion<S>(Si, V6(dw[i].col(c))).dot(F);
+      }
+      hessian(n + i, c) = h_dq;
       hessian(2 * n + i, c) = Si.dot(dAc);
-      V6 dma = V6(da.col(c)) - cross_motion<S>(dvc, vJ);
-      hessian(i, c) = -(cross_motion<S>(Si, dma).dot(a_bar) + S_ma.dot(dAc) +
-                        cross_motion<S>(Si, dvc).dot(v_bar) + S_v.dot(dV.col(c)) +
-                        cross_motion<S>(Si, V6(dw[i].col(c))).dot(F) + S_w.dot(dF.col(c)));
+      hessian(i, c) = -h_q;
     }
   }
   hessian.block(0, n, n, n) = hessian.block(n, 0, n, n).transpose();
