@@ -78,9 +78,7 @@ class Collocation {
       F.segment(i * n, n) =
           y.col(i + 1) - y.col(i) - h / 6.0 * (f.col(i) + 4.0 * f_mid.col(i) + f.col(i + 1));
     }
-    Eigen::VectorXd bc(n + k);
-    P.boundary(y.col(0), y.col(m - 1), p, bc);
-    F.tail(n + k) = bc;
+    P.boundary(y.col(0), y.col(m - 1), p, F.tail(n + k));
   }
 
   /// The blocks of the Jacobian of residuals() at the same point (call residuals() first). With
@@ -234,6 +232,43 @@ class Collocation {
   Sparse A;
 };
 
+/// The Newton matrix at one iterate, factorised: the block LU for separated boundary conditions
+/// (the usual case), the sparse LU otherwise. Storage is reused from one factorisation to the next;
+/// remesh() when the mesh changes (the sparse LU's pattern is analysed once per mesh).
+class NewtonMatrix {
+ public:
+  void remesh() { analysed_ = false; }
+
+  /// False when the matrix is singular. A singular block LU is not retried with the sparse LU:
+  /// the same matrix, the same verdict (it happens on iterates far from any solution).
+  bool factorize(Collocation& c, const Eigen::MatrixXd& y, const Eigen::VectorXd& p) {
+    using Outcome = detail::AlmostBlockDiagonalLu::Outcome;
+    const Outcome outcome = blocks_lu_.factorize(c.jacobian(y, p));
+    if (outcome == Outcome::singular) return false;
+    structured_ = outcome == Outcome::factorised;
+    if (structured_) return true;
+    const Sparse& J = c.sparse_jacobian();
+    if (!analysed_) {
+      sparse_lu_.analyzePattern(J);
+      analysed_ = true;
+    }
+    sparse_lu_.factorize(J);
+    return sparse_lu_.info() == Eigen::Success;
+  }
+
+  void solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
+    if (structured_)
+      blocks_lu_.solve(rhs, x);
+    else
+      x = sparse_lu_.solve(rhs);
+  }
+
+ private:
+  detail::AlmostBlockDiagonalLu blocks_lu_;
+  Eigen::SparseLU<Sparse> sparse_lu_;
+  bool structured_ = false, analysed_ = false;
+};
+
 struct NewtonOutcome {
   bool converged = false;
   bool singular = false;
@@ -247,51 +282,23 @@ struct NewtonOutcome {
 /// Jacobian every iteration: keeping it after full steps (BVP_SOLVER, solve_bvp) let the iterates
 /// of paper 001's continuation wander off (T -> 0.3 s from 16 s) where full Newton converges.
 NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
-                     const CollocationOptions& options, detail::AlmostBlockDiagonalLu& blocks_lu,
-                     Eigen::VectorXd& F) {
+                     const CollocationOptions& options, NewtonMatrix& matrix, Eigen::VectorXd& F) {
   constexpr double sigma = 0.2, tau = 0.5;
   constexpr int trials = 4;
   NewtonOutcome out;
   Eigen::VectorXd z = c.pack(y, p), step, next, z_new;
   c.residuals(y, p, F);
-  // Separated boundary conditions (the usual case) use the block LU; others the sparse LU.
-  Eigen::SparseLU<Sparse> sparse_lu;
-  bool structured = false, analysed = false;
-  const auto solve = [&](const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
-    if (structured)
-      blocks_lu.solve(rhs, x);
-    else
-      x = sparse_lu.solve(rhs);
-  };
   for (; out.iterations < options.max_newton_iterations; ++out.iterations) {
     if (c.newton_converged(F, options.tolerance, options.bc_tolerance)) {
       out.converged = true;
       break;
     }
-    // A singular block LU is not retried with the sparse LU: the same matrix, the same verdict (it
-    // happens on iterates far from any solution, which the continuation then abandons).
-    const auto blocks = blocks_lu.factorize(c.jacobian(y, p));
-    if (blocks == detail::AlmostBlockDiagonalLu::Outcome::singular) {
-      ++out.factorisations;
+    ++out.factorisations;
+    if (!matrix.factorize(c, y, p)) {
       out.singular = true;
       return out;
     }
-    structured = blocks == detail::AlmostBlockDiagonalLu::Outcome::factorised;
-    if (!structured) {
-      const Sparse& J = c.sparse_jacobian();
-      if (!analysed) {
-        sparse_lu.analyzePattern(J);
-        analysed = true;
-      }
-      sparse_lu.factorize(J);
-      if (sparse_lu.info() != Eigen::Success) {
-        ++out.factorisations;
-        out.singular = true;
-        return out;
-      }
-    }
-    ++out.factorisations;
-    solve(-F, step);
+    matrix.solve(-F, step);
     if (!step.allFinite()) {
       out.singular = true;
       return out;
@@ -303,7 +310,7 @@ NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
       z_new = z + alpha * step;
       c.unpack(z_new, y, p);
       c.residuals(y, p, F);
-      solve(-F, next);
+      matrix.solve(-F, next);
       descent = F.allFinite() && next.squaredNorm() < (1.0 - 2.0 * alpha * sigma) * cost;
       if (!descent) alpha *= tau;
     }
@@ -513,14 +520,15 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
   // answer (refining the coarsened mesh again would only cost passes).
   std::optional<BvpSolution> before_coarsening;
   Collocation c(problem, mesh);
-  detail::AlmostBlockDiagonalLu blocks_lu;  // block LU storage, reused from pass to pass
+  NewtonMatrix matrix;  // LU storage, reused from pass to pass
   Eigen::VectorXd F;
   double best_rms = std::numeric_limits<double>::infinity();
   int best_pass = 0;
   for (int pass = 0; pass < options.max_mesh_iterations; ++pass) {
     c.remesh();
+    matrix.remesh();
     // On return F, and the rates in c, are those of the final (y, p).
-    const NewtonOutcome newton_outcome = newton(c, y, p, options, blocks_lu, F);
+    const NewtonOutcome newton_outcome = newton(c, y, p, options, matrix, F);
     s.newton_iterations += newton_outcome.iterations;
     s.jacobian_evaluations += newton_outcome.factorisations;
     s.mesh = mesh;
@@ -637,19 +645,11 @@ SolutionDerivative solution_derivative(const BvpProblem& problem, const BvpSolut
   Collocation c(problem, mesh);
   Eigen::VectorXd F, dF, dz;
   c.residuals(solution.y, solution.p, F);
-  const detail::CollocationBlocks& blocks = c.jacobian(solution.y, solution.p);
+  NewtonMatrix matrix;
+  if (!matrix.factorize(c, solution.y, solution.p)) return out;
+  // After jacobian(), which left the midpoints' Jacobians.
   c.parameter_derivative(solution.y, solution.p, rhs_derivative, boundary_derivative, dF);
-  detail::AlmostBlockDiagonalLu lu;
-  const auto outcome = lu.factorize(blocks);
-  if (outcome == detail::AlmostBlockDiagonalLu::Outcome::singular) return out;
-  if (outcome == detail::AlmostBlockDiagonalLu::Outcome::factorised) {
-    lu.solve(-dF, dz);
-  } else {
-    Eigen::SparseLU<Sparse> sparse;
-    sparse.compute(c.sparse_jacobian());
-    if (sparse.info() != Eigen::Success) return out;
-    dz = sparse.solve(-dF);
-  }
+  matrix.solve(-dF, dz);
   if (!dz.allFinite()) return out;
   c.unpack(dz, out.dy, out.dp);
   out.status = Status::success;

@@ -24,12 +24,17 @@ class PmpPoint {
         lower(problem.control_lower),
         upper(problem.control_upper) {}
 
+  /// fu and sigma = fu' lam at (x, lam).
+  void switching_at(const Eigen::VectorXd& x, const Eigen::VectorXd& lam) {
+    dyn.input_matrix(x, fu);
+    sigma.noalias() = fu.transpose() * lam;
+  }
+
   /// u*, f, fu and adjoint = fx' lam at (x, lam); with second_order also fx and the Hessian of
   /// lam' f over (x, u).
   void evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& lam, bool second_order = false) {
     // The system is control-affine: fu does not depend on u, so u* comes first.
-    dyn.input_matrix(x, fu);
-    sigma.noalias() = fu.transpose() * lam;
+    switching_at(x, lam);
     ocp::minimise_hamiltonian(sigma, eps, W, lower, upper, law);
     if (second_order) {
       dyn.second_order(x, law.u, lam, f, fx, fu, gradient, H);
@@ -111,10 +116,9 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
                                 Eigen::Ref<Eigen::VectorXd> g) {
     point->x = y.head(nx);
     point->lam = y.tail(nx);
-    point->dyn.input_matrix(point->x, point->fu);
-    point->sigma.noalias() = point->fu.transpose() * point->lam;
+    point->switching_at(point->x, point->lam);
     for (int j = 0; j < nu; ++j) {
-      const double free = -point->sigma[j] / (point->eps * point->W[j]);
+      const double free = ocp::unclamped_minimiser(point->sigma[j], point->eps, point->W[j]);
       g[j] = free - point->lower[j];
       g[nu + j] = free - point->upper[j];
     }

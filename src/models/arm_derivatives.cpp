@@ -1,5 +1,8 @@
 #include "mintime/models/arm_derivatives.hpp"
 
+#include <tuple>
+#include <utility>
+
 #include "arm_derivative_engine.hpp"
 #include "mintime/models/inverse_dynamics_derivatives.hpp"
 
@@ -33,6 +36,17 @@ struct ArmDerivatives::Impl {
   /// First row of f's implicit block a: ddq (rows n..2n) or, in the jerk form, dddq (2n..3n).
   int a_row() const { return model.form() == ArmStateForm::voltage_jerk ? 2 * n() : n(); }
 
+  /// The static form's back-emf damping of joint j, d R_j / d dq_j = N Kt N Ke / R [N m s].
+  double static_damping(int j) const {
+    const DcMotor& motor = model.motors()[j];
+    return motor.joint_torque_per_amp() * motor.joint_back_emf() / motor.resistance;
+  }
+  /// The current form's L di_j/dt = u_j - R i_j - N Ke dq_j: d/d dq_j and d/d i_j of di_j/dt.
+  std::pair<double, double> current_rates(int j) const {
+    const DcMotor& motor = model.motors()[j];
+    return {-motor.joint_back_emf() / motor.inductance, -motor.resistance / motor.inductance};
+  }
+
   /// Index in z = (x, u) of the variable that enters R linearly for joint j.
   int linear_index(int j) const { return model.linear_in_current() ? 2 * n() + j : nx() + j; }
 
@@ -55,10 +69,7 @@ struct ArmDerivatives::Impl {
       A.leftCols(n) = -Dq;
       A.middleCols(n, n) = -Ddq;
       if (model.form() == ArmStateForm::voltage_static) {
-        for (int j = 0; j < n; ++j) {
-          const DcMotor& motor = model.motors()[j];
-          A(j, n + j) -= motor.joint_torque_per_amp() * motor.joint_back_emf() / motor.resistance;
-        }
+        for (int j = 0; j < n; ++j) A(j, n + j) -= static_damping(j);
       }
     }
     for (int r = 0; r < n; ++r) A(r, linear_index(r)) = gain[r];
@@ -116,11 +127,9 @@ void ArmDerivatives::jacobians(const Eigen::VectorXd& x, const Eigen::VectorXd& 
   fx.middleRows(a_row, n) = m.A.leftCols(nx);
   fu.middleRows(a_row, n) = m.A.rightCols(m.nu());
   if (m.model.form() == ArmStateForm::voltage_current) {
-    for (int j = 0; j < n; ++j) {  // L di/dt = u - R i - N Ke dq
-      const DcMotor& motor = m.model.motors()[j];
-      fx(2 * n + j, n + j) = -motor.joint_back_emf() / motor.inductance;
-      fx(2 * n + j, 2 * n + j) = -motor.resistance / motor.inductance;
-      fu(2 * n + j, j) = 1.0 / motor.inductance;
+    for (int j = 0; j < n; ++j) {
+      std::tie(fx(2 * n + j, n + j), fx(2 * n + j, 2 * n + j)) = m.current_rates(j);
+      fu(2 * n + j, j) = 1.0 / m.model.motors()[j].inductance;
     }
   }
 }
@@ -158,14 +167,13 @@ void ArmDerivatives::value_and_adjoint(const Eigen::VectorXd& x, const Eigen::Ve
   adjoint.segment(n, n) = lam.head(n) - m.g_dq;  // dq/dt = dq contributes lam_q
   if (m.model.form() == ArmStateForm::torque) return;
   for (int j = 0; j < n; ++j) {
-    const DcMotor& motor = m.model.motors()[j];
     if (m.model.form() == ArmStateForm::voltage_static) {
-      adjoint[n + j] -=
-          motor.joint_torque_per_amp() * motor.joint_back_emf() / motor.resistance * m.mu[j];
-    } else {  // current form: a = M_eff^-1 (N Kt i - R_nl), L di/dt = u - R i - N Ke dq
+      adjoint[n + j] -= m.static_damping(j) * m.mu[j];
+    } else {  // current form: a = M_eff^-1 (N Kt i - R_nl), and the current rows
+      const auto [by_dq, by_i] = m.current_rates(j);
       const double lam_i = lam[2 * n + j];
-      adjoint[2 * n + j] += m.gain[j] * m.mu[j] - motor.resistance / motor.inductance * lam_i;
-      adjoint[n + j] -= motor.joint_back_emf() / motor.inductance * lam_i;
+      adjoint[2 * n + j] += m.gain[j] * m.mu[j] + by_i * lam_i;
+      adjoint[n + j] += by_dq * lam_i;
     }
   }
 }

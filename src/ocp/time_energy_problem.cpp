@@ -34,7 +34,7 @@ void minimise_hamiltonian(const Eigen::VectorXd& sigma, double eps, const Eigen:
   law.du_dsigma.setZero(nu);
   for (Eigen::Index j = 0; j < nu; ++j) {
     if (eps > 0.0) {
-      const double free = -sigma[j] / (eps * W[j]);
+      const double free = unclamped_minimiser(sigma[j], eps, W[j]);
       law.u[j] = std::clamp(free, lower[j], upper[j]);
       if (free > lower[j] && free < upper[j]) law.du_dsigma[j] = -1.0 / (eps * W[j]);
     } else {  // bang-bang; sigma = 0 (singular) takes the midpoint

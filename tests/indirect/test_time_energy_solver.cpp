@@ -36,6 +36,14 @@ ocp::TimeEnergyProblem unit_move() {
           {}};
 }
 
+/// The unit move with bounds that never become active.
+ocp::TimeEnergyProblem unbounded_unit_move() {
+  auto problem = unit_move();
+  problem.control_lower[0] = -100.0;
+  problem.control_upper[0] = 100.0;
+  return problem;
+}
+
 /// The continuation from eps = 1 with T = 3 s as the first guess.
 ContinuationOptions from_eps_one(double eps_end) {
   ContinuationOptions options;
@@ -121,9 +129,7 @@ TEST(TimeEnergySolver, SaturatedTimeShareIsTrapezoidalInTime) {
 // gives T; check T against the unconstrained solution of min T + 1/2 int u^2 for a unit move.
 TEST(TimeEnergySolver, UnconstrainedEnergyTimeClosedForm) {
   DoubleIntegrator dynamics;
-  auto problem = unit_move();
-  problem.control_lower[0] = -100.0;
-  problem.control_upper[0] = 100.0;
+  const auto problem = unbounded_unit_move();
   ContinuationOptions options;
   options.eps_start = options.eps_end = 1.0;
   options.final_time_guess = 2.0;
@@ -178,9 +184,7 @@ TEST(TimeEnergySolver, WarmStartForAnotherBoundEqualsAFreshSolve) {
 // eps whose optimum is 1.5 s; for the unconstrained unit move T^4 = 18 eps, so eps = 1.5^4 / 18.
 TEST(TimeEnergySolver, ScaledStartLandsOnTheClosedForm) {
   DoubleIntegrator dynamics;
-  auto problem = unit_move();
-  problem.control_lower[0] = -100.0;
-  problem.control_upper[0] = 100.0;
+  const auto problem = unbounded_unit_move();
   ContinuationOptions options;
   options.eps_start = 1.0;
   options.eps_end = 0.1;

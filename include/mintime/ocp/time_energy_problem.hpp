@@ -30,6 +30,11 @@ struct ControlLaw {
   Eigen::VectorXd u;
   Eigen::VectorXd du_dsigma;
 };
+/// The minimiser of H over u_j without its bounds, -sigma_j / (eps W_j) (eps > 0): u*_j is this
+/// value clamped into [lower_j, upper_j].
+inline double unclamped_minimiser(double sigma, double eps, double weight) {
+  return -sigma / (eps * weight);
+}
 ControlLaw minimise_hamiltonian(const Eigen::VectorXd& sigma, double eps,
                                 const Eigen::VectorXd& weights, const Eigen::VectorXd& lower,
                                 const Eigen::VectorXd& upper);
