@@ -361,6 +361,12 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
     const bvp::BvpSolution s = bvp::solve_bvp(P, out.bvp.mesh, y_guess, p_guess,
                                               collocation_at(options, eps <= options.eps_end));
     out.log.push_back(step_of(eps, s));
+    if (out.log.back().accepted && options.max_time_rise >= 0.0 &&
+        s.p[0] > out.final_time * (1.0 + options.max_time_rise)) {
+      out.log.back().accepted = false;
+      out.log.back().message += "; rejected: T rose from " + std::to_string(out.final_time) +
+                                " s as eps fell (another extremal)";
+    }
     if (options.progress) options.progress(out.log.back());
     if (out.log.back().accepted) {
       previous.emplace(out.eps, std::move(out.bvp));
@@ -399,6 +405,44 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
   return out;
 }
 
+namespace {
+
+/// The straight line in the states from start to target over T, with costates that make u* the
+/// control fitting the line best (zero for drift-free rest states, the holding torque under
+/// gravity), on options.initial_nodes equally spaced nodes.
+void fixed_time_start_guess(ocp::DifferentiableDynamics& dynamics,
+                            const ocp::TimeEnergyProblem& problem,
+                            const ContinuationOptions& options, double T, std::vector<double>& mesh,
+                            Eigen::MatrixXd& y) {
+  const int nx = dynamics.state_dim(), m = options.initial_nodes;
+  mesh.resize(m);
+  y.setZero(2 * nx, m);
+  const Eigen::VectorXd move = problem.final_state - problem.initial_state;
+  for (int i = 0; i < m; ++i) {
+    mesh[i] = static_cast<double>(i) / (m - 1);
+    y.col(i).head(nx) = problem.initial_state + mesh[i] * move;
+    y.col(i).tail(nx) =
+        fitting_costates(dynamics, problem, options.eps_start, y.col(i).head(nx), move / T);
+  }
+}
+
+/// The minimum-energy problem at eps_start with the final time fixed at T (states pinned at both
+/// ends make the guess-free start well posed), solved from fixed_time_start_guess.
+bvp::BvpSolution fixed_time_start(ocp::DifferentiableDynamics& dynamics,
+                                  const ocp::TimeEnergyProblem& problem,
+                                  const ContinuationOptions& options, double T) {
+  std::vector<double> mesh;
+  Eigen::MatrixXd y;
+  fixed_time_start_guess(dynamics, problem, options, T, mesh, y);
+  // The guess-free start is far from its solutions: let Newton take its smallest steps there.
+  bvp::CollocationOptions permissive = collocation_at(options, false);
+  permissive.stop_without_descent = false;
+  const bvp::BvpProblem fixed = pmp_boundary_value_problem(dynamics, problem, options.eps_start, T);
+  return bvp::solve_bvp(fixed, mesh, y, Eigen::VectorXd(0), permissive);
+}
+
+}  // namespace
+
 IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
                                    const ocp::TimeEnergyProblem& problem,
                                    const ContinuationOptions& options) {
@@ -410,52 +454,58 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
 
   IndirectSolution out;
   if (trivial_transfer(problem, out)) return out;
-  // First guess: straight line in the states; costates that make u* the control fitting the
-  // line best (zero for drift-free rest states, the holding torque under gravity).
-  std::vector<double> mesh(options.initial_nodes);
-  Eigen::MatrixXd y = Eigen::MatrixXd::Zero(2 * nx, options.initial_nodes);
-  const Eigen::VectorXd move = problem.final_state - problem.initial_state;
-  for (int i = 0; i < options.initial_nodes; ++i) {
-    mesh[i] = static_cast<double>(i) / (options.initial_nodes - 1);
-    y.col(i).head(nx) = problem.initial_state + mesh[i] * move;
-    y.col(i).tail(nx) = fitting_costates(dynamics, problem, options.eps_start, y.col(i).head(nx),
-                                         move / options.final_time_guess);
-  }
-  // The guess-free start is far from its solutions: let Newton take its smallest steps there.
-  bvp::CollocationOptions permissive = collocation_at(options, false);
-  permissive.stop_without_descent = false;
   Eigen::VectorXd p = Eigen::VectorXd::Constant(1, options.final_time_guess);
   double eps = options.eps_start;
-  {
-    // Fixed-time start: states pinned at both ends make the guess well posed.
-    const bvp::BvpProblem fixed =
-        pmp_boundary_value_problem(dynamics, problem, options.eps_start, options.final_time_guess);
-    const bvp::BvpSolution start = bvp::solve_bvp(fixed, mesh, y, Eigen::VectorXd(0), permissive);
-    out.log.push_back({options.eps_start, start.status == Status::success, options.final_time_guess,
+  std::vector<double> mesh;
+  Eigen::MatrixXd y;
+  // The fixed-time start is searched over T (geometric bisection between the longest T that
+  // failed and the shortest that was too long): a T too short for the bounds has no solution
+  // (the controls saturate everywhere and Newton's matrix is singular); a T too long (h0 >= 0,
+  // e.g. holding an arm against gravity costs energy over time) cannot be scaled into a free-time
+  // solution, and the free-time solve from it can land on an extremal that is no minimiser.
+  double T = options.final_time_guess, too_short = 0.0, too_long = 0.0;
+  for (int attempt = 0; attempt <= options.final_time_search; ++attempt) {
+    const bvp::BvpSolution start = fixed_time_start(dynamics, problem, options, T);
+    out.log.push_back({options.eps_start, start.status == Status::success, T,
                        static_cast<int>(start.mesh.size()), start.max_rms_residual,
                        "fixed-time start: " + start.message, true});
     if (options.progress) options.progress(out.log.back());
-    if (start.status == Status::success) {
-      mesh = start.mesh;
-      y = start.y;
-      // H is constant along the fixed-time solution, H = 1 + h0. Scaling eps and the costates by
-      // one factor c leaves u = clamp(-sigma / eps) and the costate equations unchanged and turns
-      // H into 1 + c h0: with c = -1 / h0 (h0 < 0) the same trajectory is an exact free-time
-      // solution at eps = c eps_start, T = final_time_guess (c < 1 when the guessed T is shorter
-      // than the optimum at eps_start). The continuation starts there instead of asking Newton to
-      // grow the costates by orders of magnitude.
-      PmpPoint end(dynamics, problem, options.eps_start);
-      const Eigen::VectorXd x1 = y.col(y.cols() - 1).head(nx), lam1 = y.col(y.cols() - 1).tail(nx);
-      end.evaluate(x1, lam1);
-      const double h0 = ocp::hamiltonian(options.eps_start, end.W, end.law.u, lam1, end.f) - 1.0;
-      const double scaled = options.eps_start / -h0;
-      if (options.scaled_start && h0 < 0.0 && std::isfinite(scaled) && scaled > options.eps_end &&
-          scaled < 1e6 * options.eps_start) {
-        eps = scaled;
-        y.bottomRows(nx) *= -1.0 / h0;
-      }
+    if (start.status != Status::success) {
+      too_short = T;
+      T = too_long > 0.0 ? std::sqrt(too_short * too_long) : 2.0 * T;
+      continue;
+    }
+    mesh = start.mesh;
+    y = start.y;
+    p[0] = T;
+    if (!options.scaled_start) break;
+    // H is constant along the fixed-time solution, H = 1 + h0. Scaling eps and the costates by
+    // one factor c leaves u = clamp(-sigma / eps) and the costate equations unchanged and turns
+    // H into 1 + c h0: with c = -1 / h0 (h0 < 0) the same trajectory is an exact free-time
+    // solution at eps = c eps_start, T = the fixed time (c < 1 when that T is shorter than the
+    // optimum at eps_start). The continuation starts there instead of asking Newton to grow the
+    // costates by orders of magnitude.
+    PmpPoint end(dynamics, problem, options.eps_start);
+    const Eigen::VectorXd x1 = y.col(y.cols() - 1).head(nx), lam1 = y.col(y.cols() - 1).tail(nx);
+    end.evaluate(x1, lam1);
+    const double h0 = ocp::hamiltonian(options.eps_start, end.W, end.law.u, lam1, end.f) - 1.0;
+    const double scaled = options.eps_start / -h0;
+    if (h0 < 0.0 && scaled > options.eps_end && scaled < 1e6 * options.eps_start) {
+      eps = scaled;
+      y.bottomRows(nx) *= -1.0 / h0;
+      break;
+    }
+    if (h0 < 0.0 && scaled <= options.eps_end) {  // so short that the scaled eps is past eps_end
+      too_short = T;
+      T = too_long > 0.0 ? std::sqrt(too_short * too_long) : 2.0 * T;
+    } else {
+      too_long = T;
+      T = too_short > 0.0 ? std::sqrt(too_short * too_long) : 0.5 * T;
     }
   }
+  const bool started = y.size() != 0;
+  if (!started)  // no fixed-time start converged: the free-time problem from the guess
+    fixed_time_start_guess(dynamics, problem, options, options.final_time_guess, mesh, y);
   // The first free-time step (still far from its solution when the scaling does not apply).
   const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, eps);
   bvp::CollocationOptions first = collocation_at(options, eps <= options.eps_end);
@@ -467,8 +517,17 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
   out.final_time = out.bvp.p[0];
   if (!out.log.back().accepted) {
     out.status = failure_status(out.bvp);
-    out.message =
-        "the first BVP (eps = " + std::to_string(eps) + ") failed: " + out.log.back().message;
+    std::ostringstream message;
+    message.precision(4);
+    if (!started) {
+      message << "no fixed-time start converged, for T =";
+      for (const ContinuationStep& step : out.log)
+        if (step.fixed_time) message << ' ' << step.final_time;
+      message << " s (is the target reachable within the bounds? a final_time_guess near the "
+                 "expected time helps), and ";
+    }
+    message << "the first free-time BVP (eps = " << eps << ") failed: " << out.log.back().message;
+    out.message = message.str();
     return out;
   }
   return continue_time_energy(dynamics, problem, out, options);

@@ -320,6 +320,8 @@ BuiltProblem build_problem(const io::ProblemFile& f) {
   o.max_factor = f.solver.max_eps_factor;
   o.max_steps = f.solver.max_steps;
   o.final_time_guess = f.solver.final_time_guess;
+  o.final_time_search = f.solver.final_time_search;
+  o.max_time_rise = f.solver.max_time_rise;
   o.initial_nodes = f.solver.initial_nodes;
   o.collocation.tolerance = f.solver.tolerance;
   o.intermediate_tolerance = f.solver.intermediate_tolerance;

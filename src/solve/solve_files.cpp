@@ -130,10 +130,12 @@ Json problem_json(const io::ProblemFile& f, const BuiltProblem& built) {
                  {"max_newton_iterations", o.collocation.max_newton_iterations},
                  {"max_mesh_iterations", o.collocation.max_mesh_iterations},
                  {"final_time_guess", o.final_time_guess},
+                 {"final_time_search", o.final_time_search},
                  {"max_steps", o.max_steps},
                  {"eps_factor", o.first_factor},
                  {"min_eps_factor", o.min_factor},
-                 {"max_eps_factor", o.max_factor}};
+                 {"max_eps_factor", o.max_factor},
+                 {"max_time_rise", o.max_time_rise}};
   j["checks"] = {{"final_state_error", c.final_state_error},
                  {"hamiltonian", c.hamiltonian},
                  {"minimum_condition", c.minimum_condition}};

@@ -189,6 +189,10 @@ TEST(ProblemFile, NanInfinityAndRanges) {
                "max_nodes >= initial_nodes");
   expect_error(di_with(7, "solver: {final_time_guess: 0}"), 7, "solver.final_time_guess", "> 0");
   expect_error(di_with(7, "solver: {eps_factor: 1.5}"), 7, "solver.eps_factor", "(0, 1)");
+  expect_error(di_with(7, "solver: {final_time_search: -1}"), 7, "solver.final_time_search");
+  expect_error(di_with(7, "solver: {final_time_search: 1.5}"), 7, "solver.final_time_search");
+  expect_error(di_with(7, "solver: {max_time_rise: -0.1}"), 7, "solver.max_time_rise", ">= 0");
+  expect_error(di_with(7, "solver: {max_time_rise: .nan}"), 7, "solver.max_time_rise");
 }
 
 TEST(ProblemFile, UnreachableTolerance) {

@@ -36,6 +36,10 @@ struct ContinuationOptions {
   double max_factor = 0.98;  ///< continuation stops when a retry would need a larger factor
   int max_steps = 200;
   double final_time_guess = 1.0;  ///< [s], for the first BVP
+  /// Further attempts of the fixed-time start at other T when it fails at final_time_guess (T too
+  /// short for the bounds: T doubled) or, with scaled_start, cannot be scaled into a free-time
+  /// solution (T too long: halved); geometric bisection once both have been seen.
+  int final_time_search = 6;
   /// Start the free-time continuation where the fixed-time start is already an exact free-time
   /// solution: eps and the costates scaled together until H = 0 (see solve_time_energy). False
   /// follows eps_start -> eps_end literally (as a paper's continuation does).
@@ -47,6 +51,11 @@ struct ContinuationOptions {
   /// every step at collocation.tolerance (when each T(eps) along the way is a result).
   double intermediate_tolerance = 1e-2;
   Predictor predictor = Predictor::tangent;
+  /// Along a branch of local minimisers T falls as eps falls (dT/d eps = -eps dE/d eps >= 0, E
+  /// the energy integral; docs/derivations/pmp_time_energy.md): a step whose T rises by more than
+  /// this share of the last T has jumped to another, worse extremal, and is retried shorter.
+  /// Negative: no such test.
+  double max_time_rise = 1e-4;
   /// Called after every attempt (eps, T, nodes, residual); empty for quiet.
   std::function<void(const ContinuationStep&)> progress;
 };

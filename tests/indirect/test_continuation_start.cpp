@@ -1,0 +1,171 @@
+// The guess-free start's search over T and the continuation's rule that T never rises as eps
+// falls, on a double integrator against gravity (closed-form minimum time) and the PUMA 600.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "mintime/indirect/solution_checks.hpp"
+#include "mintime/indirect/time_energy_solver.hpp"
+#include "mintime/models/arm_derivatives.hpp"
+#include "mintime/models/presets.hpp"
+
+namespace mintime::indirect {
+namespace {
+
+// x1' = x2, x2' = u - g: holding still costs u = g, so a long move costs more energy than a
+// shorter one, and a fixed-time start with T too long cannot be scaled into a free-time solution.
+class DoubleIntegratorUnderGravity final : public ocp::DifferentiableDynamics {
+ public:
+  static constexpr double g = 0.5;
+  int state_dim() const override { return 2; }
+  int control_dim() const override { return 1; }
+  void jacobians(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f,
+                 Eigen::MatrixXd& fx, Eigen::MatrixXd& fu) override {
+    f = Eigen::Vector2d(x[1], u[0] - g);
+    fx = Eigen::Matrix2d{{0, 1}, {0, 0}};
+    fu = Eigen::Vector2d(0, 1);
+  }
+  void lagrangian_hessian(const Eigen::VectorXd&, const Eigen::VectorXd&,
+                          const Eigen::VectorXd& lam, Eigen::VectorXd& gradient,
+                          Eigen::MatrixXd& H) override {
+    gradient = Eigen::Vector3d(0, lam[0], lam[1]);
+    H = Eigen::Matrix3d::Zero();
+  }
+};
+
+/// Rest to rest over a unit distance under |u| <= 1.
+ocp::TimeEnergyProblem unit_move() {
+  return {Eigen::Vector2d(0, 0),
+          Eigen::Vector2d(1, 0),
+          Eigen::VectorXd::Constant(1, -1.0),
+          Eigen::VectorXd::Constant(1, 1.0),
+          {}};
+}
+
+/// Bang-bang minimum time of the unit move: accelerate at 1 - g, brake at 1 + g.
+double minimum_time() {
+  const double up = 1.0 - DoubleIntegratorUnderGravity::g,
+               down = 1.0 + DoubleIntegratorUnderGravity::g;
+  const double peak = std::sqrt(2.0 / (1.0 / up + 1.0 / down));
+  return peak / up + peak / down;
+}
+
+ContinuationOptions options_from(double final_time_guess) {
+  ContinuationOptions options;
+  options.eps_start = 1.0;
+  options.eps_end = 1e-4;
+  options.final_time_guess = final_time_guess;
+  return options;
+}
+
+void expect_time_never_rises(const IndirectSolution& s, double share) {
+  double previous = INFINITY;
+  for (const ContinuationStep& step : s.log) {
+    if (!step.accepted || step.fixed_time) continue;
+    EXPECT_LE(step.final_time, previous * (1.0 + share)) << "eps " << step.eps;
+    previous = step.final_time;
+  }
+}
+
+std::vector<double> fixed_time_attempts(const IndirectSolution& s) {
+  std::vector<double> T;
+  for (const ContinuationStep& step : s.log)
+    if (step.fixed_time) T.push_back(step.final_time);
+  return T;
+}
+
+// A guess far too short (no control within the bounds makes the move in 0.1 s) and one far too
+// long (h0 >= 0) both end at the closed-form minimum time, approached from above.
+TEST(ContinuationStart, TooShortAndTooLongGuessesReachTheMinimumTime) {
+  DoubleIntegratorUnderGravity dynamics;
+  for (const double guess : {0.1, 40.0}) {
+    SCOPED_TRACE(guess);
+    const IndirectSolution s = solve_time_energy(dynamics, unit_move(), options_from(guess));
+    ASSERT_EQ(s.status, Status::success) << s.message;
+    EXPECT_NEAR(s.final_time, minimum_time(), 3e-3);
+    EXPECT_GE(s.final_time, minimum_time());
+    expect_time_never_rises(s, 1e-9);
+    const std::vector<double> tried = fixed_time_attempts(s);
+    ASSERT_GE(tried.size(), 2u);
+    if (guess < 1.0)
+      EXPECT_EQ(tried[1], 2.0 * guess);  // the first one failed: doubled
+    else
+      EXPECT_EQ(tried[1], 0.5 * guess);  // converged but too long: halved
+    const SolutionChecks checks = check_solution(dynamics, unit_move(), s);
+    EXPECT_LT(checks.final_state_error, 1e-6);
+    EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
+  }
+}
+
+// Without the search the too-short guess has no start at all, and the failure says what was tried.
+TEST(ContinuationStart, WithoutTheSearchATooShortGuessFailsClearly) {
+  DoubleIntegratorUnderGravity dynamics;
+  ContinuationOptions options = options_from(0.1);
+  options.final_time_search = 0;
+  const IndirectSolution s = solve_time_energy(dynamics, unit_move(), options);
+  ASSERT_NE(s.status, Status::success);
+  EXPECT_NE(s.message.find("no fixed-time start converged, for T = 0.1 s"), std::string::npos)
+      << s.message;
+}
+
+ocp::DynamicsAdapter<models::ArmDerivatives> puma_torques() {
+  return ocp::DynamicsAdapter<models::ArmDerivatives>(models::ArmDerivatives(
+      models::ArmDynamics(models::puma600_three_joints(), {}, models::ArmStateForm::torque)));
+}
+
+ocp::TimeEnergyProblem puma_move() {
+  const double deg = std::numbers::pi / 180.0;
+  Eigen::VectorXd target = Eigen::VectorXd::Zero(6);
+  target.head(3) << 30 * deg, -40 * deg, 60 * deg;
+  return {Eigen::VectorXd::Zero(6),
+          target,
+          Eigen::Vector3d(-300, -400, -200),
+          Eigen::Vector3d(300, 400, 200),
+          {}};
+}
+
+// The PUMA 600 under gravity with a 1 s guess: the fixed-time start at 1 s is too long to scale
+// (h0 >= 0). Solved from there without the search, the free-time problem lands on an extremal
+// along which T rises as eps falls, which no branch of minimisers does; the continuation then
+// refuses those steps. With the search (the default) it starts at 0.5 s and reaches eps_end.
+TEST(ContinuationStart, PumaFromATooLongGuess) {
+  auto dynamics = puma_torques();
+  ContinuationOptions options;
+  options.eps_start = 0.1;
+  options.eps_end = 1e-3;
+  options.final_time_guess = 1.0;
+
+  options.final_time_search = 0;
+  options.max_time_rise = -1.0;  // no test: T rises along the path
+  options.max_steps = 4;
+  const IndirectSolution rising = solve_time_energy(dynamics, puma_move(), options);
+  double largest_rise = 0.0, previous = INFINITY;
+  for (const ContinuationStep& step : rising.log) {
+    if (!step.accepted || step.fixed_time) continue;
+    largest_rise = std::max(largest_rise, step.final_time / previous - 1.0);
+    previous = step.final_time;
+  }
+  EXPECT_GT(largest_rise, 1e-3);
+
+  options.max_time_rise = 1e-4;
+  options.max_steps = 200;
+  const IndirectSolution refused = solve_time_energy(dynamics, puma_move(), options);
+  EXPECT_NE(refused.status, Status::success);
+  EXPECT_NE(refused.message.find("T rose"), std::string::npos) << refused.message;
+  expect_time_never_rises(refused, 1e-4);
+
+  options.final_time_search = ContinuationOptions{}.final_time_search;
+  const IndirectSolution s = solve_time_energy(dynamics, puma_move(), options);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  EXPECT_LT(s.final_time, 0.6);
+  expect_time_never_rises(s, 1e-4);
+  const SolutionChecks checks = check_solution(dynamics, puma_move(), s);
+  EXPECT_LT(checks.final_state_error, 1e-6);
+  EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
+  EXPECT_LT(checks.max_minimum_condition_violation, 1e-6);
+}
+
+}  // namespace
+}  // namespace mintime::indirect
