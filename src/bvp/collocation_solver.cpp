@@ -524,6 +524,8 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
   Eigen::VectorXd F;
   double best_rms = std::numeric_limits<double>::infinity();
   int best_pass = 0;
+  bool previous_converged = true;
+  double previous_rms = 0.0;
   for (int pass = 0; pass < options.max_mesh_iterations; ++pass) {
     c.remesh();
     matrix.remesh();
@@ -566,6 +568,19 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
                   " nodes (the guess is too far from a solution)";
       return s;
     }
+    // Newton failed on this mesh and on the last one too, with the residual far from any solution
+    // and growing: the iterates diverge, and refining would spend thousands of nodes on them.
+    if (!newton_outcome.converged && !previous_converged && pass > 0 &&
+        !(s.max_rms_residual <= std::max(kFarResidual, previous_rms))) {
+      s.status = Status::not_converged;
+      s.message =
+          "Newton diverges: no convergence on the last two meshes, with the max RMS "
+          "residual growing to " +
+          std::to_string(s.max_rms_residual) + " on " + std::to_string(mesh.size()) + " nodes";
+      return s;
+    }
+    previous_converged = newton_outcome.converged;
+    previous_rms = s.max_rms_residual;
     // As in solve_bvp: the residual of the continuous solution decides, not Newton's own stopping
     // test (which can stall at round-off or at the kinks of saturated controls).
     if (met) {

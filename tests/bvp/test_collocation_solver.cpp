@@ -95,6 +95,19 @@ TEST(CollocationSolver, NonlinearBratuProblem) {
   for (double x = 0.0; x <= 1.0; x += 0.01) EXPECT_NEAR(tr.state(x)[0], exact(x), 1e-6) << x;
 }
 
+// Bratu's problem past its fold has no solution. With the permissive Newton (smallest steps taken
+// anyway) the iterates diverge; the solver says so after two meshes instead of refining them.
+TEST(CollocationSolver, DivergingNewtonStopsEarly) {
+  CollocationOptions permissive;
+  permissive.stop_without_descent = false;
+  const BvpSolution s = solve_bvp(testing::bratu_problem(5.0), uniform_mesh(0.0, 1.0, 11),
+                                  Mat::Zero(2, 11), Vec(0), permissive);
+  EXPECT_NE(s.status, Status::success);
+  EXPECT_NE(s.message.find("Newton diverges"), std::string::npos) << s.message;
+  EXPECT_LE(s.log.size(), 3u);
+  EXPECT_FALSE(s.log.back().newton_converged);
+}
+
 // Unknown parameter: y'' + k^2 y = 0, y(0) = 0, y'(0) = k, y(1) = 0 has k = pi near a guess of 3.
 TEST(CollocationSolver, UnknownParameterEigenvalue) {
   BvpProblem P;

@@ -8,18 +8,19 @@
 
 namespace mintime::testing {
 
-/// Bratu's problem y'' + exp(y) = 0, y(0) = y(1) = 0, as a first-order system.
-inline bvp::BvpProblem bratu_problem() {
+/// Bratu's problem y'' + lambda exp(y) = 0, y(0) = y(1) = 0, as a first-order system; it has no
+/// solution for lambda above 3.5138.
+inline bvp::BvpProblem bratu_problem(double lambda = 1.0) {
   using Vec = Eigen::VectorXd;
   using Mat = Eigen::MatrixXd;
   using bvp::ConstVectorRef;
   bvp::BvpProblem P;
   P.state_dim = 2;
-  P.rhs = [](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Vec> f) {
-    f << y[1], -std::exp(y[0]);
+  P.rhs = [lambda](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Vec> f) {
+    f << y[1], -lambda * std::exp(y[0]);
   };
-  P.rhs_jacobian = [](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Mat> J,
-                      Eigen::Ref<Mat>) { J << 0, 1, -std::exp(y[0]), 0; };
+  P.rhs_jacobian = [lambda](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Mat> J,
+                            Eigen::Ref<Mat>) { J << 0, 1, -lambda * std::exp(y[0]), 0; };
   P.boundary = [](ConstVectorRef ya, ConstVectorRef yb, ConstVectorRef, Eigen::Ref<Vec> r) {
     r << ya[0], yb[0];
   };
