@@ -1,7 +1,9 @@
 #include "mintime/indirect/time_energy_solver.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -331,12 +333,22 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
     if (trivial_transfer(problem, out)) return out;
     throw InvalidArgument("continue_time_energy: the starting solution has no BVP solution");
   }
+  // Usually eps falls to eps_end; from a start below it (a scaled start shorter than the optimum
+  // at eps_end) it rises, with T rising too.
+  const bool rising = from.eps < options.eps_end;
+  const auto towards_end = [&](double from_eps, double factor) {
+    return rising ? std::min(options.eps_end, from_eps / factor)
+                  : std::max(options.eps_end, from_eps * factor);
+  };
+  const auto before_end = [&](double e) {
+    return rising ? e < options.eps_end : e > options.eps_end;
+  };
   double factor = options.first_factor;
-  double eps = std::max(options.eps_end, from.eps * factor);
+  double eps = towards_end(from.eps, factor);
   // The solution before out.bvp, for the secant predictor in log eps.
   std::optional<std::pair<double, bvp::BvpSolution>> previous;
   std::optional<bvp::SolutionDerivative> tangent;  // of out.bvp in log eps
-  for (int step = 0; step < options.max_steps && out.eps > options.eps_end; ++step) {
+  for (int step = 0; step < options.max_steps && before_end(out.eps); ++step) {
     const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, eps);
     Eigen::MatrixXd y_guess = out.bvp.y;
     Eigen::VectorXd p_guess = out.bvp.p;
@@ -359,13 +371,15 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
       secant_predictor(*previous, out.eps, out.bvp, eps, y_guess, p_guess);
     }
     const bvp::BvpSolution s = bvp::solve_bvp(P, out.bvp.mesh, y_guess, p_guess,
-                                              collocation_at(options, eps <= options.eps_end));
+                                              collocation_at(options, !before_end(eps)));
     out.log.push_back(step_of(eps, s));
     if (out.log.back().accepted && options.max_time_rise >= 0.0 &&
-        s.p[0] > out.final_time * (1.0 + options.max_time_rise)) {
+        (rising ? s.p[0] < out.final_time * (1.0 - options.max_time_rise)
+                : s.p[0] > out.final_time * (1.0 + options.max_time_rise))) {
       out.log.back().accepted = false;
-      out.log.back().message += "; rejected: T rose from " + std::to_string(out.final_time) +
-                                " s as eps fell (another extremal)";
+      out.log.back().message += std::string("; rejected: T ") + (rising ? "fell" : "rose") +
+                                " from " + std::to_string(out.final_time) + " s as eps " +
+                                (rising ? "rose" : "fell") + " (another extremal)";
     }
     if (options.progress) options.progress(out.log.back());
     if (out.log.back().accepted) {
@@ -378,16 +392,16 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
     } else {
       // A shorter step; where eps_end clamps it, shorter until it is a different eps at all.
       do factor = std::sqrt(factor);
-      while (factor <= options.max_factor && std::max(options.eps_end, out.eps * factor) <= eps);
+      while (factor <= options.max_factor && towards_end(out.eps, factor) == eps);
       if (factor > options.max_factor) break;
     }
-    eps = std::max(options.eps_end, out.eps * factor);
+    eps = towards_end(out.eps, factor);
   }
   fill_from_bvp(dynamics, problem, out);
   const int m = static_cast<int>(out.bvp.mesh.size());
   std::ostringstream message;
   message.precision(4);
-  if (out.eps <= options.eps_end) {
+  if (!before_end(out.eps)) {
     out.status = Status::success;
     message << "reached eps = " << out.eps << ": T = " << out.final_time << " s on " << m
             << " nodes";
@@ -407,22 +421,31 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
 
 namespace {
 
-/// The straight line in the states from start to target over T, with costates that make u* the
-/// control fitting the line best (zero for drift-free rest states, the holding torque under
-/// gravity), on options.initial_nodes equally spaced nodes.
+/// The guess path (options.guess_path when use_path, else the straight line from start to
+/// target) over T, with costates that make u* the control fitting the path's rate best (zero for
+/// drift-free rest states, the holding torque under gravity), on options.initial_nodes equally
+/// spaced nodes.
 void fixed_time_start_guess(ocp::DifferentiableDynamics& dynamics,
                             const ocp::TimeEnergyProblem& problem,
-                            const ContinuationOptions& options, double T, std::vector<double>& mesh,
-                            Eigen::MatrixXd& y) {
+                            const ContinuationOptions& options, double T, bool use_path,
+                            std::vector<double>& mesh, Eigen::MatrixXd& y) {
   const int nx = dynamics.state_dim(), m = options.initial_nodes;
   mesh.resize(m);
   y.setZero(2 * nx, m);
   const Eigen::VectorXd move = problem.final_state - problem.initial_state;
+  Eigen::VectorXd x, rate = move / T;
   for (int i = 0; i < m; ++i) {
     mesh[i] = static_cast<double>(i) / (m - 1);
-    y.col(i).head(nx) = problem.initial_state + mesh[i] * move;
-    y.col(i).tail(nx) =
-        fitting_costates(dynamics, problem, options.eps_start, y.col(i).head(nx), move / T);
+    if (use_path) {
+      options.guess_path(mesh[i], T, x, rate);
+      if (x.size() != nx || rate.size() != nx || !x.allFinite() || !rate.allFinite())
+        throw InvalidArgument("ContinuationOptions.guess_path: expected finite x and rate with " +
+                              std::to_string(nx) + " entries");
+    } else {
+      x = problem.initial_state + mesh[i] * move;
+    }
+    y.col(i).head(nx) = x;
+    y.col(i).tail(nx) = fitting_costates(dynamics, problem, options.eps_start, x, rate);
   }
 }
 
@@ -430,16 +453,60 @@ void fixed_time_start_guess(ocp::DifferentiableDynamics& dynamics,
 /// ends make the guess-free start well posed), solved from fixed_time_start_guess.
 bvp::BvpSolution fixed_time_start(ocp::DifferentiableDynamics& dynamics,
                                   const ocp::TimeEnergyProblem& problem,
-                                  const ContinuationOptions& options, double T) {
+                                  const ContinuationOptions& options, double T, bool use_path) {
   std::vector<double> mesh;
   Eigen::MatrixXd y;
-  fixed_time_start_guess(dynamics, problem, options, T, mesh, y);
+  fixed_time_start_guess(dynamics, problem, options, T, use_path, mesh, y);
   // The guess-free start is far from its solutions: let Newton take its smallest steps there.
   bvp::CollocationOptions permissive = collocation_at(options, false);
   permissive.stop_without_descent = false;
   const bvp::BvpProblem fixed = pmp_boundary_value_problem(dynamics, problem, options.eps_start, T);
   return bvp::solve_bvp(fixed, mesh, y, Eigen::VectorXd(0), permissive);
 }
+
+/// The T of the next fixed-time start. Converged starts bound it: one too short for the scaling
+/// (its scaled eps far below eps_end) from below, one too long (h0 >= 0) from above, and T then
+/// bisects geometrically. A start that does not converge tells no side (T too short for the
+/// bounds, or so long that the minimum-energy motion strays far from the guess): T walks outwards
+/// from the guess, x2, /2, x4, /4, ..., inside the bounds; with one bound known, it first bisects
+/// between that bound and the nearest failure beyond it. 0 when nothing is left to try.
+class FinalTimeSearch {
+ public:
+  explicit FinalTimeSearch(double guess) : guess_(guess) {}
+  void too_short(double T) { low_ = std::max(low_, T); }
+  void too_long(double T) { high_ = std::min(high_, T); }
+  void failed(double T) { failures_.push_back(T); }
+
+  double next() {
+    constexpr double apart = 1.05;     // closer T give the same answer
+    double above = kInf, below = 0.0;  // the nearest failures beyond low_ and below high_
+    for (const double T : failures_) {
+      if (T > low_ * apart && T < high_ / apart) {
+        if (low_ > 0.0) above = std::min(above, T);
+        if (std::isfinite(high_)) below = std::max(below, T);
+      }
+    }
+    if (low_ > 0.0 && std::isfinite(high_))
+      return std::isfinite(above) || high_ / low_ < apart ? 0.0 : std::sqrt(low_ * high_);
+    if (low_ > 0.0 && std::isfinite(above)) return std::sqrt(low_ * above);
+    if (std::isfinite(high_) && below > 0.0) return std::sqrt(below * high_);
+    for (;;) {
+      ++walk_;
+      const double factor = std::ldexp(1.0, (walk_ + 1) / 2);
+      const double T = walk_ % 2 ? guess_ * factor : guess_ / factor;
+      const bool tried = std::any_of(failures_.begin(), failures_.end(), [&](double f) {
+        return std::max(f, T) < apart * std::min(f, T);
+      });
+      if (T > low_ && T < high_ && !tried) return T;
+    }
+  }
+
+ private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  double guess_, low_ = 0.0, high_ = kInf;
+  std::vector<double> failures_;
+  int walk_ = 0;
+};
 
 }  // namespace
 
@@ -458,21 +525,37 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
   double eps = options.eps_start;
   std::vector<double> mesh;
   Eigen::MatrixXd y;
-  // The fixed-time start is searched over T (geometric bisection between the longest T that
-  // failed and the shortest that was too long): a T too short for the bounds has no solution
-  // (the controls saturate everywhere and Newton's matrix is singular); a T too long (h0 >= 0,
-  // e.g. holding an arm against gravity costs energy over time) cannot be scaled into a free-time
-  // solution, and the free-time solve from it can land on an extremal that is no minimiser.
-  double T = options.final_time_guess, too_short = 0.0, too_long = 0.0;
+  // The fixed-time start is searched over T (FinalTimeSearch): a T too short for the bounds has
+  // no solution (the controls saturate everywhere and Newton's matrix is singular); a T too long
+  // (h0 >= 0, e.g. holding an arm against gravity costs energy over time) cannot be scaled into
+  // a free-time solution, and the free-time solve from it can land on an extremal that is no
+  // minimiser; under gravity the minimum-energy motion of a long T also strays far from any guess.
+  FinalTimeSearch search(options.final_time_guess);
+  bool scaled_start = false;
+  struct {
+    double eps = 0.0, T = 0.0;
+    std::vector<double> mesh;
+    Eigen::MatrixXd y;
+  } below_end;
   for (int attempt = 0; attempt <= options.final_time_search; ++attempt) {
-    const bvp::BvpSolution start = fixed_time_start(dynamics, problem, options, T);
-    out.log.push_back({options.eps_start, start.status == Status::success, T,
-                       static_cast<int>(start.mesh.size()), start.max_rms_residual,
-                       "fixed-time start: " + start.message, true});
-    if (options.progress) options.progress(out.log.back());
+    const double T = attempt == 0 ? options.final_time_guess : search.next();
+    if (!(T > 0.0)) break;
+    // Newton's region of convergence is a matter of luck from any guess: the straight line
+    // first, the guess path when it fails.
+    bvp::BvpSolution start;
+    for (const bool use_path : {false, true}) {
+      if (use_path && !options.guess_path) break;
+      start = fixed_time_start(dynamics, problem, options, T, use_path);
+      out.log.push_back({options.eps_start, start.status == Status::success, T,
+                         static_cast<int>(start.mesh.size()), start.max_rms_residual,
+                         std::string("fixed-time start") +
+                             (use_path ? " from the guess path: " : ": ") + start.message,
+                         true});
+      if (options.progress) options.progress(out.log.back());
+      if (start.status == Status::success) break;
+    }
     if (start.status != Status::success) {
-      too_short = T;
-      T = too_long > 0.0 ? std::sqrt(too_short * too_long) : 2.0 * T;
+      search.failed(T);
       continue;
     }
     mesh = start.mesh;
@@ -493,22 +576,32 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
     if (h0 < 0.0 && scaled > options.eps_end && scaled < 1e6 * options.eps_start) {
       eps = scaled;
       y.bottomRows(nx) *= -1.0 / h0;
+      scaled_start = true;
       break;
     }
-    if (h0 < 0.0 && scaled <= options.eps_end) {  // so short that the scaled eps is past eps_end
-      too_short = T;
-      T = too_long > 0.0 ? std::sqrt(too_short * too_long) : 2.0 * T;
-    } else {
-      too_long = T;
-      T = too_short > 0.0 ? std::sqrt(too_short * too_long) : 0.5 * T;
+    // Scaled past eps_end, the start is a solution below it, from which the continuation could
+    // rise to eps_end: kept in case no T gives one above (rising from near bang-bang is harder).
+    if (h0 < 0.0 && scaled > 1e-6 * options.eps_end && scaled > below_end.eps) {
+      below_end = {scaled, T, start.mesh, start.y};
+      below_end.y.bottomRows(nx) *= -1.0 / h0;
     }
+    if (h0 < 0.0 && scaled <= options.eps_end)
+      search.too_short(T);
+    else
+      search.too_long(T);
+  }
+  if (!scaled_start && below_end.eps > 0.0) {
+    eps = below_end.eps;
+    p[0] = below_end.T;
+    mesh = below_end.mesh;
+    y = below_end.y;
   }
   const bool started = y.size() != 0;
   if (!started)  // no fixed-time start converged: the free-time problem from the guess
-    fixed_time_start_guess(dynamics, problem, options, options.final_time_guess, mesh, y);
+    fixed_time_start_guess(dynamics, problem, options, options.final_time_guess, false, mesh, y);
   // The first free-time step (still far from its solution when the scaling does not apply).
   const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, eps);
-  bvp::CollocationOptions first = collocation_at(options, eps <= options.eps_end);
+  bvp::CollocationOptions first = collocation_at(options, eps == options.eps_end);
   first.stop_without_descent = false;
   out.bvp = bvp::solve_bvp(P, mesh, y, p, first);
   out.log.push_back(step_of(eps, out.bvp));
@@ -521,8 +614,9 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
     message.precision(4);
     if (!started) {
       message << "no fixed-time start converged, for T =";
+      double last = 0.0;
       for (const ContinuationStep& step : out.log)
-        if (step.fixed_time) message << ' ' << step.final_time;
+        if (step.fixed_time && step.final_time != last) message << ' ' << (last = step.final_time);
       message << " s (is the target reachable within the bounds? a final_time_guess near the "
                  "expected time helps), and ";
     }

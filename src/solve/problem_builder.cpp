@@ -8,6 +8,7 @@
 #include "linear_dynamics.hpp"
 #include "mintime/core/error.hpp"
 #include "mintime/models/arm_derivatives.hpp"
+#include "mintime/models/arm_guess_path.hpp"
 #include "mintime/models/presets.hpp"
 #include "mintime/models/serial_chain_algorithms.hpp"
 #include "mintime/models/urdf.hpp"
@@ -236,6 +237,8 @@ void build_arm(const io::ProblemFile& f, BuiltProblem& out) {
   out.problem.control_upper = upper;
   try {
     models::ArmDynamics dynamics(arm.chain, arm.motors, form, f.model.rotor_inertia);
+    out.options.guess_path =
+        models::quintic_arm_path(dynamics, out.problem.initial_state, out.problem.final_state);
     out.dynamics = std::make_unique<ocp::DynamicsAdapter<models::ArmDerivatives>>(
         models::ArmDerivatives(std::move(dynamics)));
   } catch (const InvalidArgument& e) {

@@ -9,6 +9,7 @@
 #include "mintime/indirect/solution_checks.hpp"
 #include "mintime/indirect/time_energy_solver.hpp"
 #include "mintime/models/arm_derivatives.hpp"
+#include "mintime/models/arm_guess_path.hpp"
 #include "mintime/models/presets.hpp"
 
 namespace mintime::indirect {
@@ -60,12 +61,17 @@ ContinuationOptions options_from(double final_time_guess) {
   return options;
 }
 
-void expect_time_never_rises(const IndirectSolution& s, double share) {
-  double previous = INFINITY;
+/// T moves with eps from accepted step to accepted step (within share of T): it falls as eps
+/// falls, and rises as eps rises.
+void expect_time_follows_eps(const IndirectSolution& s, double share) {
+  const ContinuationStep* previous = nullptr;
   for (const ContinuationStep& step : s.log) {
     if (!step.accepted || step.fixed_time) continue;
-    EXPECT_LE(step.final_time, previous * (1.0 + share)) << "eps " << step.eps;
-    previous = step.final_time;
+    if (previous)
+      EXPECT_GE((step.final_time - previous->final_time) * (step.eps > previous->eps ? 1 : -1),
+                -share * previous->final_time)
+          << "eps " << previous->eps << " -> " << step.eps;
+    previous = &step;
   }
 }
 
@@ -86,7 +92,7 @@ TEST(ContinuationStart, TooShortAndTooLongGuessesReachTheMinimumTime) {
     ASSERT_EQ(s.status, Status::success) << s.message;
     EXPECT_NEAR(s.final_time, minimum_time(), 3e-3);
     EXPECT_GE(s.final_time, minimum_time());
-    expect_time_never_rises(s, 1e-9);
+    expect_time_follows_eps(s, 1e-9);
     const std::vector<double> tried = fixed_time_attempts(s);
     ASSERT_GE(tried.size(), 2u);
     if (guess < 1.0)
@@ -110,9 +116,44 @@ TEST(ContinuationStart, WithoutTheSearchATooShortGuessFailsClearly) {
       << s.message;
 }
 
+// With bounds that never bind, J = T + (eps/2) int u^2 with u = g + w, int w = 0 (rest to rest) and
+// int w^2 = 12 / T^3 at best: T* = (18 eps / (1 + eps g^2 / 2))^(1/4). A fixed-time start at
+// 0.5 s scales to eps' = 0.0035, below eps_end = 0.1: with no further T to try, the continuation
+// rises from there, T rising with eps, and ends on the closed form.
+TEST(ContinuationStart, RisesToEpsEndFromAStartBelowIt) {
+  DoubleIntegratorUnderGravity dynamics;
+  auto problem = unit_move();
+  problem.control_lower[0] = -100.0;
+  problem.control_upper[0] = 100.0;
+  ContinuationOptions options = options_from(0.5);
+  options.eps_end = 0.1;
+  options.final_time_search = 0;
+  const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  const double g = DoubleIntegratorUnderGravity::g;
+  const auto optimum = [g](double eps) {
+    return std::pow(18.0 * eps / (1.0 + eps * g * g / 2.0), 0.25);
+  };
+  EXPECT_NEAR(s.final_time, optimum(0.1), 1e-6);
+  ASSERT_GE(s.log.size(), 3u);
+  EXPECT_NEAR(s.log[1].eps, 0.5 * 0.5 * 0.5 * 0.5 / (18.0 - 0.0625 * g * g / 2.0), 1e-6);
+  double previous_eps = 0.0, previous_T = 0.0;
+  for (const ContinuationStep& step : s.log) {
+    if (!step.accepted || step.fixed_time) continue;
+    EXPECT_GT(step.eps, previous_eps);
+    EXPECT_GE(step.final_time, previous_T * (1.0 - 1e-9));
+    EXPECT_NEAR(step.final_time, optimum(step.eps), 1e-2 * step.final_time) << step.eps;
+    previous_eps = step.eps;
+    previous_T = step.final_time;
+  }
+}
+
+models::ArmDynamics puma_model() {
+  return models::ArmDynamics(models::puma600_three_joints(), {}, models::ArmStateForm::torque);
+}
+
 ocp::DynamicsAdapter<models::ArmDerivatives> puma_torques() {
-  return ocp::DynamicsAdapter<models::ArmDerivatives>(models::ArmDerivatives(
-      models::ArmDynamics(models::puma600_three_joints(), {}, models::ArmStateForm::torque)));
+  return ocp::DynamicsAdapter<models::ArmDerivatives>(models::ArmDerivatives(puma_model()));
 }
 
 ocp::TimeEnergyProblem puma_move() {
@@ -154,14 +195,39 @@ TEST(ContinuationStart, PumaFromATooLongGuess) {
   const IndirectSolution refused = solve_time_energy(dynamics, puma_move(), options);
   EXPECT_NE(refused.status, Status::success);
   EXPECT_NE(refused.message.find("T rose"), std::string::npos) << refused.message;
-  expect_time_never_rises(refused, 1e-4);
+  expect_time_follows_eps(refused, 1e-4);
 
   options.final_time_search = ContinuationOptions{}.final_time_search;
   const IndirectSolution s = solve_time_energy(dynamics, puma_move(), options);
   ASSERT_EQ(s.status, Status::success) << s.message;
   EXPECT_LT(s.final_time, 0.6);
-  expect_time_never_rises(s, 1e-4);
+  expect_time_follows_eps(s, 1e-4);
   const SolutionChecks checks = check_solution(dynamics, puma_move(), s);
+  EXPECT_LT(checks.final_state_error, 1e-6);
+  EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
+  EXPECT_LT(checks.max_minimum_condition_violation, 1e-6);
+}
+
+// A large move of the PUMA 600 under gravity, (0, 0, 0) -> (86, 76, 45) deg: from the 1 s guess
+// neither guess converges at 1 s or 2 s; the search finds starts near 0.55 s, too short for the
+// scaling above eps_end, and the continuation rises to eps_end from the closest; the solution
+// passes its independent checks.
+TEST(ContinuationStart, PumaLargeMoveFoundByTheSearch) {
+  auto dynamics = puma_torques();
+  auto problem = puma_move();
+  const double deg = std::numbers::pi / 180.0;
+  problem.final_state.head(3) << 86 * deg, 76 * deg, 45 * deg;
+  ContinuationOptions options;
+  options.eps_start = 0.1;
+  options.eps_end = 1e-3;
+  options.final_time_guess = 1.0;
+  options.guess_path =
+      models::quintic_arm_path(puma_model(), problem.initial_state, problem.final_state);
+  const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  EXPECT_GT(fixed_time_attempts(s).size(), 2u);
+  expect_time_follows_eps(s, 1e-4);
+  const SolutionChecks checks = check_solution(dynamics, problem, s);
   EXPECT_LT(checks.final_state_error, 1e-6);
   EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
   EXPECT_LT(checks.max_minimum_condition_violation, 1e-6);

@@ -68,6 +68,11 @@ TEST(ProblemBuilder, PedroDefaultsAndDegrees) {
   EXPECT_EQ(b.options.eps_start, 10.0);
   EXPECT_EQ(b.options.eps_end, 0.002);
   EXPECT_FALSE(b.trivial());
+  // Arms start the fixed-time problem from the quintic joint path as well.
+  ASSERT_TRUE(b.options.guess_path);
+  Eigen::VectorXd x, rate;
+  b.options.guess_path(1.0, 2.0, x, rate);
+  EXPECT_LT((x - b.problem.final_state).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 TEST(ProblemBuilder, SettingsReachTheSolver) {
@@ -281,6 +286,7 @@ solver: {final_time_guess: 3}
 TEST(SolveProblem, DoubleIntegratorSolvesAndChecksItself) {
   const io::ProblemFile file = io::parse_problem_string(kDoubleIntegrator, "p.yaml");
   BuiltProblem b = build_problem(file);
+  EXPECT_FALSE(b.options.guess_path);  // linear models: the straight line only
   const SolveOutcome o = solve_problem(b);
   ASSERT_TRUE(o.success()) << o.message;
   EXPECT_NEAR(o.solution.final_time, 2.0, 1e-5);

@@ -36,15 +36,20 @@ struct ContinuationOptions {
   double max_factor = 0.98;  ///< continuation stops when a retry would need a larger factor
   int max_steps = 200;
   double final_time_guess = 1.0;  ///< [s], for the first BVP
-  /// Further attempts of the fixed-time start at other T when it fails at final_time_guess (T too
-  /// short for the bounds: T doubled) or, with scaled_start, cannot be scaled into a free-time
-  /// solution (T too long: halved); geometric bisection once both have been seen.
-  int final_time_search = 6;
+  /// Further attempts of the fixed-time start at other T when it fails at final_time_guess or,
+  /// with scaled_start, cannot be scaled into a free-time solution above eps_end: T walks
+  /// outwards (x2, /2, x4, ...) and bisects between the converged starts that bound it
+  /// (docs/derivations/pmp_time_energy.md).
+  int final_time_search = 10;
   /// Start the free-time continuation where the fixed-time start is already an exact free-time
   /// solution: eps and the costates scaled together until H = 0 (see solve_time_energy). False
   /// follows eps_start -> eps_end literally (as a paper's continuation does).
   bool scaled_start = true;
   int initial_nodes = 41;
+  /// The path that starts the fixed-time problem: states x and rates dx/dt at s = t / T in [0, 1]
+  /// for a motion lasting T. Empty: the straight line from start to target (rate (xf - x0) / T).
+  /// For arms, models::quintic_arm_path moves the joints with velocities that match.
+  std::function<void(double s, double T, Eigen::VectorXd& x, Eigen::VectorXd& rate)> guess_path;
   bvp::CollocationOptions collocation{};
   /// Collocation tolerance of the steps before eps_end (never below collocation.tolerance): they
   /// only need to start the next step, and a loose tolerance keeps their meshes small. 0 solves
@@ -98,7 +103,8 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
                                    const ocp::TimeEnergyProblem& problem,
                                    const ContinuationOptions& options = {});
 
-/// The continuation from an earlier solution `from` (at from.eps) down to options.eps_end, each
+/// The continuation from an earlier solution `from` (at from.eps) to options.eps_end (down, or up
+/// when from.eps is below it), each
 /// step started from the previous one (options.eps_start and the start options are not used).
 /// The log continues from's log; status success only when eps_end was reached.
 IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,

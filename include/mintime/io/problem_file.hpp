@@ -87,7 +87,7 @@ struct ProblemSolver {
   int max_newton_iterations = 10;
   int max_mesh_iterations = 40;
   double final_time_guess = 1.0;  ///< [s]
-  int final_time_search = 6;      ///< further fixed-time starts at other T
+  int final_time_search = 10;     ///< further fixed-time starts at other T
   int max_steps = 200;            ///< continuation attempts
   double eps_factor = 0.5;        ///< first eps ratio eps_(k+1)/eps_k
   double min_eps_factor = 0.05;
