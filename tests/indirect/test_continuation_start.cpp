@@ -11,30 +11,18 @@
 #include "mintime/models/arm_derivatives.hpp"
 #include "mintime/models/arm_guess_path.hpp"
 #include "mintime/models/presets.hpp"
+#include "support/double_integrator_dynamics.hpp"
 
 namespace mintime::indirect {
 namespace {
 
-// x1' = x2, x2' = u - g: holding still costs u = g, so a long move costs more energy than a
-// shorter one, and a fixed-time start with T too long cannot be scaled into a free-time solution.
-class DoubleIntegratorUnderGravity final : public ocp::DifferentiableDynamics {
- public:
-  static constexpr double g = 0.5;
-  int state_dim() const override { return 2; }
-  int control_dim() const override { return 1; }
-  void jacobians(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f,
-                 Eigen::MatrixXd& fx, Eigen::MatrixXd& fu) override {
-    f = Eigen::Vector2d(x[1], u[0] - g);
-    fx = Eigen::Matrix2d{{0, 1}, {0, 0}};
-    fu = Eigen::Vector2d(0, 1);
-  }
-  void lagrangian_hessian(const Eigen::VectorXd&, const Eigen::VectorXd&,
-                          const Eigen::VectorXd& lam, Eigen::VectorXd& gradient,
-                          Eigen::MatrixXd& H) override {
-    gradient = Eigen::Vector3d(0, lam[0], lam[1]);
-    H = Eigen::Matrix3d::Zero();
-  }
-};
+// Holding still costs u = g: a long move costs more energy than a shorter one, and a fixed-time
+// start with T too long cannot be scaled into a free-time solution.
+constexpr double g = 0.5;
+
+testing::DoubleIntegratorDynamics under_gravity() {
+  return testing::DoubleIntegratorDynamics(g);
+}
 
 /// Rest to rest over a unit distance under |u| <= 1.
 ocp::TimeEnergyProblem unit_move() {
@@ -47,8 +35,7 @@ ocp::TimeEnergyProblem unit_move() {
 
 /// Bang-bang minimum time of the unit move: accelerate at 1 - g, brake at 1 + g.
 double minimum_time() {
-  const double up = 1.0 - DoubleIntegratorUnderGravity::g,
-               down = 1.0 + DoubleIntegratorUnderGravity::g;
+  const double up = 1.0 - g, down = 1.0 + g;
   const double peak = std::sqrt(2.0 / (1.0 / up + 1.0 / down));
   return peak / up + peak / down;
 }
@@ -67,10 +54,11 @@ void expect_time_follows_eps(const IndirectSolution& s, double share) {
   const ContinuationStep* previous = nullptr;
   for (const ContinuationStep& step : s.log) {
     if (!step.accepted || step.fixed_time) continue;
-    if (previous)
+    if (previous) {
       EXPECT_GE((step.final_time - previous->final_time) * (step.eps > previous->eps ? 1 : -1),
                 -share * previous->final_time)
           << "eps " << previous->eps << " -> " << step.eps;
+    }
     previous = &step;
   }
 }
@@ -85,7 +73,7 @@ std::vector<double> fixed_time_attempts(const IndirectSolution& s) {
 // A guess far too short (no control within the bounds makes the move in 0.1 s) and one far too
 // long (h0 >= 0) both end at the closed-form minimum time, approached from above.
 TEST(ContinuationStart, TooShortAndTooLongGuessesReachTheMinimumTime) {
-  DoubleIntegratorUnderGravity dynamics;
+  auto dynamics = under_gravity();
   for (const double guess : {0.1, 40.0}) {
     SCOPED_TRACE(guess);
     const IndirectSolution s = solve_time_energy(dynamics, unit_move(), options_from(guess));
@@ -107,7 +95,7 @@ TEST(ContinuationStart, TooShortAndTooLongGuessesReachTheMinimumTime) {
 
 // Without the search the too-short guess has no start at all, and the failure says what was tried.
 TEST(ContinuationStart, WithoutTheSearchATooShortGuessFailsClearly) {
-  DoubleIntegratorUnderGravity dynamics;
+  auto dynamics = under_gravity();
   ContinuationOptions options = options_from(0.1);
   options.final_time_search = 0;
   const IndirectSolution s = solve_time_energy(dynamics, unit_move(), options);
@@ -121,7 +109,7 @@ TEST(ContinuationStart, WithoutTheSearchATooShortGuessFailsClearly) {
 // 0.5 s scales to eps' = 0.0035, below eps_end = 0.1: with no further T to try, the continuation
 // rises from there, T rising with eps, and ends on the closed form.
 TEST(ContinuationStart, RisesToEpsEndFromAStartBelowIt) {
-  DoubleIntegratorUnderGravity dynamics;
+  auto dynamics = under_gravity();
   auto problem = unit_move();
   problem.control_lower[0] = -100.0;
   problem.control_upper[0] = 100.0;
@@ -130,8 +118,7 @@ TEST(ContinuationStart, RisesToEpsEndFromAStartBelowIt) {
   options.final_time_search = 0;
   const IndirectSolution s = solve_time_energy(dynamics, problem, options);
   ASSERT_EQ(s.status, Status::success) << s.message;
-  const double g = DoubleIntegratorUnderGravity::g;
-  const auto optimum = [g](double eps) {
+  const auto optimum = [](double eps) {
     return std::pow(18.0 * eps / (1.0 + eps * g * g / 2.0), 0.25);
   };
   EXPECT_NEAR(s.final_time, optimum(0.1), 1e-6);

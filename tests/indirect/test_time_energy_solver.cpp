@@ -5,28 +5,12 @@
 #include "mintime/core/error.hpp"
 #include "mintime/indirect/solution_checks.hpp"
 #include "mintime/indirect/time_energy_solver.hpp"
+#include "support/double_integrator_dynamics.hpp"
 
 namespace mintime::indirect {
 namespace {
 
-// x1' = x2, x2' = u: linear, so the Hessian of lam' f is zero.
-class DoubleIntegrator final : public ocp::DifferentiableDynamics {
- public:
-  int state_dim() const override { return 2; }
-  int control_dim() const override { return 1; }
-  void jacobians(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f,
-                 Eigen::MatrixXd& fx, Eigen::MatrixXd& fu) override {
-    f = Eigen::Vector2d(x[1], u[0]);
-    fx = Eigen::Matrix2d{{0, 1}, {0, 0}};
-    fu = Eigen::Vector2d(0, 1);
-  }
-  void lagrangian_hessian(const Eigen::VectorXd&, const Eigen::VectorXd&,
-                          const Eigen::VectorXd& lam, Eigen::VectorXd& g,
-                          Eigen::MatrixXd& H) override {
-    g = Eigen::Vector3d(0, lam[0], lam[1]);
-    H = Eigen::Matrix3d::Zero();
-  }
-};
+using DoubleIntegrator = testing::DoubleIntegratorDynamics;
 
 ocp::TimeEnergyProblem unit_move() {
   return {Eigen::Vector2d(0, 0),
