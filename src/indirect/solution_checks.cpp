@@ -48,11 +48,19 @@ SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
         dx = e.f;
       },
       nx, options);
-  integrator.initialize(0.0, problem.initial_state);
+  // Free start components begin where the solution put them; free target components are not
+  // checked (their costates vanish there instead).
+  Eigen::VectorXd start = problem.initial_state;
+  for (int i = 0; i < nx; ++i)
+    if (problem.initial_is_free(i)) start[i] = s.bvp.y(i, 0);
+  integrator.initialize(0.0, start);
   integrator.run(T);
   SolutionChecks checks{};
-  checks.final_state_error =
-      (Eigen::VectorXd(integrator.state()) - problem.final_state).cwiseAbs().maxCoeff();
+  const Eigen::VectorXd end = integrator.state();
+  for (int i = 0; i < nx; ++i)
+    if (!problem.final_is_free(i))
+      checks.final_state_error =
+          std::max(checks.final_state_error, std::abs(end[i] - problem.final_state[i]));
 
   // H and the minimum condition at the nodes and midpoints.
   std::vector<double> points;

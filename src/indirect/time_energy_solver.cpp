@@ -126,24 +126,36 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
     }
   };
   const Eigen::VectorXd x0 = problem.initial_state, xf = problem.final_state;
-  P.boundary = [point, nx, x0, xf, free_time](bvp::ConstVectorRef ya, bvp::ConstVectorRef yb,
-                                              bvp::ConstVectorRef, Eigen::Ref<Eigen::VectorXd> r) {
-    r.head(nx) = ya.head(nx) - x0;
-    r.segment(nx, nx) = yb.head(nx) - xf;
+  // Row i at each end: x_i minus its value where component i is fixed, lam_i where it is free
+  // (transversality); as the index of y it constrains.
+  std::vector<int> start_index(nx), end_index(nx);
+  for (int i = 0; i < nx; ++i) {
+    start_index[i] = problem.initial_is_free(i) ? nx + i : i;
+    end_index[i] = problem.final_is_free(i) ? nx + i : i;
+  }
+  P.boundary = [point, nx, x0, xf, start_index, end_index, free_time](
+                   bvp::ConstVectorRef ya, bvp::ConstVectorRef yb, bvp::ConstVectorRef,
+                   Eigen::Ref<Eigen::VectorXd> r) {
+    for (int i = 0; i < nx; ++i) {
+      r[i] = start_index[i] == i ? ya[i] - x0[i] : ya[start_index[i]];
+      r[nx + i] = end_index[i] == i ? yb[i] - xf[i] : yb[end_index[i]];
+    }
     if (!free_time) return;
     const Eigen::VectorXd x = yb.head(nx), lam = yb.tail(nx);
     point->evaluate(x, lam);
     r[2 * nx] = ocp::hamiltonian(point->eps, point->W, point->law.u, lam, point->f);
   };
-  P.boundary_jacobian = [point, nx, free_time](bvp::ConstVectorRef, bvp::ConstVectorRef yb,
-                                               bvp::ConstVectorRef, Eigen::Ref<Eigen::MatrixXd> A,
-                                               Eigen::Ref<Eigen::MatrixXd> B,
-                                               Eigen::Ref<Eigen::MatrixXd> Bp) {
+  P.boundary_jacobian = [point, nx, start_index, end_index, free_time](
+                            bvp::ConstVectorRef, bvp::ConstVectorRef yb, bvp::ConstVectorRef,
+                            Eigen::Ref<Eigen::MatrixXd> A, Eigen::Ref<Eigen::MatrixXd> B,
+                            Eigen::Ref<Eigen::MatrixXd> Bp) {
     A.setZero();
     B.setZero();
     Bp.setZero();
-    A.topLeftCorner(nx, nx).setIdentity();
-    B.block(nx, 0, nx, nx).setIdentity();
+    for (int i = 0; i < nx; ++i) {
+      A(i, start_index[i]) = 1.0;
+      B(nx + i, end_index[i]) = 1.0;
+    }
     if (!free_time) return;
     const Eigen::VectorXd x = yb.head(nx), lam = yb.tail(nx);
     point->evaluate(x, lam);
@@ -292,7 +304,7 @@ ContinuationStep step_of(double eps, const bvp::BvpSolution& s) {
 }
 
 bool trivial_transfer(const ocp::TimeEnergyProblem& problem, IndirectSolution& out) {
-  if ((problem.final_state - problem.initial_state).norm() != 0.0) return false;
+  if (!problem.reached_at_start()) return false;
   out.status = Status::success;
   out.message = "the target equals the start: T = 0";
   return true;

@@ -486,6 +486,28 @@ void model_section(Parser& p, const Entry& e) {
   }
 }
 
+/// State values: finite numbers, or `free` (NaN here) for a component left free at that end.
+Eigen::VectorXd state_values(const Parser& p, const Entry& e) {
+  if (!e.node.IsSequence() || e.node.size() == 0)
+    p.fail(e, "a non-empty list of finite numbers or free");
+  Eigen::VectorXd v(static_cast<Eigen::Index>(e.node.size()));
+  for (std::size_t k = 0; k < e.node.size(); ++k) {
+    const Entry entry = item(e, k);
+    const bool free =
+        entry.node.IsScalar() && entry.node.Tag() != "!" && entry.node.Scalar() == "free";
+    double value = std::numeric_limits<double>::quiet_NaN();
+    if (!free) {
+      try {
+        value = finite(p, entry);
+      } catch (const InvalidArgument&) {
+        p.fail(entry, "a finite number or free");
+      }
+    }
+    v[static_cast<Eigen::Index>(k)] = value;
+  }
+  return v;
+}
+
 void boundary_section(Parser& p, const Entry& e, ProblemBoundary& b) {
   const bool linear =
       p.out().model.kind == ModelKind::double_integrator || p.out().model.kind == ModelKind::linear;
@@ -493,13 +515,13 @@ void boundary_section(Parser& p, const Entry& e, ProblemBoundary& b) {
       p, e,
       linear ? std::vector<std::string>{"x"} : std::vector<std::string>{"q", "dq", "i", "ddq"});
   if (linear) {
-    b.x = vector(p, m.get("x"));
+    b.x = state_values(p, m.get("x"));
     return;
   }
-  b.q = vector(p, m.get("q"));
-  if (m.has("dq")) b.dq = vector(p, m.get("dq"));
-  if (m.has("i")) b.i = vector(p, m.get("i"));
-  if (m.has("ddq")) b.ddq = vector(p, m.get("ddq"));
+  b.q = state_values(p, m.get("q"));
+  if (m.has("dq")) b.dq = state_values(p, m.get("dq"));
+  if (m.has("i")) b.i = state_values(p, m.get("i"));
+  if (m.has("ddq")) b.ddq = state_values(p, m.get("ddq"));
 }
 
 void bounds_section(Parser& p, const Entry& e) {

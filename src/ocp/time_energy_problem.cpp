@@ -20,6 +20,18 @@ void TimeEnergyProblem::validate(int nx, int nu) const {
     check::size("TimeEnergyProblem.weights", nu, weights.size());
     for (int j = 0; j < nu; ++j) check::positive("TimeEnergyProblem.weights", weights[j]);
   }
+  if (!initial_free.empty())
+    check::size("TimeEnergyProblem.initial_free", nx, static_cast<long>(initial_free.size()));
+  if (!final_free.empty())
+    check::size("TimeEnergyProblem.final_free", nx, static_cast<long>(final_free.size()));
+}
+
+bool TimeEnergyProblem::reached_at_start() const {
+  for (Eigen::Index i = 0; i < initial_state.size(); ++i)
+    if (!initial_is_free(static_cast<int>(i)) && !final_is_free(static_cast<int>(i)) &&
+        initial_state[i] != final_state[i])
+      return false;
+  return true;
 }
 
 Eigen::VectorXd TimeEnergyProblem::weight_vector(int nu) const {

@@ -138,6 +138,23 @@ Eigen::VectorXd to_si(const io::ProblemFile& f, const models::SerialChain& chain
 
 /// The state (q, dq[, i or ddq]) of a start or target section. Unset rates are zero; unset currents
 /// hold the arm still against gravity, i = g(q) / (N Kt).
+/// Components written `free` (NaN from the parser) become free at their end, with the other end's
+/// value (0 when free at both) as the value that shapes the first guess.
+void mark_free_components(ocp::TimeEnergyProblem& problem) {
+  Eigen::VectorXd &x0 = problem.initial_state, &xf = problem.final_state;
+  const Eigen::Index nx = x0.size();
+  if (x0.array().isNaN().any()) problem.initial_free.assign(nx, false);
+  if (xf.array().isNaN().any()) problem.final_free.assign(nx, false);
+  for (Eigen::Index i = 0; i < nx; ++i) {
+    const bool start_free = std::isnan(x0[i]), end_free = std::isnan(xf[i]);
+    if (start_free) problem.initial_free[i] = true;
+    if (end_free) problem.final_free[i] = true;
+    if (start_free && end_free) x0[i] = xf[i] = 0.0;
+    if (start_free) x0[i] = xf[i];
+    if (end_free) xf[i] = x0[i];
+  }
+}
+
 Eigen::VectorXd arm_state(const io::ProblemFile& f, const io::ProblemBoundary& b,
                           const std::string& section, const Arm& arm, ArmStateForm form) {
   const int n = arm.chain.dof();
@@ -145,7 +162,7 @@ Eigen::VectorXd arm_state(const io::ProblemFile& f, const io::ProblemBoundary& b
   const Eigen::VectorXd q = to_si(f, arm.chain, b.q);
   const auto& lim = arm.chain.limits;
   for (int j = 0; j < n; ++j)
-    if (!(q[j] >= lim.position_lower[j] && q[j] <= lim.position_upper[j]))
+    if (!std::isnan(q[j]) && !(q[j] >= lim.position_lower[j] && q[j] <= lim.position_upper[j]))
       f.fail(section + ".q", "expected joint " + std::to_string(j + 1) + " within its limits [" +
                                  number(lim.position_lower[j]) + ", " +
                                  number(lim.position_upper[j]) + "] (SI units), got " +
@@ -233,6 +250,7 @@ void build_arm(const io::ProblemFile& f, BuiltProblem& out) {
 
   out.problem.initial_state = arm_state(f, f.start, "start", arm, form);
   out.problem.final_state = arm_state(f, f.target, "target", arm, form);
+  mark_free_components(out.problem);
   out.problem.control_lower = lower;
   out.problem.control_upper = upper;
   try {
@@ -282,6 +300,7 @@ void build_linear(const io::ProblemFile& f, BuiltProblem& out) {
            "nothing");
   out.problem.initial_state = f.start.x;
   out.problem.final_state = f.target.x;
+  mark_free_components(out.problem);
   out.problem.control_lower = per_control(f, f.lower, "bounds.lower", nu);
   out.problem.control_upper = per_control(f, f.upper, "bounds.upper", nu);
   out.dynamics = std::make_unique<LinearDynamics>(A, B);
@@ -297,7 +316,7 @@ void build_linear(const io::ProblemFile& f, BuiltProblem& out) {
 }  // namespace
 
 bool BuiltProblem::trivial() const {
-  return (problem.final_state - problem.initial_state).norm() == 0.0;
+  return problem.reached_at_start();
 }
 
 BuiltProblem build_problem(const io::ProblemFile& f) {

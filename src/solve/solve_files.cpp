@@ -115,6 +115,9 @@ Json problem_json(const io::ProblemFile& f, const BuiltProblem& built) {
   j["controls"] = variables(built.controls);
   j["start"] = vec(built.problem.initial_state);
   j["target"] = vec(built.problem.final_state);
+  // Free components: their values above only shaped the first guess.
+  if (!built.problem.initial_free.empty()) j["start_free"] = built.problem.initial_free;
+  if (!built.problem.final_free.empty()) j["target_free"] = built.problem.final_free;
   j["bounds"] = {{"lower", vec(built.problem.control_lower)},
                  {"upper", vec(built.problem.control_upper)}};
   j["cost"] = {

@@ -204,5 +204,65 @@ TEST(TimeEnergySolver, TargetEqualToStartAndBadInput) {
   EXPECT_THROW(solve_time_energy(dynamics, unit_move(), wrong), InvalidArgument);
 }
 
+// Free end components: to x1 = 1 with the final velocity free (lam2(T) = 0), or from x1 = 0 with
+// the initial velocity free (lam2(0) = 0; the time reverse of the first). Without active bounds
+// the best control is u = 3 (T - t) / T^3 (or its mirror), int u^2 = 3 / T^3, so
+// T* = (4.5 eps)^(1/4) for J = T + (eps/2) int u^2.
+TEST(TimeEnergySolver, FreeEndComponentsClosedForm) {
+  DoubleIntegrator dynamics;
+  for (const bool free_start : {false, true}) {
+    SCOPED_TRACE(free_start);
+    auto problem = unbounded_unit_move();
+    if (free_start) {
+      problem.initial_free = {false, true};
+      problem.initial_state[1] = 0.7;  // a guess only
+    } else {
+      problem.final_free = {false, true};
+      problem.final_state[1] = 0.7;
+    }
+    ContinuationOptions options = from_eps_one(0.1);
+    const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+    ASSERT_EQ(s.status, Status::success) << s.message;
+    EXPECT_NEAR(s.final_time, std::pow(4.5 * 0.1, 0.25), 1e-6);
+    const Eigen::Index last = s.states.cols() - 1;
+    const double T = s.final_time;
+    if (free_start) {
+      EXPECT_NEAR(s.costates(1, 0), 0.0, 1e-9);
+      EXPECT_NEAR(s.states(1, 0), 3.0 / (2.0 * T), 1e-5);  // int_0^T 3 t / T^3 dt
+      EXPECT_NEAR(s.states(1, last), 0.0, 1e-9);
+    } else {
+      EXPECT_NEAR(s.costates(1, last), 0.0, 1e-9);
+      EXPECT_NEAR(s.states(1, last), 3.0 / (2.0 * T), 1e-5);
+    }
+    const SolutionChecks checks = check_solution(dynamics, problem, s);
+    EXPECT_LT(checks.final_state_error, 1e-6);
+    EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
+  }
+}
+
+// Bounded, with the final velocity free, minimum time is full thrust all the way: T -> sqrt(2).
+TEST(TimeEnergySolver, FreeFinalVelocityApproachesFullThrust) {
+  DoubleIntegrator dynamics;
+  auto problem = unit_move();
+  problem.final_free = {false, true};
+  const IndirectSolution s = solve_time_energy(dynamics, problem, from_eps_one(1e-4));
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  EXPECT_NEAR(s.final_time, std::sqrt(2.0), 2e-3);
+  EXPECT_GE(s.final_time, std::sqrt(2.0));
+  EXPECT_NEAR(s.controls(0, s.controls.cols() / 2), 1.0, 1e-9);
+}
+
+// A component free at either end can take the other end's value: T = 0 when the rest agree.
+TEST(TimeEnergySolver, FreeComponentsMakeATrivialTransfer) {
+  DoubleIntegrator dynamics;
+  auto problem = unit_move();
+  problem.initial_free = {true, false};
+  const IndirectSolution s = solve_time_energy(dynamics, problem);
+  EXPECT_EQ(s.status, Status::success);
+  EXPECT_EQ(s.final_time, 0.0);
+  problem.initial_free = {true};  // one flag for two states
+  EXPECT_THROW(solve_time_energy(dynamics, problem), InvalidArgument);
+}
+
 }  // namespace
 }  // namespace mintime::indirect

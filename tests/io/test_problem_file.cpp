@@ -173,6 +173,17 @@ TEST(ProblemFile, WrongTypesAndSizes) {
                "a row of 2");
 }
 
+// `free` in place of a number leaves the component free at that end (NaN in ProblemBoundary).
+TEST(ProblemFile, FreeStateComponents) {
+  const ProblemFile f = parse_problem_string(di_with(5, "target: {x: [1, free]}"), "p.yaml");
+  ASSERT_EQ(f.target.x.size(), 2);
+  EXPECT_EQ(f.target.x[0], 1.0);
+  EXPECT_TRUE(std::isnan(f.target.x[1]));
+  expect_error(di_with(5, "target: {x: [1, Free]}"), 5, "target.x[1]", "finite");
+  expect_error(di_with(5, "target: {x: [1, \"free\"]}"), 5, "target.x[1]");
+  expect_error(di_with(5, "target: {x: free}"), 5, "target.x", "free");
+}
+
 TEST(ProblemFile, NanInfinityAndRanges) {
   expect_error(di_with(5, "target: {x: [.nan, 0]}"), 5, "target.x[0]", "finite");
   expect_error(di_with(5, "target: {x: [1, .inf]}"), 5, "target.x[1]", "finite");

@@ -310,6 +310,24 @@ TEST(SolveProblem, DoubleIntegratorSolvesAndChecksItself) {
   EXPECT_EQ(j["problem"]["model"]["kind"], "double_integrator");
 }
 
+// Free final velocity: full thrust all the way, T -> sqrt(2) s; the summary says which are free.
+TEST(SolveProblem, FreeTargetComponent) {
+  std::string text = kDoubleIntegrator;
+  text.replace(text.find("target: {x: [1, 0]}"), 19, "target: {x: [1, free]}");
+  const io::ProblemFile file = io::parse_problem_string(text, "p.yaml");
+  BuiltProblem b = build_problem(file);
+  EXPECT_EQ(b.problem.final_free, (std::vector<bool>{false, true}));
+  EXPECT_TRUE(b.problem.initial_free.empty());
+  EXPECT_EQ(b.problem.final_state[1], 0.0);  // the start's value, for the guess
+  const SolveOutcome o = solve_problem(b);
+  ASSERT_TRUE(o.success()) << o.message;
+  EXPECT_NEAR(o.solution.final_time, std::sqrt(2.0), 1e-3);
+  EXPECT_GE(o.solution.final_time, std::sqrt(2.0));
+  const auto j = nlohmann::json::parse(summary_json(file, b, o));
+  EXPECT_EQ(j["problem"]["target_free"], (std::vector<bool>{false, true}));
+  EXPECT_FALSE(j["problem"].contains("start_free"));
+}
+
 TEST(SolveProblem, ChecksBeyondTheirLimitsMakeAFailure) {
   BuiltProblem b = build(std::string(kDoubleIntegrator) + "checks: {final_state_error: 1e-20}\n");
   const SolveOutcome o = solve_problem(b);

@@ -68,6 +68,8 @@ struct ProblemModel {
 /// A start or target state as written. Empty vectors were not given. Revolute-joint components
 /// are in the file's angle_unit (deg, deg/s, deg/s^2 by default) because which joints are revolute
 /// is known only once the model is built (URDF); the builder converts them to SI.
+/// A start or target state, block by block; NaN marks a component written `free` (left free at
+/// that end).
 struct ProblemBoundary {
   Eigen::VectorXd q;    ///< joint positions [angle_unit] or [m]
   Eigen::VectorXd dq;   ///< joint rates [angle_unit/s] or [m/s]

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "mintime/ocp/dynamics_interface.hpp"
 
@@ -19,10 +20,19 @@ struct TimeEnergyProblem {
   Eigen::VectorXd control_lower;
   Eigen::VectorXd control_upper;
   Eigen::VectorXd weights;  ///< W (diagonal, > 0); empty means all ones
+  /// Components of the start and of the target left free, their costates zero there instead
+  /// (transversality: lam_i(0) = 0, lam_i(T) = 0); empty: all fixed. A free component's value
+  /// above only shapes the first guess.
+  std::vector<bool> initial_free{}, final_free{};
 
   /// Throws InvalidArgument for size mismatches, NaN, lower >= upper, non-positive weights.
   void validate(int state_dim, int control_dim) const;
   Eigen::VectorXd weight_vector(int control_dim) const;
+  bool initial_is_free(int i) const { return !initial_free.empty() && initial_free[i]; }
+  bool final_is_free(int i) const { return !final_free.empty() && final_free[i]; }
+  /// The target is met at T = 0: every component fixed at both ends has the same value there (a
+  /// component free at either end can take the other end's value).
+  bool reached_at_start() const;
 };
 
 /// The minimiser of H over the box and d u / d sigma (diagonal; 0 where saturated).
