@@ -72,7 +72,9 @@ def main(directory):
     t = traj["t"]
     title = problem.get("name") or os.path.basename(summary["problem_file"])
     T, eps = summary["final_time"], summary["eps_reached"]
-    title = f"{title}: T = {T:.6g} s at eps = {eps:.3g}"
+    energy = problem["cost"]["type"] == "energy"  # minimum energy in a given T: no continuation
+    title = f"{title}: " + (f"minimum energy in T = {T:.6g} s" if energy
+                            else f"T = {T:.6g} s at eps = {eps:.3g}")
     written = []
 
     series = []
@@ -93,26 +95,27 @@ def main(directory):
     series = [("sigma_" + c["name"], traj["sigma_" + c["name"]], "-") for c in controls]
     written.append(panel_figure(os.path.join(directory, "switching.png"), title, t, series))
 
-    cont = load_csv(os.path.join(directory, "continuation.csv"))
-    free = cont["fixed_time"] < 0.5  # the fixed-time start's T is the guess, not a result
-    cont = cont[free]
-    ok = cont["accepted"] > 0.5
-    fig, ax = plt.subplots(figsize=(6.4, 4.0))
-    ax.semilogx(cont["eps"][ok], cont["final_time"][ok], "o-", ms=3, label="accepted")
-    if (~ok).any():
-        ax.semilogx(cont["eps"][~ok], cont["final_time"][~ok], "x", color="C3",
-                    label="rejected")
-    ax.invert_xaxis()
-    ax.set_xlabel("eps")
-    ax.set_ylabel("T [s]")
-    ax.grid(True, which="both", lw=0.3)
-    ax.legend()
-    ax.set_title("continuation")
-    fig.tight_layout()
-    path = os.path.join(directory, "continuation.png")
-    fig.savefig(path, dpi=DPI)
-    plt.close(fig)
-    written.append(path)
+    if not energy:  # T(eps) along the continuation
+        cont = load_csv(os.path.join(directory, "continuation.csv"))
+        free = cont["fixed_time"] < 0.5  # the fixed-time start's T is the guess, not a result
+        cont = cont[free]
+        ok = cont["accepted"] > 0.5
+        fig, ax = plt.subplots(figsize=(6.4, 4.0))
+        ax.semilogx(cont["eps"][ok], cont["final_time"][ok], "o-", ms=3, label="accepted")
+        if (~ok).any():
+            ax.semilogx(cont["eps"][~ok], cont["final_time"][~ok], "x", color="C3",
+                        label="rejected")
+        ax.invert_xaxis()
+        ax.set_xlabel("eps")
+        ax.set_ylabel("T [s]")
+        ax.grid(True, which="both", lw=0.3)
+        ax.legend()
+        ax.set_title("continuation")
+        fig.tight_layout()
+        path = os.path.join(directory, "continuation.png")
+        fig.savefig(path, dpi=DPI)
+        plt.close(fig)
+        written.append(path)
 
     for p in written:
         print(p)

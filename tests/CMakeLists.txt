@@ -117,6 +117,16 @@ if(MINTIME_BUILD_APPS)
     add_test(NAME cli.solve_check_${example} COMMAND ${cli} solve ${path} --check)
     set_tests_properties(cli.solve_check_${example} PROPERTIES LABELS cli)
   endforeach()
+  # Minimum energy in a given time with a free end velocity: no continuation figure.
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/cli_solve_two_link_minimum_energy)
+  add_test(NAME cli.solve_two_link_minimum_energy
+           COMMAND ${cli} solve ${problems}/two_link_minimum_energy.yaml --out ${dir} --json ${dir}.json)
+  add_test(NAME cli.solve_two_link_minimum_energy_files
+           COMMAND ${check_solve} success ${dir}.json ${dir} 4)
+  set_tests_properties(cli.solve_two_link_minimum_energy_files PROPERTIES
+                       DEPENDS cli.solve_two_link_minimum_energy)
+  set_tests_properties(cli.solve_two_link_minimum_energy cli.solve_two_link_minimum_energy_files
+                       PROPERTIES LABELS cli RESOURCE_LOCK cli_solve_two_link_minimum_energy)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/cli_solve_pedro)
   add_test(NAME cli.solve_pedro
            COMMAND ${cli} solve ${problems}/pedro.yaml -q --no-plots --out ${dir} --json ${dir}.json)

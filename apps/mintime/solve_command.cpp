@@ -63,8 +63,12 @@ int run(const SolveArguments& args) {
   if (!args.quiet) {
     std::cout << (file.name.empty() ? args.problem : file.name) << ": " << built.description
               << "\n  " << built.states.size() << " states, " << built.controls.size()
-              << " controls; eps " << built.options.eps_start << " -> " << built.options.eps_end
-              << ", tolerance " << built.options.collocation.tolerance << "\n";
+              << " controls; ";
+    if (built.fixed_final_time > 0.0)
+      std::cout << "minimum energy in T = " << built.fixed_final_time << " s";
+    else
+      std::cout << "eps " << built.options.eps_start << " -> " << built.options.eps_end;
+    std::cout << ", tolerance " << built.options.collocation.tolerance << "\n";
     if (!args.check_only) built.options.progress = print_step;
   }
   if (args.check_only) {
@@ -82,8 +86,10 @@ int run(const SolveArguments& args) {
     } else {
       std::cout << "status " << to_string(outcome.status) << ": " << s.message << "\n";
       if (s.eps > 0.0)
-        std::cout << "T = " << format("%.10g", s.final_time) << " s at eps = " << s.eps << " ("
-                  << s.time.size() << " nodes, " << format("%.3f", outcome.solve_seconds)
+        std::cout << "T = " << format("%.10g", s.final_time) << " s"
+                  << (built.fixed_final_time > 0.0 ? " (given)"
+                                                   : " at eps = " + format("%g", s.eps))
+                  << " (" << s.time.size() << " nodes, " << format("%.3f", outcome.solve_seconds)
                   << " s)\n";
       if (outcome.checked) print_checks(outcome, built.check_limits);
     }

@@ -68,13 +68,21 @@ SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
     points.push_back(s.bvp.mesh[i]);
     if (i + 1 < s.bvp.mesh.size()) points.push_back(0.5 * (s.bvp.mesh[i] + s.bvp.mesh[i + 1]));
   }
-  for (double p : points) {
-    const Eigen::VectorXd y = e.trajectory.state(p);
+  // Free final time: H = 0 all along, on the scale of its constant term 1. Fixed: H constant,
+  // measured from its value at t = 0 relative to that value (when above 1).
+  double reference = 0.0, scale = 1.0;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Eigen::VectorXd y = e.trajectory.state(points[k]);
     const Eigen::VectorXd x = y.head(nx), lam = y.tail(nx);
     const ocp::ControlLaw law = e.control_at(x, lam);
     dynamics.value(x, law.u, e.f);
-    checks.max_abs_hamiltonian = std::max(checks.max_abs_hamiltonian,
-                                          std::abs(ocp::hamiltonian(s.eps, e.W, law.u, lam, e.f)));
+    const double H = ocp::hamiltonian(s.eps, e.W, law.u, lam, e.f);
+    if (k == 0 && s.fixed_time) {
+      reference = H;
+      scale = std::max(1.0, std::abs(H));
+    }
+    checks.max_abs_hamiltonian =
+        std::max(checks.max_abs_hamiltonian, std::abs(H - reference) / scale);
   }
   for (Eigen::Index i = 0; i < s.controls.cols(); ++i) {
     for (int j = 0; j < nu; ++j) {

@@ -439,7 +439,7 @@ namespace {
 /// spaced nodes.
 void fixed_time_start_guess(ocp::DifferentiableDynamics& dynamics,
                             const ocp::TimeEnergyProblem& problem,
-                            const ContinuationOptions& options, double T, bool use_path,
+                            const ContinuationOptions& options, double eps, double T, bool use_path,
                             std::vector<double>& mesh, Eigen::MatrixXd& y) {
   const int nx = dynamics.state_dim(), m = options.initial_nodes;
   mesh.resize(m);
@@ -457,23 +457,23 @@ void fixed_time_start_guess(ocp::DifferentiableDynamics& dynamics,
       x = problem.initial_state + mesh[i] * move;
     }
     y.col(i).head(nx) = x;
-    y.col(i).tail(nx) = fitting_costates(dynamics, problem, options.eps_start, x, rate);
+    y.col(i).tail(nx) = fitting_costates(dynamics, problem, eps, x, rate);
   }
 }
 
-/// The minimum-energy problem at eps_start with the final time fixed at T (states pinned at both
-/// ends make the guess-free start well posed), solved from fixed_time_start_guess.
+/// The problem at eps with the final time fixed at T (states pinned at both ends make the
+/// guess-free start well posed), solved from fixed_time_start_guess. The guess is far from its
+/// solution: Newton takes its smallest steps there rather than stopping.
 bvp::BvpSolution fixed_time_start(ocp::DifferentiableDynamics& dynamics,
                                   const ocp::TimeEnergyProblem& problem,
-                                  const ContinuationOptions& options, double T, bool use_path) {
+                                  const ContinuationOptions& options, double eps, double T,
+                                  bool use_path, bvp::CollocationOptions collocation) {
   std::vector<double> mesh;
   Eigen::MatrixXd y;
-  fixed_time_start_guess(dynamics, problem, options, T, use_path, mesh, y);
-  // The guess-free start is far from its solutions: let Newton take its smallest steps there.
-  bvp::CollocationOptions permissive = collocation_at(options, false);
-  permissive.stop_without_descent = false;
-  const bvp::BvpProblem fixed = pmp_boundary_value_problem(dynamics, problem, options.eps_start, T);
-  return bvp::solve_bvp(fixed, mesh, y, Eigen::VectorXd(0), permissive);
+  fixed_time_start_guess(dynamics, problem, options, eps, T, use_path, mesh, y);
+  collocation.stop_without_descent = false;
+  const bvp::BvpProblem fixed = pmp_boundary_value_problem(dynamics, problem, eps, T);
+  return bvp::solve_bvp(fixed, mesh, y, Eigen::VectorXd(0), collocation);
 }
 
 /// The T of the next fixed-time start. Converged starts bound it: one too short for the scaling
@@ -557,7 +557,8 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
     bvp::BvpSolution start;
     for (const bool use_path : {false, true}) {
       if (use_path && !options.guess_path) break;
-      start = fixed_time_start(dynamics, problem, options, T, use_path);
+      start = fixed_time_start(dynamics, problem, options, options.eps_start, T, use_path,
+                               collocation_at(options, false));
       out.log.push_back({options.eps_start, start.status == Status::success, T,
                          static_cast<int>(start.mesh.size()), start.max_rms_residual,
                          std::string("fixed-time start") +
@@ -610,7 +611,8 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
   }
   const bool started = y.size() != 0;
   if (!started)  // no fixed-time start converged: the free-time problem from the guess
-    fixed_time_start_guess(dynamics, problem, options, options.final_time_guess, false, mesh, y);
+    fixed_time_start_guess(dynamics, problem, options, options.eps_start, options.final_time_guess,
+                           false, mesh, y);
   // The first free-time step (still far from its solution when the scaling does not apply).
   const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, eps);
   bvp::CollocationOptions first = collocation_at(options, eps == options.eps_end);
@@ -637,6 +639,38 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
     return out;
   }
   return continue_time_energy(dynamics, problem, out, options);
+}
+
+IndirectSolution solve_minimum_energy(ocp::DifferentiableDynamics& dynamics,
+                                      const ocp::TimeEnergyProblem& problem, double final_time,
+                                      const ContinuationOptions& options) {
+  problem.validate(dynamics.state_dim(), dynamics.control_dim());
+  check::positive("solve_minimum_energy final_time [s]", final_time);
+  if (options.initial_nodes < 3)
+    throw InvalidArgument("ContinuationOptions.initial_nodes: expected >= 3");
+  IndirectSolution out;
+  out.fixed_time = true;
+  out.eps = 1.0;  // J = int (1/2) u'Wu: the time term is a constant T
+  out.final_time = final_time;
+  for (const bool use_path : {false, true}) {
+    if (use_path && !options.guess_path) break;
+    out.bvp = fixed_time_start(dynamics, problem, options, 1.0, final_time, use_path,
+                               options.collocation);
+    out.log.push_back({1.0, out.bvp.status == Status::success, final_time,
+                       static_cast<int>(out.bvp.mesh.size()), out.bvp.max_rms_residual,
+                       std::string(use_path ? "from the guess path: " : "") + out.bvp.message,
+                       true});
+    if (options.progress) options.progress(out.log.back());
+    if (out.bvp.status == Status::success) break;
+  }
+  out.status = out.bvp.status;
+  out.message =
+      out.status == Status::success
+          ? "minimum energy in T = " + std::to_string(final_time) + " s: " + out.bvp.message
+          : "the minimum-energy BVP (T = " + std::to_string(final_time) +
+                " s) failed: " + out.bvp.message;
+  fill_from_bvp(dynamics, problem, out);
+  return out;
 }
 
 }  // namespace mintime::indirect

@@ -548,8 +548,22 @@ void bounds_section(Parser& p, const Entry& e) {
 
 void cost_section(Parser& p, const Entry& e) {
   ProblemFile& f = p.out();
-  const Map m(p, e, {"type", "eps_start", "eps_end", "weights"});
-  if (m.has("type")) choice(p, m.get("type"), {"time_energy"});
+  const Map m(p, e, {"type", "eps_start", "eps_end", "weights", "final_time"});
+  if (m.has("type")) f.cost_type = choice(p, m.get("type"), {"time_energy", "energy"});
+  if (f.cost_type == "energy") {
+    // Minimum energy in a given time: no eps continuation, T given instead of found.
+    for (const char* key : {"eps_start", "eps_end"})
+      if (m.has(key))
+        p.fail(m.get(key), "no eps with type energy (J = int u'Wu / 2 in the given final_time)",
+               std::string("a ") + key);
+    if (!m.has("final_time")) p.fail(e, "a final_time [s] with type energy", "none");
+    f.final_time = positive(p, m.get("final_time"), " [s]");
+  } else if (m.has("final_time")) {
+    p.fail(m.get("final_time"),
+           "no final_time with type time_energy (T is found); type energy "
+           "gives minimum energy in a fixed time",
+           "a final_time");
+  }
   if (m.has("eps_start")) f.eps_start = positive(p, m.get("eps_start"));
   if (m.has("eps_end")) f.eps_end = positive(p, m.get("eps_end"));
   if (!(f.eps_end <= f.eps_start)) {

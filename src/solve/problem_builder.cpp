@@ -316,7 +316,7 @@ void build_linear(const io::ProblemFile& f, BuiltProblem& out) {
 }  // namespace
 
 bool BuiltProblem::trivial() const {
-  return problem.reached_at_start();
+  return fixed_final_time == 0.0 && problem.reached_at_start();
 }
 
 BuiltProblem build_problem(const io::ProblemFile& f) {
@@ -335,8 +335,10 @@ BuiltProblem build_problem(const io::ProblemFile& f) {
   }
 
   indirect::ContinuationOptions& o = out.options;
-  o.eps_start = f.eps_start;
-  o.eps_end = f.eps_end;
+  const bool energy = f.cost_type == "energy";
+  out.fixed_final_time = energy ? f.final_time : 0.0;
+  o.eps_start = energy ? 1.0 : f.eps_start;
+  o.eps_end = energy ? 1.0 : f.eps_end;
   o.first_factor = f.solver.eps_factor;
   o.min_factor = f.solver.min_eps_factor;
   o.max_factor = f.solver.max_eps_factor;

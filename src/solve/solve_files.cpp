@@ -120,11 +120,14 @@ Json problem_json(const io::ProblemFile& f, const BuiltProblem& built) {
   if (!built.problem.final_free.empty()) j["target_free"] = built.problem.final_free;
   j["bounds"] = {{"lower", vec(built.problem.control_lower)},
                  {"upper", vec(built.problem.control_upper)}};
-  j["cost"] = {
-      {"type", "time_energy"},
-      {"eps_start", o.eps_start},
-      {"eps_end", o.eps_end},
-      {"weights", vec(built.problem.weight_vector(static_cast<int>(built.controls.size())))}};
+  const Json weights = vec(built.problem.weight_vector(static_cast<int>(built.controls.size())));
+  if (built.fixed_final_time > 0.0)
+    j["cost"] = {{"type", "energy"}, {"final_time", built.fixed_final_time}, {"weights", weights}};
+  else
+    j["cost"] = {{"type", "time_energy"},
+                 {"eps_start", o.eps_start},
+                 {"eps_end", o.eps_end},
+                 {"weights", weights}};
   j["solver"] = {{"tolerance", o.collocation.tolerance},
                  {"intermediate_tolerance", o.intermediate_tolerance},
                  {"bc_tolerance", o.collocation.bc_tolerance},

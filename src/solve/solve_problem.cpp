@@ -29,7 +29,10 @@ SolveOutcome solve_problem(BuiltProblem& built) {
     return out;
   }
   const auto start = std::chrono::steady_clock::now();
-  out.solution = indirect::solve_time_energy(*built.dynamics, built.problem, built.options);
+  out.solution = built.fixed_final_time > 0.0
+                     ? indirect::solve_minimum_energy(*built.dynamics, built.problem,
+                                                      built.fixed_final_time, built.options)
+                     : indirect::solve_time_energy(*built.dynamics, built.problem, built.options);
   out.solve_seconds = seconds_since(start);
   out.status = out.solution.status;
   out.message = out.solution.message;

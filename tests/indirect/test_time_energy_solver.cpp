@@ -264,5 +264,44 @@ TEST(TimeEnergySolver, FreeComponentsMakeATrivialTransfer) {
   EXPECT_THROW(solve_time_energy(dynamics, problem), InvalidArgument);
 }
 
+// Minimum energy in a fixed T: the unit move's u = (6 / T^2)(1 - 2 t / T), int u^2 / 2 = 6 / T^3.
+TEST(TimeEnergySolver, MinimumEnergyInAFixedTimeClosedForm) {
+  DoubleIntegrator dynamics;
+  const double T = 3.0;
+  const IndirectSolution s = solve_minimum_energy(dynamics, unbounded_unit_move(), T);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  EXPECT_TRUE(s.fixed_time);
+  EXPECT_EQ(s.final_time, T);
+  double energy = 0.0;
+  for (Eigen::Index i = 0; i < s.controls.cols(); ++i) {
+    const double t = s.time[i];
+    EXPECT_NEAR(s.controls(0, i), 6.0 / (T * T) * (1.0 - 2.0 * t / T), 1e-6) << t;
+    if (i > 0) {  // u is linear in t: int over the interval of u^2 / 2, exactly
+      const double a = s.controls(0, i - 1), b = s.controls(0, i);
+      energy += (s.time[i] - s.time[i - 1]) * (a * a + a * b + b * b) / 6.0;
+    }
+  }
+  EXPECT_NEAR(energy, 6.0 / (T * T * T), 1e-9);
+  const SolutionChecks checks = check_solution(dynamics, unbounded_unit_move(), s);
+  EXPECT_LT(checks.final_state_error, 1e-6);
+  EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);  // H constant (not zero) along it
+}
+
+// With |u| <= 1 the unit move needs T >= 2 s: at 2.2 s the energy optimum saturates at both ends
+// and checks itself; at 1.5 s there is no solution and the status says so.
+TEST(TimeEnergySolver, MinimumEnergyWithBoundsAndATooShortTime) {
+  DoubleIntegrator dynamics;
+  const IndirectSolution s = solve_minimum_energy(dynamics, unit_move(), 2.2);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  EXPECT_NEAR(s.controls(0, 0), 1.0, 1e-9);
+  EXPECT_NEAR(s.controls(0, s.controls.cols() - 1), -1.0, 1e-9);
+  const SolutionChecks checks = check_solution(dynamics, unit_move(), s);
+  EXPECT_LT(checks.final_state_error, 1e-6);
+  EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
+  EXPECT_LT(checks.max_minimum_condition_violation, 1e-12);
+  EXPECT_NE(solve_minimum_energy(dynamics, unit_move(), 1.5).status, Status::success);
+  EXPECT_THROW(solve_minimum_energy(dynamics, unit_move(), 0.0), InvalidArgument);
+}
+
 }  // namespace
 }  // namespace mintime::indirect

@@ -184,6 +184,18 @@ TEST(ProblemFile, FreeStateComponents) {
   expect_error(di_with(5, "target: {x: free}"), 5, "target.x", "free");
 }
 
+TEST(ProblemFile, MinimumEnergyCost) {
+  const ProblemFile f =
+      parse_problem_string(di_with(6, "cost: {type: energy, final_time: 2.5}"), "p.yaml");
+  EXPECT_EQ(f.cost_type, "energy");
+  EXPECT_EQ(f.final_time, 2.5);
+  expect_error(di_with(6, "cost: {type: energy}"), 6, "cost", "final_time");
+  expect_error(di_with(6, "cost: {type: energy, final_time: -1}"), 6, "cost.final_time", "> 0");
+  expect_error(di_with(6, "cost: {type: energy, final_time: 1, eps_end: 0.1}"), 6, "cost.eps_end",
+               "no eps");
+  expect_error(di_with(6, "cost: {final_time: 1}"), 6, "cost.final_time", "type energy");
+}
+
 TEST(ProblemFile, NanInfinityAndRanges) {
   expect_error(di_with(5, "target: {x: [.nan, 0]}"), 5, "target.x[0]", "finite");
   expect_error(di_with(5, "target: {x: [1, .inf]}"), 5, "target.x[1]", "finite");

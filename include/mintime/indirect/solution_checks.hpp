@@ -9,7 +9,8 @@ struct SolutionChecks {
   /// max_i |x_i(T) - xf_i| after integrating x' = f(x, u(t)) from x0 with the computed control
   /// (u(t) from the dense solution's states and costates) by the adaptive integrator at 1e-12.
   double final_state_error;
-  /// max |H| over the mesh nodes and interval midpoints (0 for free final time).
+  /// max |H| over the mesh nodes and interval midpoints (H = 0 for free final time); for a fixed
+  /// final time (H constant) max |H - H(0)| / max(1, |H(0)|).
   double max_abs_hamiltonian;
   /// Largest violation of the minimum condition at the nodes: |eps W u + sigma| where u is
   /// strictly inside the bounds, and the wrong-sign part of eps W u + sigma where u is on a bound.

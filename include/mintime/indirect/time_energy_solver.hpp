@@ -76,7 +76,8 @@ struct IndirectSolution {
   Eigen::MatrixXd controls;   ///< nu x nodes (the minimiser of H)
   Eigen::MatrixXd switching;  ///< sigma = fu' lam, nu x nodes
   std::vector<ContinuationStep> log;
-  bvp::BvpSolution bvp;  ///< the last accepted BVP solution (scaled time s in [0, 1])
+  bvp::BvpSolution bvp;     ///< the last accepted BVP solution (scaled time s in [0, 1])
+  bool fixed_time = false;  ///< T given (solve_minimum_energy): H is constant, not zero
 };
 
 /// Pontryagin's conditions of a TimeEnergyProblem as a BVP in s = t / T in [0, 1]:
@@ -110,6 +111,16 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
 IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
                                       const ocp::TimeEnergyProblem& problem,
                                       const IndirectSolution& from,
+                                      const ContinuationOptions& options = {});
+
+/// Minimum energy in a given time T: J = integral of (1/2) u'Wu dt over [0, T] with the problem's
+/// bounds and end conditions (paper 001's cost without its time term; eps = 1 in the result). One
+/// fixed-time BVP from the straight line with fitted costates, and from options.guess_path if that
+/// fails; options.collocation sets its tolerance (initial_nodes, guess_path and progress are the
+/// other options used). The status is not success when Newton does not converge (a T too short
+/// for the bounds has no solution).
+IndirectSolution solve_minimum_energy(ocp::DifferentiableDynamics& dynamics,
+                                      const ocp::TimeEnergyProblem& problem, double final_time,
                                       const ContinuationOptions& options = {});
 
 /// One free-time BVP at eps started from an earlier PMP solution (its mesh, y and T): the warm

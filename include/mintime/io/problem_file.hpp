@@ -118,8 +118,10 @@ struct ProblemFile {
   /// models). Empty: the model's own. One entry: the same bound for every control.
   std::vector<double> lower, upper;
 
-  double eps_start = 10.0;      ///< first energy weight [-]
-  double eps_end = 0.002;       ///< last energy weight asked for [-]
+  std::string cost_type = "time_energy";  ///< or "energy": minimum energy in final_time
+  double final_time = 0.0;                ///< [s], type energy only
+  double eps_start = 10.0;                ///< first energy weight [-]
+  double eps_end = 0.002;                 ///< last energy weight asked for [-]
   std::vector<double> weights;  ///< W, > 0; empty means ones; one entry: same for every control
 
   ProblemSolver solver;

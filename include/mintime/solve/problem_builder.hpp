@@ -25,6 +25,8 @@ struct BuiltProblem {
   std::unique_ptr<ocp::DifferentiableDynamics> dynamics;
   ocp::TimeEnergyProblem problem;         ///< start, target and bounds in SI units
   indirect::ContinuationOptions options;  ///< progress left empty: the caller sets it
+  /// > 0: cost type energy, minimum energy in this time [s] (eps fixed at 1); 0: time_energy.
+  double fixed_final_time = 0.0;
   io::ProblemChecks check_limits;
   std::vector<Variable> states;
   std::vector<Variable> controls;
@@ -32,7 +34,8 @@ struct BuiltProblem {
   std::string state_form;                ///< "torque", "voltage_current", ...; "linear"
   std::string description;               ///< one line, e.g. "preset pedro_two_link, 2 joints"
 
-  /// The target equals the start exactly: the answer is T = 0 and nothing is solved.
+  /// The target equals the start exactly (free final time): the answer is T = 0 and nothing is
+  /// solved. With a fixed final time the arm still has to be held for that time: never trivial.
   bool trivial() const;
 };
 
