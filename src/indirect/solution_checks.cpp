@@ -14,14 +14,13 @@ struct Evaluator {
   ocp::DifferentiableDynamics& dyn;
   const ocp::TimeEnergyProblem& problem;
   const Trajectory trajectory;  // of y = (x, lam) in s
-  double eps;
-  Eigen::VectorXd W, f;
+  ocp::RunningCost cost;
+  Eigen::VectorXd f;
   Eigen::MatrixXd fu;
 
   ocp::ControlLaw control_at(const Eigen::VectorXd& x, const Eigen::VectorXd& lam) {
     dyn.input_matrix(x, fu);
-    return ocp::minimise_hamiltonian(fu.transpose() * lam, eps, W, problem.control_lower,
-                                     problem.control_upper);
+    return ocp::minimise_hamiltonian(fu.transpose() * lam, cost);
   }
 };
 
@@ -33,7 +32,7 @@ SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
   problem.validate(nx, nu);
   if (s.bvp.mesh.size() < 2 || !(s.final_time > 0.0))
     throw InvalidArgument("check_solution: the solution has no trajectory to check");
-  Evaluator e{dynamics, problem, s.bvp.trajectory(), s.eps, problem.weight_vector(nu), {}, {}};
+  Evaluator e{dynamics, problem, s.bvp.trajectory(), ocp::RunningCost(problem, nu, s.eps), {}, {}};
   const double T = s.final_time;
 
   // Forward integration with the open-loop control read off the solution.
@@ -76,7 +75,7 @@ SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
     const Eigen::VectorXd x = y.head(nx), lam = y.tail(nx);
     const ocp::ControlLaw law = e.control_at(x, lam);
     dynamics.value(x, law.u, e.f);
-    const double H = ocp::hamiltonian(s.eps, e.W, law.u, lam, e.f);
+    const double H = ocp::hamiltonian(e.cost, law.u, lam, e.f);
     if (k == 0 && s.fixed_time) {
       reference = H;
       scale = std::max(1.0, std::abs(H));
@@ -86,11 +85,17 @@ SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
   }
   for (Eigen::Index i = 0; i < s.controls.cols(); ++i) {
     for (int j = 0; j < nu; ++j) {
-      const double uj = s.controls(j, i), g = s.eps * e.W[j] * uj + s.switching(j, i);
-      double violation = std::abs(g);
-      if (uj <= problem.control_lower[j])
-        violation = std::max(0.0, -g);  // dH/du >= 0 at the lower bound
-      if (uj >= problem.control_upper[j]) violation = std::max(0.0, g);  // <= 0 at the upper bound
+      // The subgradient of L_j(u) + sigma u at u must hold 0 (and point outwards at a bound):
+      // eps W u + sigma + F sign(u), with [-F, F] for the sign at u = 0 (the fuel dead zone).
+      const double uj = s.controls(j, i), F = e.cost.fuel[j];
+      const double g = s.eps * e.cost.W[j] * uj + s.switching(j, i);
+      double violation = uj > 0.0   ? std::abs(g + F)
+                         : uj < 0.0 ? std::abs(g - F)
+                                    : std::max(0.0, std::abs(g) - F);
+      if (uj <= problem.control_lower[j])  // dL/du + sigma >= 0 at the lower bound
+        violation = std::max(0.0, -(g + (uj > 0.0 ? F : uj < 0.0 ? -F : F)));
+      if (uj >= problem.control_upper[j])  // <= 0 at the upper bound
+        violation = std::max(0.0, g + (uj > 0.0 ? F : uj < 0.0 ? -F : -F));
       checks.max_minimum_condition_violation =
           std::max(checks.max_minimum_condition_violation, violation);
     }

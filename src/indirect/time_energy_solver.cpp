@@ -22,9 +22,7 @@ class PmpPoint {
         nx(dynamics.state_dim()),
         nu(dynamics.control_dim()),
         eps(eps),
-        W(problem.weight_vector(nu)),
-        lower(problem.control_lower),
-        upper(problem.control_upper) {}
+        cost(problem, nu, eps) {}
 
   /// fu and sigma = fu' lam at (x, lam).
   void switching_at(const Eigen::VectorXd& x, const Eigen::VectorXd& lam) {
@@ -37,7 +35,7 @@ class PmpPoint {
   void evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& lam, bool second_order = false) {
     // The system is control-affine: fu does not depend on u, so u* comes first.
     switching_at(x, lam);
-    ocp::minimise_hamiltonian(sigma, eps, W, lower, upper, law);
+    ocp::minimise_hamiltonian(sigma, cost, law);
     if (second_order) {
       dyn.second_order(x, law.u, lam, f, fx, fu, gradient, H);
       adjoint = gradient.head(nx);
@@ -49,7 +47,7 @@ class PmpPoint {
   ocp::DifferentiableDynamics& dyn;
   int nx, nu;
   double eps;
-  Eigen::VectorXd W, lower, upper;
+  ocp::RunningCost cost;
   Eigen::VectorXd f, sigma, adjoint;
   Eigen::MatrixXd fx, fu;
   ocp::ControlLaw law;
@@ -112,17 +110,24 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
       Jp.col(0).tail(nx) = -point->adjoint;
     }
   };
-  // The unclamped minimiser minus each bound: u* has a kink where one of them changes sign.
-  P.switching_dim = 2 * nu;
-  P.switching = [point, nx, nu](double, bvp::ConstVectorRef y, bvp::ConstVectorRef,
-                                Eigen::Ref<Eigen::VectorXd> g) {
+  // The unclamped minimiser minus each bound, and with a fuel term sigma -+ F at the edges of
+  // its dead zone: u* has a kink where one of them changes sign.
+  const bool fuel = problem.has_fuel();
+  P.switching_dim = (fuel ? 4 : 2) * nu;
+  P.switching = [point, nx, nu, fuel](double, bvp::ConstVectorRef y, bvp::ConstVectorRef,
+                                      Eigen::Ref<Eigen::VectorXd> g) {
     point->x = y.head(nx);
     point->lam = y.tail(nx);
     point->switching_at(point->x, point->lam);
+    const ocp::RunningCost& c = point->cost;
     for (int j = 0; j < nu; ++j) {
-      const double free = ocp::unclamped_minimiser(point->sigma[j], point->eps, point->W[j]);
-      g[j] = free - point->lower[j];
-      g[nu + j] = free - point->upper[j];
+      const double free = c.unclamped_minimiser(point->sigma[j], j);
+      g[j] = free - c.lower[j];
+      g[nu + j] = free - c.upper[j];
+      if (fuel) {
+        g[2 * nu + j] = point->sigma[j] - c.fuel[j];
+        g[3 * nu + j] = point->sigma[j] + c.fuel[j];
+      }
     }
   };
   const Eigen::VectorXd x0 = problem.initial_state, xf = problem.final_state;
@@ -143,7 +148,7 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
     if (!free_time) return;
     const Eigen::VectorXd x = yb.head(nx), lam = yb.tail(nx);
     point->evaluate(x, lam);
-    r[2 * nx] = ocp::hamiltonian(point->eps, point->W, point->law.u, lam, point->f);
+    r[2 * nx] = ocp::hamiltonian(point->cost, point->law.u, lam, point->f);
   };
   P.boundary_jacobian = [point, nx, start_index, end_index, free_time](
                             bvp::ConstVectorRef, bvp::ConstVectorRef yb, bvp::ConstVectorRef,
@@ -196,7 +201,7 @@ std::pair<bvp::RhsDerivative, bvp::BoundaryDerivative> pmp_log_eps_derivative(
     d.setZero();
     const Eigen::VectorXd x = yb.head(nx), lam = yb.tail(nx);
     point->evaluate(x, lam);
-    d[2 * nx] = 0.5 * point->eps * point->law.u.dot(point->W.cwiseProduct(point->law.u));
+    d[2 * nx] = 0.5 * point->eps * point->law.u.dot(point->cost.W.cwiseProduct(point->law.u));
   };
   return {rhs, bc};
 }
@@ -472,6 +477,18 @@ bvp::BvpSolution fixed_time_start(ocp::DifferentiableDynamics& dynamics,
   Eigen::MatrixXd y;
   fixed_time_start_guess(dynamics, problem, options, eps, T, use_path, mesh, y);
   collocation.stop_without_descent = false;
+  if (problem.has_fuel()) {
+    // A fuel term's dead zone makes u* = 0 with du*/dsigma = 0 wherever the guess needs little
+    // control, and Newton's matrix singular: the same problem without it comes first.
+    ocp::TimeEnergyProblem smooth = problem;
+    smooth.fuel_weights.resize(0);
+    const bvp::BvpSolution first = bvp::solve_bvp(
+        pmp_boundary_value_problem(dynamics, smooth, eps, T), mesh, y, Eigen::VectorXd(0),
+        collocation);
+    if (first.status != Status::success) return first;
+    mesh = first.mesh;
+    y = first.y;
+  }
   const bvp::BvpProblem fixed = pmp_boundary_value_problem(dynamics, problem, eps, T);
   return bvp::solve_bvp(fixed, mesh, y, Eigen::VectorXd(0), collocation);
 }
@@ -574,21 +591,22 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
     mesh = start.mesh;
     y = start.y;
     p[0] = T;
-    if (!options.scaled_start) break;
-    // H is constant along the fixed-time solution, H = 1 + h0. Scaling eps and the costates by
-    // one factor c leaves u = clamp(-sigma / eps) and the costate equations unchanged and turns
-    // H into 1 + c h0: with c = -1 / h0 (h0 < 0) the same trajectory is an exact free-time
-    // solution at eps = c eps_start, T = the fixed time (c < 1 when that T is shorter than the
-    // optimum at eps_start). The continuation starts there instead of asking Newton to grow the
-    // costates by orders of magnitude.
+    // A fuel term's dead zone |sigma| <= F does not scale with the costates: no scaled start.
+    if (!options.scaled_start || problem.has_fuel()) break;
+    // H is constant along the fixed-time solution, H = c + h0 (c the time weight). Scaling eps
+    // and the costates by one factor k leaves u = clamp(-sigma / eps) and the costate equations
+    // unchanged and turns H into c + k h0: with k = -c / h0 (h0 < 0) the same trajectory is an
+    // exact free-time solution at eps = k eps_start, T = the fixed time (k < 1 when that T is
+    // shorter than the optimum at eps_start). The continuation starts there instead of asking
+    // Newton to grow the costates by orders of magnitude.
     PmpPoint end(dynamics, problem, options.eps_start);
     const Eigen::VectorXd x1 = y.col(y.cols() - 1).head(nx), lam1 = y.col(y.cols() - 1).tail(nx);
     end.evaluate(x1, lam1);
-    const double h0 = ocp::hamiltonian(options.eps_start, end.W, end.law.u, lam1, end.f) - 1.0;
-    const double scaled = options.eps_start / -h0;
+    const double h0 = ocp::hamiltonian(end.cost, end.law.u, lam1, end.f) - problem.time_weight;
+    const double k = -problem.time_weight / h0, scaled = k * options.eps_start;
     if (h0 < 0.0 && scaled > options.eps_end && scaled < 1e6 * options.eps_start) {
       eps = scaled;
-      y.bottomRows(nx) *= -1.0 / h0;
+      y.bottomRows(nx) *= k;
       scaled_start = true;
       break;
     }
@@ -596,7 +614,7 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
     // rise to eps_end: kept in case no T gives one above (rising from near bang-bang is harder).
     if (h0 < 0.0 && scaled > 1e-6 * options.eps_end && scaled > below_end.eps) {
       below_end = {scaled, T, start.mesh, start.y};
-      below_end.y.bottomRows(nx) *= -1.0 / h0;
+      below_end.y.bottomRows(nx) *= k;
     }
     if (h0 < 0.0 && scaled <= options.eps_end)
       search.too_short(T);

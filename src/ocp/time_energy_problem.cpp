@@ -1,6 +1,7 @@
 #include "mintime/ocp/time_energy_problem.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "mintime/core/error.hpp"
 
@@ -20,6 +21,14 @@ void TimeEnergyProblem::validate(int nx, int nu) const {
     check::size("TimeEnergyProblem.weights", nu, weights.size());
     for (int j = 0; j < nu; ++j) check::positive("TimeEnergyProblem.weights", weights[j]);
   }
+  if (!(std::isfinite(time_weight) && time_weight > 0.0))
+    throw InvalidArgument("TimeEnergyProblem.time_weight: expected a finite number > 0");
+  if (fuel_weights.size() != 0) {
+    check::size("TimeEnergyProblem.fuel_weights", nu, fuel_weights.size());
+    for (int j = 0; j < nu; ++j)
+      if (!(std::isfinite(fuel_weights[j]) && fuel_weights[j] >= 0.0))
+        throw InvalidArgument("TimeEnergyProblem.fuel_weights: expected finite numbers >= 0");
+  }
   if (!initial_free.empty())
     check::size("TimeEnergyProblem.initial_free", nx, static_cast<long>(initial_free.size()));
   if (!final_free.empty())
@@ -38,35 +47,50 @@ Eigen::VectorXd TimeEnergyProblem::weight_vector(int nu) const {
   return weights.size() ? weights : Eigen::VectorXd::Ones(nu);
 }
 
-void minimise_hamiltonian(const Eigen::VectorXd& sigma, double eps, const Eigen::VectorXd& W,
-                          const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
-                          ControlLaw& law) {
+Eigen::VectorXd TimeEnergyProblem::fuel_vector(int nu) const {
+  return fuel_weights.size() ? fuel_weights : Eigen::VectorXd::Zero(nu);
+}
+
+RunningCost::RunningCost(const TimeEnergyProblem& problem, int nu, double eps)
+    : eps(eps),
+      time(problem.time_weight),
+      W(problem.weight_vector(nu)),
+      fuel(problem.fuel_vector(nu)),
+      lower(problem.control_lower),
+      upper(problem.control_upper) {}
+
+double RunningCost::value(const Eigen::VectorXd& u) const {
+  return time + fuel.dot(u.cwiseAbs()) + 0.5 * eps * u.dot(W.cwiseProduct(u));
+}
+
+void minimise_hamiltonian(const Eigen::VectorXd& sigma, const RunningCost& cost, ControlLaw& law) {
   const Eigen::Index nu = sigma.size();
   law.u.resize(nu);
   law.du_dsigma.setZero(nu);
   for (Eigen::Index j = 0; j < nu; ++j) {
-    if (eps > 0.0) {
-      const double free = unclamped_minimiser(sigma[j], eps, W[j]);
-      law.u[j] = std::clamp(free, lower[j], upper[j]);
-      if (free > lower[j] && free < upper[j]) law.du_dsigma[j] = -1.0 / (eps * W[j]);
-    } else {  // bang-bang; sigma = 0 (singular) takes the midpoint
-      law.u[j] = sigma[j] > 0.0   ? lower[j]
-                 : sigma[j] < 0.0 ? upper[j]
-                                  : 0.5 * (lower[j] + upper[j]);
+    const double lo = cost.lower[j], hi = cost.upper[j], F = cost.fuel[j];
+    if (cost.eps > 0.0) {
+      const double free = cost.unclamped_minimiser(sigma[j], static_cast<int>(j));
+      law.u[j] = std::clamp(free, lo, hi);
+      if (free > lo && free < hi && (F == 0.0 || std::abs(sigma[j]) > F))
+        law.du_dsigma[j] = -1.0 / (cost.eps * cost.W[j]);
+    } else {
+      // Bang-(off-)bang: F |u| + sigma u is linear on each side of 0, so the minimum is at a
+      // bound or at 0; a tie (singular arc) takes the middle of the tied set.
+      const auto g = [&](double u) { return F * std::abs(u) + sigma[j] * u; };
+      double best = lo;
+      for (const double u : {hi, std::clamp(0.0, lo, hi)})
+        if (g(u) < g(best)) best = u;
+      if (g(lo) == g(hi) && g(lo) <= g(std::clamp(0.0, lo, hi))) best = 0.5 * (lo + hi);
+      law.u[j] = best;
     }
   }
 }
 
-ControlLaw minimise_hamiltonian(const Eigen::VectorXd& sigma, double eps, const Eigen::VectorXd& W,
-                                const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+ControlLaw minimise_hamiltonian(const Eigen::VectorXd& sigma, const RunningCost& cost) {
   ControlLaw law;
-  minimise_hamiltonian(sigma, eps, W, lower, upper, law);
+  minimise_hamiltonian(sigma, cost, law);
   return law;
-}
-
-double hamiltonian(double eps, const Eigen::VectorXd& W, const Eigen::VectorXd& u,
-                   const Eigen::VectorXd& lam, const Eigen::VectorXd& f) {
-  return 1.0 + 0.5 * eps * u.dot(W.cwiseProduct(u)) + lam.dot(f);
 }
 
 }  // namespace mintime::ocp

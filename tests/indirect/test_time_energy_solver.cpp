@@ -56,10 +56,10 @@ TEST(TimeEnergySolver, DoubleIntegratorApproachesTheMinimumTime) {
   EXPECT_NEAR(s.controls(0, 0), 1.0, 1e-6);
   EXPECT_NEAR(s.controls(0, s.controls.cols() - 1), -1.0, 1e-6);
   // H = 0 along the whole solution (autonomous problem, free final time).
-  const Eigen::VectorXd W = Eigen::VectorXd::Ones(1);
+  const ocp::RunningCost cost(unit_move(), 1, s.eps);
   for (Eigen::Index i = 0; i < s.states.cols(); ++i) {
     const Eigen::Vector2d f(s.states(1, i), s.controls(0, i));
-    EXPECT_NEAR(ocp::hamiltonian(s.eps, W, s.controls.col(i), s.costates.col(i), f), 0.0, 1e-6);
+    EXPECT_NEAR(ocp::hamiltonian(cost, s.controls.col(i), s.costates.col(i), f), 0.0, 1e-6);
   }
 }
 
@@ -301,6 +301,44 @@ TEST(TimeEnergySolver, MinimumEnergyWithBoundsAndATooShortTime) {
   EXPECT_LT(checks.max_minimum_condition_violation, 1e-12);
   EXPECT_NE(solve_minimum_energy(dynamics, unit_move(), 1.5).status, Status::success);
   EXPECT_THROW(solve_minimum_energy(dynamics, unit_move(), 0.0), InvalidArgument);
+}
+
+// Paper 002's weighted time-fuel cost c T + int |u| on the unit move under |u| <= 1, smoothed by
+// (eps/2) u^2 with eps -> 0: bang-off-bang, full thrust for t1 = sqrt(c / (c + 2)), a coast, full
+// braking for t1; J = c (t1 + 1/t1) + 2 t1 is least there, T* = t1 + 1/t1 (2.3094 s for c = 1).
+// The fixed-time start solves the problem without the fuel term first.
+TEST(TimeEnergySolver, TimeFuelIsBangOffBang) {
+  DoubleIntegrator dynamics;
+  auto problem = unit_move();
+  problem.time_weight = 1.0;
+  problem.fuel_weights = Eigen::VectorXd::Ones(1);
+  // eps W |u| well above F at the start, or the dead zone |sigma| <= F swallows the whole
+  // minimum-energy guess.
+  ContinuationOptions options = from_eps_one(1e-4);
+  options.eps_start = 100.0;
+  const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  const double t1 = std::sqrt(1.0 / 3.0);
+  EXPECT_NEAR(s.final_time, t1 + 1.0 / t1, 5e-3);
+  EXPECT_NEAR(s.controls(0, 0), 1.0, 1e-9);
+  EXPECT_NEAR(s.controls(0, s.controls.cols() - 1), -1.0, 1e-9);
+  double fuel = 0.0;  // int |u| dt, 2 t1 in the limit
+  for (Eigen::Index i = 0; i < s.controls.cols(); ++i) {
+    const double t = s.time[i];
+    if (std::abs(t - 0.5 * s.final_time) < 0.4) {
+      EXPECT_EQ(s.controls(0, i), 0.0) << t;  // coast
+    }
+    if (i > 0)
+      fuel +=
+          0.5 * (t - s.time[i - 1]) * (std::abs(s.controls(0, i)) + std::abs(s.controls(0, i - 1)));
+  }
+  EXPECT_NEAR(fuel, 2.0 * t1, 5e-3);
+  const SolutionChecks checks = check_solution(dynamics, problem, s);
+  EXPECT_LT(checks.final_state_error, 1e-6);
+  EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
+  EXPECT_LT(checks.max_minimum_condition_violation, 1e-9);
+  problem.fuel_weights[0] = -1.0;
+  EXPECT_THROW(solve_time_energy(dynamics, problem), InvalidArgument);
 }
 
 }  // namespace
