@@ -1,9 +1,10 @@
 #include "mintime/models/arm_derivatives.hpp"
 
+#include <optional>
 #include <tuple>
 #include <utility>
 
-#include "arm_derivative_engine.hpp"
+#include "jerk_residual_derivatives.hpp"
 #include "mintime/models/inverse_dynamics_derivatives.hpp"
 
 namespace mintime::models {
@@ -14,7 +15,7 @@ struct ArmDerivatives::Impl {
   InverseDynamicsTangents<double> tangents;
   InverseDynamicsAdjoints<double> adjoints;
   Eigen::VectorXd g_q, g_dq, g_ddq;  // its gradient
-  std::unique_ptr<detail::ArmDerivativeEngine> engine;
+  std::optional<detail::JerkResidualDerivatives> jerk;
   Eigen::MatrixXd Dq, Ddq;  // d ID / d q, d ID / d dq (Dq: dR_nl/dm in the jerk form)
   Eigen::VectorXd gain;     // B
   Eigen::MatrixXd A;        // da/dz, n x (nx + nu)
@@ -23,11 +24,9 @@ struct ArmDerivatives::Impl {
   Eigen::VectorXd mu;         // M_eff^-1 lam_a
   Eigen::MatrixXd W, WA;      // Hessian of mu' R_nl over (m, a); its (m, a) block times A
 
-  explicit Impl(ArmDynamics m)
-      : model(std::move(m)),
-        data(model),
-        engine(detail::make_arm_derivative_engine(model)),
-        gain(model.input_gain()) {}
+  explicit Impl(ArmDynamics m) : model(std::move(m)), data(model), gain(model.input_gain()) {
+    if (model.form() == ArmStateForm::voltage_jerk) jerk.emplace(model);
+  }
 
   int n() const { return model.dof(); }
   int nx() const { return model.state_dim(); }
@@ -57,7 +56,7 @@ struct ArmDerivatives::Impl {
     a = f.segment(a_row(), n);
     A.setZero(n, nz);
     if (model.form() == ArmStateForm::voltage_jerk) {
-      engine->residual_jacobian(x.head(nm), a, Dq);
+      jerk->jacobian(x.head(nm), a, Dq);
       A.leftCols(nm) = -Dq;
     } else {
       // R_nl = ID(q, dq, a) + J a (+ N Kt N Ke / R dq for L = 0): the tangent recursion, on the
@@ -227,9 +226,8 @@ void ArmDerivatives::second_order(const Eigen::VectorXd& x, const Eigen::VectorX
   const int a_row = m.a_row();
   m.mu = lam.segment(a_row, n);
   m.model.effective_mass_factor(m.data).solve_in_place(m.mu);
-  const bool jerk = m.model.form() == ArmStateForm::voltage_jerk;
-  if (jerk) {
-    m.engine->residual_hessian(x.head(nm), m.a, m.mu, m.W);
+  if (m.jerk) {
+    m.jerk->hessian(m.mu, m.W);  // at the point of jacobians()' residual Jacobian
   } else {
     // R_nl = ID + terms linear in (dq, a); jacobians() left the tangents of ID at (q, dq, a).
     inverse_dynamics_hessian(m.model.chain(), m.data.chain, m.tangents, m.adjoints, m.data.dq, m.mu,

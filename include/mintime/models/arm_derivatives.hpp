@@ -10,11 +10,12 @@ namespace mintime::models {
 /// Exact Jacobians and costate Hessians of an ArmDynamics, faster than differentiating f as a
 /// whole: f's only nonlinear block is the highest derivative a(z), z = (x, u), defined implicitly
 /// by R(z, a) = 0 with dR/da = M_eff (see ArmDynamicsTpl::implicit_residual). So
-///   da/dz = -M_eff^-1 dR/dz           (forward-mode AD through Newton-Euler only),
+///   da/dz = -M_eff^-1 dR/dz           (the tangent recursion of Newton-Euler),
 ///   d2(lam' f)/dz2 = -P' d2(mu' R)/dw2 P,  mu = M_eff^-1 lam_a, w = (m, a), P = dw/dz
-/// (the reduced-Hessian identity; second-order forward mode through Newton-Euler only).
-/// docs/derivations/arm_derivatives.md derives both; the tests check them against finite
-/// differences and against differentiating f directly.
+/// (the reduced-Hessian identity; the tangent of Newton-Euler's reverse sweep), the jerk form
+/// running both recursions in a scalar with one derivative, the rate along the motion.
+/// docs/derivations/arm_derivatives.md and jerk_form_derivatives.md derive them; the tests check
+/// them against finite differences and against differentiating f directly.
 class ArmDerivatives {
  public:
   explicit ArmDerivatives(ArmDynamics model);
