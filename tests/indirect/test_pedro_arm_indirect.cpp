@@ -97,8 +97,8 @@ TEST(PedroArmIndirect, LogEpsDerivativeEqualsDifferencesOfSolves) {
 }
 
 // The paper's own third-order state (q, dq, ddq) and the current form (q, dq, i) describe the same
-// motion, so their optima must agree: two models, two derivative engines (nested AD for the jerk
-// form, the tangent recursion for the current form), one T*.
+// motion, so their optima must agree: two models, two derivative paths (the recursions in a
+// one-direction AD scalar for the jerk form, in double for the current form), one T*.
 TEST(PedroArmIndirect, JerkAndCurrentFormsReachTheSameOptimum) {
   const auto solve = [](models::ArmStateForm form) {
     auto dynamics = testing::pedro_dynamics(form);
