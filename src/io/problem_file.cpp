@@ -548,8 +548,27 @@ void bounds_section(Parser& p, const Entry& e) {
 
 void cost_section(Parser& p, const Entry& e) {
   ProblemFile& f = p.out();
-  const Map m(p, e, {"type", "eps_start", "eps_end", "weights", "final_time"});
-  if (m.has("type")) f.cost_type = choice(p, m.get("type"), {"time_energy", "energy"});
+  const Map m(p, e,
+              {"type", "eps_start", "eps_end", "weights", "final_time", "time_weight", "fuel"});
+  if (m.has("type")) f.cost_type = choice(p, m.get("type"), {"time_energy", "time_fuel", "energy"});
+  if (f.cost_type == "time_fuel") {
+    // Paper 002's lambda T + int sum F_j |u_j|, smoothed by (eps/2) u'Wu with eps -> eps_end.
+    if (m.has("time_weight")) f.time_weight = positive(p, m.get("time_weight"));
+    f.fuel = {1.0};
+    if (m.has("fuel")) {
+      const Entry& w = m.get("fuel");
+      f.fuel = numbers(p, w, true);
+      for (std::size_t k = 0; k < f.fuel.size(); ++k)
+        if (!(f.fuel[k] >= 0.0)) p.fail(w.node.IsSequence() ? item(w, k) : w, "fuel >= 0");
+    }
+  } else {
+    for (const char* key : {"time_weight", "fuel"})
+      if (m.has(key))
+        p.fail(
+            m.get(key),
+            "no " + std::string(key) + " with type " + f.cost_type + " (type time_fuel has them)",
+            std::string("a ") + key);
+  }
   if (f.cost_type == "energy") {
     // Minimum energy in a given time: no eps continuation, T given instead of found.
     for (const char* key : {"eps_start", "eps_end"})
@@ -560,8 +579,9 @@ void cost_section(Parser& p, const Entry& e) {
     f.final_time = positive(p, m.get("final_time"), " [s]");
   } else if (m.has("final_time")) {
     p.fail(m.get("final_time"),
-           "no final_time with type time_energy (T is found); type energy "
-           "gives minimum energy in a fixed time",
+           "no final_time with type " + f.cost_type +
+               " (T is found); type energy "
+               "gives minimum energy in a fixed time",
            "a final_time");
   }
   if (m.has("eps_start")) f.eps_start = positive(p, m.get("eps_start"));

@@ -327,6 +327,10 @@ BuiltProblem build_problem(const io::ProblemFile& f) {
     build_arm(f, out);
   const int nu = static_cast<int>(out.controls.size());
   if (!f.weights.empty()) out.problem.weights = per_control(f, f.weights, "cost.weights", nu);
+  if (f.cost_type == "time_fuel") {
+    out.problem.time_weight = f.time_weight;
+    out.problem.fuel_weights = per_control(f, f.fuel, "cost.fuel", nu);
+  }
   // The file's checks already passed; this catches anything the problem itself refuses.
   try {
     out.problem.validate(out.dynamics->state_dim(), out.dynamics->control_dim());

@@ -123,6 +123,13 @@ Json problem_json(const io::ProblemFile& f, const BuiltProblem& built) {
   const Json weights = vec(built.problem.weight_vector(static_cast<int>(built.controls.size())));
   if (built.fixed_final_time > 0.0)
     j["cost"] = {{"type", "energy"}, {"final_time", built.fixed_final_time}, {"weights", weights}};
+  else if (built.problem.fuel_weights.size())
+    j["cost"] = {{"type", "time_fuel"},
+                 {"time_weight", built.problem.time_weight},
+                 {"fuel", vec(built.problem.fuel_weights)},
+                 {"eps_start", o.eps_start},
+                 {"eps_end", o.eps_end},
+                 {"weights", weights}};
   else
     j["cost"] = {{"type", "time_energy"},
                  {"eps_start", o.eps_start},

@@ -205,7 +205,10 @@ TEST(ProblemFile, NanInfinityAndRanges) {
   expect_error(di_with(6, "cost: {eps_start: 1, eps_end: 2}"), 6, "cost.eps_end", "eps_end <=");
   expect_error(di_with(6, "cost: {eps_start: -1}"), 6, "cost.eps_start", "> 0");
   expect_error(di_with(6, "cost: {weights: [0]}"), 6, "cost.weights[0]", "weights > 0");
-  expect_error(di_with(6, "cost: {type: time_fuel}"), 6, "cost.type", "time_energy");
+  expect_error(di_with(6, "cost: {type: time_optimal}"), 6, "cost.type", "time_energy");
+  expect_error(di_with(6, "cost: {type: time_fuel, fuel: [-1]}"), 6, "cost.fuel[0]", ">= 0");
+  expect_error(di_with(6, "cost: {type: time_fuel, time_weight: 0}"), 6, "cost.time_weight", "> 0");
+  expect_error(di_with(6, "cost: {time_weight: 2}"), 6, "cost.time_weight", "time_fuel");
   expect_error(di_with(2, "  double_integrator: {gain: -2}"), 2, "model.double_integrator.gain",
                "> 0");
   expect_error(di_with(7, "solver: {initial_nodes: 50, max_nodes: 40}"), 7, "solver.max_nodes",

@@ -328,6 +328,24 @@ TEST(SolveProblem, FreeTargetComponent) {
   EXPECT_FALSE(j["problem"].contains("start_free"));
 }
 
+// Weighted time-fuel from the file: T -> t1 + 1/t1 with t1 = sqrt(c / (c + 2)) (c = 1: 2.3094 s).
+TEST(SolveProblem, TimeFuelCost) {
+  std::string text = kDoubleIntegrator;
+  text.replace(text.find("cost: {eps_start: 1, eps_end: 0.001}"), 36,
+               "cost: {type: time_fuel, time_weight: 1, eps_start: 100, eps_end: 1e-4}");
+  const io::ProblemFile file = io::parse_problem_string(text, "p.yaml");
+  BuiltProblem b = build_problem(file);
+  EXPECT_EQ(b.problem.time_weight, 1.0);
+  EXPECT_EQ(b.problem.fuel_weights, Eigen::VectorXd::Ones(1));  // the default F = 1
+  const SolveOutcome o = solve_problem(b);
+  ASSERT_TRUE(o.success()) << o.message;
+  const double t1 = std::sqrt(1.0 / 3.0);
+  EXPECT_NEAR(o.solution.final_time, t1 + 1.0 / t1, 5e-3);
+  const auto j = nlohmann::json::parse(summary_json(file, b, o));
+  EXPECT_EQ(j["problem"]["cost"]["type"], "time_fuel");
+  EXPECT_EQ(j["problem"]["cost"]["fuel"], (std::vector<double>{1.0}));
+}
+
 TEST(SolveProblem, ChecksBeyondTheirLimitsMakeAFailure) {
   BuiltProblem b = build(std::string(kDoubleIntegrator) + "checks: {final_state_error: 1e-20}\n");
   const SolveOutcome o = solve_problem(b);

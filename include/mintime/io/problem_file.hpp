@@ -118,7 +118,9 @@ struct ProblemFile {
   /// models). Empty: the model's own. One entry: the same bound for every control.
   std::vector<double> lower, upper;
 
-  std::string cost_type = "time_energy";  ///< or "energy": minimum energy in final_time
+  std::string cost_type = "time_energy";  ///< "time_fuel", or "energy": in final_time
+  double time_weight = 1.0;               ///< lambda [1/s], type time_fuel only
+  std::vector<double> fuel;               ///< F >= 0 per control (one: all), type time_fuel
   double final_time = 0.0;                ///< [s], type energy only
   double eps_start = 10.0;                ///< first energy weight [-]
   double eps_end = 0.002;                 ///< last energy weight asked for [-]
