@@ -124,9 +124,9 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
       const double free = c.unclamped_minimiser(point->sigma[j], j);
       g[j] = free - c.lower[j];
       g[nu + j] = free - c.upper[j];
-      if (fuel) {
-        g[2 * nu + j] = point->sigma[j] - c.fuel[j];
-        g[3 * nu + j] = point->sigma[j] + c.fuel[j];
+      if (fuel) {  // constant where F_j = 0: no dead zone, no kink
+        g[2 * nu + j] = c.fuel[j] > 0.0 ? point->sigma[j] - c.fuel[j] : 1.0;
+        g[3 * nu + j] = c.fuel[j] > 0.0 ? point->sigma[j] + c.fuel[j] : 1.0;
       }
     }
   };
@@ -219,6 +219,8 @@ void validate_continuation(const ContinuationOptions& options) {
   check::positive("ContinuationOptions.final_time_guess [s]", options.final_time_guess);
   if (options.initial_nodes < 3)
     throw InvalidArgument("ContinuationOptions.initial_nodes: expected >= 3");
+  if (options.final_time_search < 0 || options.final_time_search > 100)
+    throw InvalidArgument("ContinuationOptions.final_time_search: expected 0 ... 100");
 }
 
 /// Physical time, states, costates, controls and switching functions of out.bvp at out.eps.
@@ -482,9 +484,9 @@ bvp::BvpSolution fixed_time_start(ocp::DifferentiableDynamics& dynamics,
     // control, and Newton's matrix singular: the same problem without it comes first.
     ocp::TimeEnergyProblem smooth = problem;
     smooth.fuel_weights.resize(0);
-    const bvp::BvpSolution first = bvp::solve_bvp(
-        pmp_boundary_value_problem(dynamics, smooth, eps, T), mesh, y, Eigen::VectorXd(0),
-        collocation);
+    const bvp::BvpSolution first =
+        bvp::solve_bvp(pmp_boundary_value_problem(dynamics, smooth, eps, T), mesh, y,
+                       Eigen::VectorXd(0), collocation);
     if (first.status != Status::success) return first;
     mesh = first.mesh;
     y = first.y;
@@ -501,39 +503,58 @@ bvp::BvpSolution fixed_time_start(ocp::DifferentiableDynamics& dynamics,
 /// between that bound and the nearest failure beyond it. 0 when nothing is left to try.
 class FinalTimeSearch {
  public:
-  explicit FinalTimeSearch(double guess) : guess_(guess) {}
+  explicit FinalTimeSearch(double guess) : guess_(guess), tried_{guess} {}
   void too_short(double T) { low_ = std::max(low_, T); }
   void too_long(double T) { high_ = std::min(high_, T); }
   void failed(double T) { failures_.push_back(T); }
 
   double next() {
-    constexpr double apart = 1.05;     // closer T give the same answer
-    double above = kInf, below = 0.0;  // the nearest failures beyond low_ and below high_
+    double above = kInf, below = 0.0;  // the nearest failures between the bounds
     for (const double T : failures_) {
-      if (T > low_ * apart && T < high_ / apart) {
+      if (T > low_ && T < high_) {
         if (low_ > 0.0) above = std::min(above, T);
         if (std::isfinite(high_)) below = std::max(below, T);
       }
     }
-    if (low_ > 0.0 && std::isfinite(high_))
-      return std::isfinite(above) || high_ / low_ < apart ? 0.0 : std::sqrt(low_ * high_);
-    if (low_ > 0.0 && std::isfinite(above)) return std::sqrt(low_ * above);
-    if (std::isfinite(high_) && below > 0.0) return std::sqrt(below * high_);
-    for (;;) {
-      ++walk_;
-      const double factor = std::ldexp(1.0, (walk_ + 1) / 2);
-      const double T = walk_ % 2 ? guess_ * factor : guess_ / factor;
-      const bool tried = std::any_of(failures_.begin(), failures_.end(), [&](double f) {
-        return std::max(f, T) < apart * std::min(f, T);
-      });
-      if (T > low_ && T < high_ && !tried) return T;
-    }
+    double T = 0.0;
+    if (low_ > 0.0 && std::isfinite(high_))  // a failure between the bounds: nothing to bisect
+      T = std::isfinite(above) ? 0.0 : std::sqrt(low_ * high_);
+    else if (low_ > 0.0 && std::isfinite(above))
+      T = std::sqrt(low_ * above);
+    else if (std::isfinite(high_) && below > 0.0)
+      T = std::sqrt(below * high_);
+    else
+      T = walk();
+    return fresh(T) ? take(T) : 0.0;
   }
 
  private:
   static constexpr double kInf = std::numeric_limits<double>::infinity();
+  static constexpr double kApart = 1.01;  // closer T give the same answer
+
+  /// Inside the bounds, a normal number, and not within kApart of a T already tried.
+  bool fresh(double T) const {
+    return std::isnormal(T) && T > low_ && T < high_ &&
+           std::none_of(tried_.begin(), tried_.end(),
+                        [&](double t) { return std::max(t, T) < kApart * std::min(t, T); });
+  }
+  double take(double T) {
+    tried_.push_back(T);
+    return T;
+  }
+  /// The next fresh T of x2, /2, x4, /4, ... around the guess; 0 past 2^100 either way.
+  double walk() {
+    while (walk_ < 200) {
+      ++walk_;
+      const double factor = std::ldexp(1.0, (walk_ + 1) / 2);
+      const double T = walk_ % 2 ? guess_ * factor : guess_ / factor;
+      if (fresh(T)) return T;
+    }
+    return 0.0;
+  }
+
   double guess_, low_ = 0.0, high_ = kInf;
-  std::vector<double> failures_;
+  std::vector<double> failures_, tried_;
   int walk_ = 0;
 };
 
@@ -664,6 +685,10 @@ IndirectSolution solve_minimum_energy(ocp::DifferentiableDynamics& dynamics,
                                       const ContinuationOptions& options) {
   problem.validate(dynamics.state_dim(), dynamics.control_dim());
   check::positive("solve_minimum_energy final_time [s]", final_time);
+  if (problem.has_fuel())
+    throw InvalidArgument(
+        "solve_minimum_energy: minimises int u'Wu / 2; the problem's fuel_weights would add "
+        "int F |u| (clear them, or use solve_time_energy for a time-fuel cost)");
   if (options.initial_nodes < 3)
     throw InvalidArgument("ContinuationOptions.initial_nodes: expected >= 3");
   IndirectSolution out;

@@ -76,7 +76,8 @@ void minimise_hamiltonian(const Eigen::VectorXd& sigma, const RunningCost& cost,
         law.du_dsigma[j] = -1.0 / (cost.eps * cost.W[j]);
     } else {
       // Bang-(off-)bang: F |u| + sigma u is linear on each side of 0, so the minimum is at a
-      // bound or at 0; a tie (singular arc) takes the middle of the tied set.
+      // bound or at 0. Where both bounds tie (sigma = 0 without fuel: a singular arc) it takes
+      // their middle; a tie of a bound with 0 (|sigma| = F) keeps the bound.
       const auto g = [&](double u) { return F * std::abs(u) + sigma[j] * u; };
       double best = lo;
       for (const double u : {hi, std::clamp(0.0, lo, hi)})

@@ -192,6 +192,12 @@ Eigen::VectorXd arm_state(const io::ProblemFile& f, const io::ProblemBoundary& b
       check_size(f, b.i, section + ".i", n, "one per motor");
       x.tail(n) = b.i;
     } else {
+      // The holding current depends on every position: a free one leaves it undefined, and
+      // freeing the currents would let the arm arrive without holding itself.
+      if (q.array().isNaN().any())
+        f.fail(section + ".i",
+               "expected currents (numbers or free) when a position is free: their default, "
+               "the holding current, depends on the positions, got none");
       models::SerialChainData<double> data(arm.chain);
       const Eigen::VectorXd g = models::gravity_torques(arm.chain, data, q);
       for (int j = 0; j < n; ++j) x[2 * n + j] = g[j] / arm.motors[j].joint_torque_per_amp();

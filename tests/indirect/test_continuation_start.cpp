@@ -93,6 +93,34 @@ TEST(ContinuationStart, TooShortAndTooLongGuessesReachTheMinimumTime) {
   }
 }
 
+// No T has a solution when the control can only push (u in [0.5, 1]: no rest at the target): the
+// search tries distinct T only, ends, and says what it tried; out-of-range settings are errors.
+TEST(ContinuationStart, SearchWithoutAnySolutionEnds) {
+  auto dynamics = testing::DoubleIntegratorDynamics();
+  auto problem = unit_move();
+  problem.control_lower[0] = 0.5;
+  ContinuationOptions options = options_from(1.0);
+  options.final_time_search = 100;
+  const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+  EXPECT_NE(s.status, Status::success);
+  EXPECT_NE(s.message.find("no fixed-time start converged"), std::string::npos) << s.message;
+  std::vector<double> tried;
+  for (const ContinuationStep& step : s.log)
+    if (step.fixed_time && (tried.empty() || step.final_time != tried.back()))
+      tried.push_back(step.final_time);  // each T once (a T may be tried from two guesses)
+  EXPECT_LE(tried.size(), 101u);
+  for (std::size_t a = 0; a < tried.size(); ++a) {
+    EXPECT_TRUE(std::isnormal(tried[a])) << tried[a];
+    for (std::size_t b = 0; b < a; ++b)
+      EXPECT_GE(std::max(tried[a], tried[b]), 1.01 * std::min(tried[a], tried[b]))
+          << tried[a] << " repeats " << tried[b];
+  }
+  options.final_time_search = -1;
+  EXPECT_THROW(solve_time_energy(dynamics, problem, options), InvalidArgument);
+  options.final_time_search = 101;
+  EXPECT_THROW(solve_time_energy(dynamics, problem, options), InvalidArgument);
+}
+
 // Without the search the too-short guess has no start at all, and the failure says what was tried.
 TEST(ContinuationStart, WithoutTheSearchATooShortGuessFailsClearly) {
   auto dynamics = under_gravity();
@@ -182,13 +210,13 @@ TEST(ContinuationStart, PumaFromATooLongGuess) {
   const IndirectSolution refused = solve_time_energy(dynamics, puma_move(), options);
   EXPECT_NE(refused.status, Status::success);
   EXPECT_NE(refused.message.find("T rose"), std::string::npos) << refused.message;
-  expect_time_follows_eps(refused, 1e-4);
+  expect_time_follows_eps(refused, 1e-7);
 
   options.final_time_search = ContinuationOptions{}.final_time_search;
   const IndirectSolution s = solve_time_energy(dynamics, puma_move(), options);
   ASSERT_EQ(s.status, Status::success) << s.message;
   EXPECT_LT(s.final_time, 0.6);
-  expect_time_follows_eps(s, 1e-4);
+  expect_time_follows_eps(s, 1e-7);
   const SolutionChecks checks = check_solution(dynamics, puma_move(), s);
   EXPECT_LT(checks.final_state_error, 1e-6);
   EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
@@ -213,7 +241,7 @@ TEST(ContinuationStart, PumaLargeMoveFoundByTheSearch) {
   const IndirectSolution s = solve_time_energy(dynamics, problem, options);
   ASSERT_EQ(s.status, Status::success) << s.message;
   EXPECT_GT(fixed_time_attempts(s).size(), 2u);
-  expect_time_follows_eps(s, 1e-4);
+  expect_time_follows_eps(s, 1e-7);
   const SolutionChecks checks = check_solution(dynamics, problem, s);
   EXPECT_LT(checks.final_state_error, 1e-6);
   EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);

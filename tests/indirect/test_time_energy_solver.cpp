@@ -301,6 +301,9 @@ TEST(TimeEnergySolver, MinimumEnergyWithBoundsAndATooShortTime) {
   EXPECT_LT(checks.max_minimum_condition_violation, 1e-12);
   EXPECT_NE(solve_minimum_energy(dynamics, unit_move(), 1.5).status, Status::success);
   EXPECT_THROW(solve_minimum_energy(dynamics, unit_move(), 0.0), InvalidArgument);
+  auto with_fuel = unit_move();
+  with_fuel.fuel_weights = Eigen::VectorXd::Ones(1);  // not what solve_minimum_energy minimises
+  EXPECT_THROW(solve_minimum_energy(dynamics, with_fuel, 2.2), InvalidArgument);
 }
 
 // Paper 002's weighted time-fuel cost c T + int |u| on the unit move under |u| <= 1, smoothed by

@@ -155,6 +155,13 @@ TEST(ProblemBuilder, StatesTheFormDoesNotHave) {
       "model: {preset: pedro_two_link}\nstart: {q: [0, 0], ddq: [0, 0]}\n"
       "target: {q: [1, 2]}\n",
       2, "start.ddq", "voltage_jerk form only");
+  // A free position leaves the default (holding) currents undefined: they must be given.
+  expect_error("model: {preset: pedro_two_link}\nstart: {q: [0, 0]}\ntarget: {q: [45, free]}\n", 3,
+               "target.i", "currents (numbers or free)");
+  const BuiltProblem b = build(
+      "model: {preset: pedro_two_link}\nstart: {q: [0, 0]}\n"
+      "target: {q: [45, free], i: [0, free]}\n");
+  EXPECT_EQ(b.problem.final_free, (std::vector<bool>{false, true, false, false, false, true}));
 }
 
 const char* const kDhLink = R"(model:

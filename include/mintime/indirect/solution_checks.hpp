@@ -12,8 +12,9 @@ struct SolutionChecks {
   /// max |H| over the mesh nodes and interval midpoints (H = 0 for free final time); for a fixed
   /// final time (H constant) max |H - H(0)| / max(1, |H(0)|).
   double max_abs_hamiltonian;
-  /// Largest violation of the minimum condition at the nodes: |eps W u + sigma| where u is
-  /// strictly inside the bounds, and the wrong-sign part of eps W u + sigma where u is on a bound.
+  /// Largest violation of the minimum condition at the nodes: the subgradient of
+  /// L_j(u) + sigma_j u must contain 0 where u is strictly inside the bounds (|eps W u + sigma +
+  /// F sign u|, and |sigma| <= F at u = 0), and point outwards where u is on a bound.
   double max_minimum_condition_violation;
 };
 
