@@ -1,7 +1,7 @@
 // Rigid-body dynamics: forward dynamics (RNEA + CRBA + Cholesky) and its exact Jacobians by
-// forward-mode AD for 2, 3, 6 and 7 joints; the costate Hessian of paper 001's jerk-form arm; the
-// Jacobians, costate adjoints (value_and_adjoint) and costate Hessians of the current form (what
-// the indirect solver calls per node).
+// forward-mode AD for 2, 3, 6 and 7 joints; the costate Hessian, costate adjoint and input matrix
+// of paper 001's jerk-form arm; the Jacobians, costate adjoints (value_and_adjoint) and costate
+// Hessians of the current form (what the indirect solver calls per node).
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -127,6 +127,29 @@ void BM_PedroJerkLagrangianHessian(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PedroJerkLagrangianHessian)->Unit(benchmark::kMicrosecond);
+
+void BM_PedroJerkValueAndAdjoint(benchmark::State& state) {
+  ArmDerivatives derivatives(pedro(ArmStateForm::voltage_jerk));
+  const Eigen::VectorXd x = random_vector(6, 6), u = random_vector(2, 7), lam = random_vector(6, 8);
+  Eigen::VectorXd f, adjoint;
+  for (auto _ : state) {
+    derivatives.value_and_adjoint(x, u, lam, f, adjoint);
+    benchmark::DoNotOptimize(f.data());
+    benchmark::DoNotOptimize(adjoint.data());
+  }
+}
+BENCHMARK(BM_PedroJerkValueAndAdjoint)->Unit(benchmark::kMicrosecond);
+
+void BM_PedroJerkInputMatrix(benchmark::State& state) {
+  ArmDerivatives derivatives(pedro(ArmStateForm::voltage_jerk));
+  const Eigen::VectorXd x = random_vector(6, 6);
+  Eigen::MatrixXd fu;
+  for (auto _ : state) {
+    derivatives.input_matrix(x, fu);
+    benchmark::DoNotOptimize(fu.data());
+  }
+}
+BENCHMARK(BM_PedroJerkInputMatrix)->Unit(benchmark::kMicrosecond);
 
 /// The arm of paper 001 in the current form (what the indirect solver calls) or, with a dof
 /// argument other than 2, a DC-motor chain of that size in the same form.

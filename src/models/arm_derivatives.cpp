@@ -20,9 +20,10 @@ struct ArmDerivatives::Impl {
   Eigen::VectorXd gain;     // B
   Eigen::MatrixXd A;        // da/dz, n x (nx + nu)
   Eigen::VectorXd f;
-  Eigen::VectorXd a, column;  // highest derivative at (x, u); scratch for the M_eff solves
-  Eigen::VectorXd mu;         // M_eff^-1 lam_a
-  Eigen::MatrixXd W, WA;      // Hessian of mu' R_nl over (m, a); its (m, a) block times A
+  Eigen::VectorXd a, column;          // highest derivative at (x, u); scratch for the M_eff solves
+  Eigen::VectorXd mu;                 // M_eff^-1 lam_a
+  Eigen::VectorXd residual_gradient;  // d(mu' R_nl)/dm, jerk form
+  Eigen::MatrixXd W, WA;              // Hessian of mu' R_nl over (m, a); its (m, a) block times A
 
   explicit Impl(ArmDynamics m) : model(std::move(m)), data(model), gain(model.input_gain()) {
     if (model.form() == ArmStateForm::voltage_jerk) jerk.emplace(model);
@@ -140,17 +141,21 @@ void ArmDerivatives::value_and_adjoint(const Eigen::VectorXd& x, const Eigen::Ve
   check::size("ArmDerivatives x", m.nx(), x.size());
   check::size("ArmDerivatives u", m.nu(), u.size());
   check::size("ArmDerivatives lam", m.nx(), lam.size());
-  if (m.model.form() == ArmStateForm::voltage_jerk) {
-    Eigen::MatrixXd fx, fu;
-    jacobians(x, u, f, fx, fu);
-    adjoint.noalias() = fx.transpose() * lam;
-    return;
-  }
   const int n = m.n(), nx = m.nx();
   m.model.dynamics(m.data, x, u, f);  // factorises M_eff
   const auto& factor = m.model.effective_mass_factor(m.data);
   if (!factor.ok()) {
     adjoint.setConstant(nx, std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  if (m.jerk) {
+    // fx' lam = kinematic rows' part - (dR_nl/dm)' mu, by one reverse sweep.
+    m.a = f.tail(n);
+    m.mu = lam.tail(n);
+    factor.solve_in_place(m.mu);
+    m.jerk->gradient(x, m.a, m.mu, m.residual_gradient);
+    adjoint = -m.residual_gradient;
+    adjoint.segment(n, 2 * n) += lam.head(2 * n);  // dq/dt = dq, d(dq)/dt = ddq
     return;
   }
   m.a = f.segment(n, n);
@@ -186,18 +191,19 @@ void ArmDerivatives::input_matrix(const Eigen::VectorXd& x, Eigen::MatrixXd& fu)
     for (int j = 0; j < n; ++j) fu(2 * n + j, j) = 1.0 / m.model.motors()[j].inductance;
     return;
   }
-  m.model.dynamics(m.data, x, Eigen::VectorXd::Zero(m.nu()), m.f);  // factorises M_eff at x
-  const auto& factor = m.model.effective_mass_factor(m.data);
+  // B = M_eff(q)^-1 diag(gain) depends on q alone: no bias forces, so no Newton-Euler pass.
+  m.data.q = x.head(n);
+  const auto& factor = m.model.factor_effective_mass(m.data, m.data.q);
   if (!factor.ok()) {
     fu.setConstant(std::numeric_limits<double>::quiet_NaN());
     return;
   }
-  Eigen::VectorXd column(n);
+  m.column.resize(n);
   for (int j = 0; j < n; ++j) {
-    column.setZero();
-    column[j] = m.gain[j];
-    factor.solve_in_place(column);
-    fu.block(m.a_row(), j, n, 1) = column;
+    m.column.setZero();
+    m.column[j] = m.gain[j];
+    factor.solve_in_place(m.column);
+    fu.block(m.a_row(), j, n, 1) = m.column;
   }
 }
 

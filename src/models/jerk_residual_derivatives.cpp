@@ -34,9 +34,9 @@ JerkResidualDerivatives::JerkResidualDerivatives(const ArmDynamics& model)
   mu_.resize(n);
 }
 
-// Both passes are flattened: GCC's inliner leaves most of Eigen AutoDiff's expression-template
+// The passes are flattened: GCC's inliner leaves most of Eigen AutoDiff's expression-template
 // operators in these recursions as calls, which made them about seven times slower.
-// docs/derivations/jerk_form_derivatives.md derives both.
+// docs/derivations/jerk_form_derivatives.md derives them.
 
 // With m = (q, dq, ddq), its rate m_dot = (dq, ddq, a) and D = dID/dm = [dID/dq | dID/d dq | M],
 //   R_nl = D m_dot + J a + rho (ID + J ddq) + damping dq,
@@ -65,6 +65,30 @@ JerkResidualDerivatives::JerkResidualDerivatives(const ArmDynamics& model)
     }
     jacobian(r, n + r) += damping_[r];
     jacobian(r, 2 * n + r) += rho_[r] * rotor_[r];
+  }
+}
+
+// With g = D' mu the gradient of mu' ID and H its Hessian over m,
+//   d(mu' R_nl)/dm = H m_dot + K' g + g_rho + diag(damping) mu [dq] + diag(rho J) mu [ddq],
+// g_rho that of (rho mu)' ID and K' g = (0, g_q, g_dq). g is linear in mu, so seeding m with m_dot
+// and mu with rho mu makes the rate of the one sweep's g equal H m_dot + g_rho.
+[[gnu::flatten]] void JerkResidualDerivatives::gradient(const Eigen::Ref<const Eigen::VectorXd>& m,
+                                                        const Eigen::VectorXd& a,
+                                                        const Eigen::VectorXd& mu,
+                                                        Eigen::VectorXd& gradient) {
+  const int n = chain_.dof();
+  for (int j = 0; j < n; ++j) {
+    q_[j] = seeded(m[j], m[n + j]);
+    dq_[j] = seeded(m[n + j], m[2 * n + j]);
+    ddq_[j] = seeded(m[2 * n + j], a[j]);
+    mu_[j] = seeded(mu[j], rho_[j] * mu[j]);
+  }
+  inverse_dynamics_gradient(chain_, data_, adjoints_, q_, dq_, ddq_, mu_, g_q_, g_dq_, g_ddq_);
+  gradient.resize(3 * n);
+  for (int j = 0; j < n; ++j) {
+    gradient[j] = rate(g_q_[j]);
+    gradient[n + j] = rate(g_dq_[j]) + g_q_[j].value() + damping_[j] * mu[j];
+    gradient[2 * n + j] = rate(g_ddq_[j]) + g_dq_[j].value() + rho_[j] * rotor_[j] * mu[j];
   }
 }
 

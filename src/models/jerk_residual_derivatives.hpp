@@ -23,6 +23,10 @@ class JerkResidualDerivatives {
   /// dR_nl/dm (n x 3n) at the mechanical state m = (q, dq, ddq) and the jerk a.
   void jacobian(const Eigen::Ref<const Eigen::VectorXd>& m, const Eigen::VectorXd& a,
                 Eigen::MatrixXd& jacobian);
+  /// (dR_nl/dm)' mu, the gradient of mu' R_nl over m, at m and a: one reverse sweep, O(n) where
+  /// jacobian() is O(n^2). It moves the point hessian() reads, so jacobian() must come after it.
+  void gradient(const Eigen::Ref<const Eigen::VectorXd>& m, const Eigen::VectorXd& a,
+                const Eigen::VectorXd& mu, Eigen::VectorXd& gradient);
   /// Hessian of mu' R_nl over w = (m, a), 4n square, at the point of the last jacobian() call
   /// (whose tangents it reads).
   void hessian(const Eigen::VectorXd& mu, Eigen::MatrixXd& hessian);
@@ -39,6 +43,7 @@ class JerkResidualDerivatives {
   Eigen::VectorXd rho_, damping_, rotor_;
   VectorX q_, dq_, ddq_, mu_;            // seeded with their rates along the motion
   MatrixX dtau_dq_, dtau_dv_, hessian_;  // d ID / d q, d ID / d dq, Hessian of mu' ID
+  VectorX g_q_, g_dq_, g_ddq_;           // gradient of mu' ID
 };
 
 }  // namespace mintime::models::detail

@@ -130,7 +130,8 @@ TEST_P(ArmContract, InputMatrixAndSecondOrderEqualTheSeparateCalls) {
   EXPECT_EQ((H2 - H).norm(), 0.0);
 }
 
-// The reverse sweep's fx' lam (and the f beside it) against the full Jacobian, several states.
+// The reverse sweep's fx' lam (and the f beside it) and the input matrix from M_eff alone against
+// the full Jacobians, several states.
 TEST_P(ArmContract, AdjointEqualsTheTransposedJacobianTimesLam) {
   const ArmDynamics& model = GetParam().model;
   ArmDerivatives derivatives(model);
@@ -140,12 +141,14 @@ TEST_P(ArmContract, AdjointEqualsTheTransposedJacobianTimesLam) {
     const Eigen::VectorXd x = random_state(model, rng), u = testing::random_vector(nu, 5.0, rng);
     const Eigen::VectorXd lam = testing::random_vector(nx, 1.0, rng);
     Eigen::VectorXd f, f2, adjoint;
-    Eigen::MatrixXd fx, fu;
+    Eigen::MatrixXd fx, fu, B;
     derivatives.jacobians(x, u, f, fx, fu);
     derivatives.value_and_adjoint(x, u, lam, f2, adjoint);
     const Eigen::VectorXd expected = fx.transpose() * lam;
     EXPECT_LT((f2 - f).norm(), 1e-12 * (1.0 + f.norm())) << "trial " << trial;
-    EXPECT_LT((adjoint - expected).norm(), 1e-10 * (1.0 + expected.norm())) << "trial " << trial;
+    EXPECT_LT((adjoint - expected).norm(), 1e-12 * (1.0 + expected.norm())) << "trial " << trial;
+    derivatives.input_matrix(x, B);
+    EXPECT_LT((B - fu).norm(), 1e-12 * (1.0 + fu.norm())) << "trial " << trial;
   }
 }
 

@@ -36,12 +36,12 @@ class ArmDerivatives {
   void lagrangian_hessian(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                           const Eigen::VectorXd& lam, Eigen::VectorXd& gradient,
                           Eigen::MatrixXd& hessian);
-  /// f and fx' lam without fx: outside the jerk form by one reverse sweep over Newton-Euler,
+  /// f and fx' lam without fx, by one reverse sweep over Newton-Euler:
   /// fx' lam = fixed rows' part - [d(mu' ID)/dq, d(mu' ID)/d dq, ...], mu = M_eff^-1 lam_a (O(n)
-  /// work where fx costs O(n^2)); the jerk form goes through jacobians().
+  /// work where fx costs O(n^2)); in the jerk form the sweep runs with the rates along the motion.
   void value_and_adjoint(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                          const Eigen::VectorXd& lam, Eigen::VectorXd& f, Eigen::VectorXd& adjoint);
-  /// df/du (independent of u): constant in the current form, else M_eff^-1 B in the a rows.
+  /// df/du (independent of u): constant in the current form, else M_eff(q)^-1 B in the a rows.
   void input_matrix(const Eigen::VectorXd& x, Eigen::MatrixXd& fu);
   /// jacobians() and lagrangian_hessian() from one model pass.
   void second_order(const Eigen::VectorXd& x, const Eigen::VectorXd& u, const Eigen::VectorXd& lam,

@@ -206,8 +206,15 @@ class ArmDynamicsTpl {
       }
     }
   }
-  /// The Cholesky factor of M_eff from the last dynamics() call.
+  /// The Cholesky factor of M_eff from the last dynamics() or factor_effective_mass() call.
   const SmallCholesky<S>& effective_mass_factor(const Data& data) const { return data.cholesky; }
+  /// Factorises M_eff(q) alone (kinematics and the composite-rigid-body pass), for callers that
+  /// need no bias forces; check ok() on the result.
+  const SmallCholesky<S>& factor_effective_mass(Data& data, const VectorX& q) const {
+    update_kinematics(chain_, data.chain, q);
+    compute_effective_mass_factor(data);
+    return data.cholesky;
+  }
 
   /// Motor currents implied by a state (for the voltage forms) [A].
   VectorX currents(Data& data, const VectorX& x, const VectorX& u) const {
@@ -247,14 +254,18 @@ class ArmDynamicsTpl {
   /// data.rhs <- M_eff(q)^-1 data.rhs (NaN when M_eff is not positive definite). Every caller has
   /// just run a Newton-Euler pass at data.q, so the joint transforms are reused, not recomputed.
   void solve_effective(Data& data) const {
-    detail::composite_rigid_body_pass(chain_, data.chain);
-    data.M = data.chain.M;
-    for (int j = 0; j < dof(); ++j) data.M(j, j) += S(joint_rotor_inertia(j));
-    if (!data.cholesky.compute(data.M)) {
+    if (!compute_effective_mass_factor(data)) {
       data.rhs.setConstant(S(std::numeric_limits<double>::quiet_NaN()));
       return;
     }
     data.cholesky.solve_in_place(data.rhs);
+  }
+  /// data.cholesky <- chol(M(q) + diag(J)), with the joint transforms of q already in data.
+  bool compute_effective_mass_factor(Data& data) const {
+    detail::composite_rigid_body_pass(chain_, data.chain);
+    data.M = data.chain.M;
+    for (int j = 0; j < dof(); ++j) data.M(j, j) += S(joint_rotor_inertia(j));
+    return data.cholesky.compute(data.M);
   }
 
   SerialChainTpl<S> chain_;
