@@ -38,6 +38,16 @@ JerkResidualDerivatives::JerkResidualDerivatives(const ArmDynamics& model)
 // operators in these recursions as calls, which made them about seven times slower.
 // docs/derivations/jerk_form_derivatives.md derives them.
 
+void JerkResidualDerivatives::seed_motion(const Eigen::Ref<const Eigen::VectorXd>& m,
+                                          const Eigen::VectorXd& a) {
+  const int n = chain_.dof();
+  for (int j = 0; j < n; ++j) {
+    q_[j] = seeded(m[j], m[n + j]);
+    dq_[j] = seeded(m[n + j], m[2 * n + j]);
+    ddq_[j] = seeded(m[2 * n + j], a[j]);
+  }
+}
+
 // With m = (q, dq, ddq), its rate m_dot = (dq, ddq, a) and D = dID/dm = [dID/dq | dID/d dq | M],
 //   R_nl = D m_dot + J a + rho (ID + J ddq) + damping dq,
 //   dR_nl/dm = D_dot + D K + rho D + diag(damping) [dq] + diag(rho J) [ddq],
@@ -47,11 +57,7 @@ JerkResidualDerivatives::JerkResidualDerivatives(const ArmDynamics& model)
                                                         const Eigen::VectorXd& a,
                                                         Eigen::MatrixXd& jacobian) {
   const int n = chain_.dof();
-  for (int j = 0; j < n; ++j) {
-    q_[j] = seeded(m[j], m[n + j]);
-    dq_[j] = seeded(m[n + j], m[2 * n + j]);
-    ddq_[j] = seeded(m[2 * n + j], a[j]);
-  }
+  seed_motion(m, a);
   inverse_dynamics_derivatives(chain_, data_, tangents_, q_, dq_, ddq_, dtau_dq_, dtau_dv_);
   composite_rigid_body_pass(chain_, data_);  // M and M_dot, on the transforms just computed
   const auto& M = data_.M;
@@ -77,12 +83,8 @@ JerkResidualDerivatives::JerkResidualDerivatives(const ArmDynamics& model)
                                                         const Eigen::VectorXd& mu,
                                                         Eigen::VectorXd& gradient) {
   const int n = chain_.dof();
-  for (int j = 0; j < n; ++j) {
-    q_[j] = seeded(m[j], m[n + j]);
-    dq_[j] = seeded(m[n + j], m[2 * n + j]);
-    ddq_[j] = seeded(m[2 * n + j], a[j]);
-    mu_[j] = seeded(mu[j], rho_[j] * mu[j]);
-  }
+  seed_motion(m, a);
+  for (int j = 0; j < n; ++j) mu_[j] = seeded(mu[j], rho_[j] * mu[j]);
   inverse_dynamics_gradient(chain_, data_, adjoints_, q_, dq_, ddq_, mu_, g_q_, g_dq_, g_ddq_);
   gradient.resize(3 * n);
   for (int j = 0; j < n; ++j) {

@@ -32,6 +32,8 @@ class JerkResidualDerivatives {
   void hessian(const Eigen::VectorXd& mu, Eigen::MatrixXd& hessian);
 
  private:
+  /// q_, dq_, ddq_ at m = (q, dq, ddq) with their rates (dq, ddq, a) along the motion.
+  void seed_motion(const Eigen::Ref<const Eigen::VectorXd>& m, const Eigen::VectorXd& a);
   using VectorX = Eigen::Matrix<RateScalar, Eigen::Dynamic, 1>;
   using MatrixX = Eigen::Matrix<RateScalar, Eigen::Dynamic, Eigen::Dynamic>;
 
