@@ -92,10 +92,10 @@ SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
       double violation = uj > 0.0   ? std::abs(g + F)
                          : uj < 0.0 ? std::abs(g - F)
                                     : std::max(0.0, std::abs(g) - F);
-      if (uj <= problem.control_lower[j])  // dL/du + sigma >= 0 at the lower bound
-        violation = std::max(0.0, -(g + (uj > 0.0 ? F : uj < 0.0 ? -F : F)));
-      if (uj >= problem.control_upper[j])  // <= 0 at the upper bound
-        violation = std::max(0.0, g + (uj > 0.0 ? F : uj < 0.0 ? -F : -F));
+      // On a bound the one-sided derivative into the box must not descend: rightwards (sign
+      // of u taken as + at 0) at the lower bound, leftwards (- at 0) at the upper.
+      if (uj <= problem.control_lower[j]) violation = std::max(0.0, -(g + (uj < 0.0 ? -F : F)));
+      if (uj >= problem.control_upper[j]) violation = std::max(0.0, g + (uj > 0.0 ? F : -F));
       checks.max_minimum_condition_violation =
           std::max(checks.max_minimum_condition_violation, violation);
     }

@@ -21,7 +21,6 @@ class PmpPoint {
       : dyn(dynamics),
         nx(dynamics.state_dim()),
         nu(dynamics.control_dim()),
-        eps(eps),
         cost(problem, nu, eps) {}
 
   /// fu and sigma = fu' lam at (x, lam).
@@ -46,8 +45,7 @@ class PmpPoint {
 
   ocp::DifferentiableDynamics& dyn;
   int nx, nu;
-  double eps;
-  ocp::RunningCost cost;
+  ocp::RunningCost cost;  ///< with the eps of this point
   Eigen::VectorXd f, sigma, adjoint;
   Eigen::MatrixXd fx, fu;
   ocp::ControlLaw law;
@@ -201,7 +199,8 @@ std::pair<bvp::RhsDerivative, bvp::BoundaryDerivative> pmp_log_eps_derivative(
     d.setZero();
     const Eigen::VectorXd x = yb.head(nx), lam = yb.tail(nx);
     point->evaluate(x, lam);
-    d[2 * nx] = 0.5 * point->eps * point->law.u.dot(point->cost.W.cwiseProduct(point->law.u));
+    const ocp::RunningCost& c = point->cost;
+    d[2 * nx] = 0.5 * c.eps * point->law.u.dot(c.W.cwiseProduct(point->law.u));
   };
   return {rhs, bc};
 }
@@ -495,6 +494,27 @@ bvp::BvpSolution fixed_time_start(ocp::DifferentiableDynamics& dynamics,
   return bvp::solve_bvp(fixed, mesh, y, Eigen::VectorXd(0), collocation);
 }
 
+/// fixed_time_start from the straight line, then from options.guess_path where that fails
+/// (Newton's region of convergence is a matter of luck from any guess); every attempt is logged
+/// in `out` (messages prefixed by `label`) and reported to options.progress.
+bvp::BvpSolution fixed_time_from_guesses(ocp::DifferentiableDynamics& dynamics,
+                                         const ocp::TimeEnergyProblem& problem,
+                                         const ContinuationOptions& options, double eps, double T,
+                                         const bvp::CollocationOptions& collocation,
+                                         const std::string& label, IndirectSolution& out) {
+  bvp::BvpSolution s;
+  for (const bool use_path : {false, true}) {
+    if (use_path && !options.guess_path) break;
+    s = fixed_time_start(dynamics, problem, options, eps, T, use_path, collocation);
+    out.log.push_back({eps, s.status == Status::success, T, static_cast<int>(s.mesh.size()),
+                       s.max_rms_residual,
+                       label + (use_path ? " from the guess path: " : ": ") + s.message, true});
+    if (options.progress) options.progress(out.log.back());
+    if (s.status == Status::success) break;
+  }
+  return s;
+}
+
 /// The T of the next fixed-time start. Converged starts bound it: one too short for the scaling
 /// (its scaled eps far below eps_end) from below, one too long (h0 >= 0) from above, and T then
 /// bisects geometrically. A start that does not converge tells no side (T too short for the
@@ -590,21 +610,9 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
   for (int attempt = 0; attempt <= options.final_time_search; ++attempt) {
     const double T = attempt == 0 ? options.final_time_guess : search.next();
     if (!(T > 0.0)) break;
-    // Newton's region of convergence is a matter of luck from any guess: the straight line
-    // first, the guess path when it fails.
-    bvp::BvpSolution start;
-    for (const bool use_path : {false, true}) {
-      if (use_path && !options.guess_path) break;
-      start = fixed_time_start(dynamics, problem, options, options.eps_start, T, use_path,
-                               collocation_at(options, false));
-      out.log.push_back({options.eps_start, start.status == Status::success, T,
-                         static_cast<int>(start.mesh.size()), start.max_rms_residual,
-                         std::string("fixed-time start") +
-                             (use_path ? " from the guess path: " : ": ") + start.message,
-                         true});
-      if (options.progress) options.progress(out.log.back());
-      if (start.status == Status::success) break;
-    }
+    const bvp::BvpSolution start =
+        fixed_time_from_guesses(dynamics, problem, options, options.eps_start, T,
+                                collocation_at(options, false), "fixed-time start", out);
     if (start.status != Status::success) {
       search.failed(T);
       continue;
@@ -695,17 +703,8 @@ IndirectSolution solve_minimum_energy(ocp::DifferentiableDynamics& dynamics,
   out.fixed_time = true;
   out.eps = 1.0;  // J = int (1/2) u'Wu: the time term is a constant T
   out.final_time = final_time;
-  for (const bool use_path : {false, true}) {
-    if (use_path && !options.guess_path) break;
-    out.bvp = fixed_time_start(dynamics, problem, options, 1.0, final_time, use_path,
-                               options.collocation);
-    out.log.push_back({1.0, out.bvp.status == Status::success, final_time,
-                       static_cast<int>(out.bvp.mesh.size()), out.bvp.max_rms_residual,
-                       std::string(use_path ? "from the guess path: " : "") + out.bvp.message,
-                       true});
-    if (options.progress) options.progress(out.log.back());
-    if (out.bvp.status == Status::success) break;
-  }
+  out.bvp = fixed_time_from_guesses(dynamics, problem, options, 1.0, final_time,
+                                    options.collocation, "minimum energy", out);
   out.status = out.bvp.status;
   out.message =
       out.status == Status::success
