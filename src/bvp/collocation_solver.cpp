@@ -111,11 +111,11 @@ class Collocation {
       P.rhs_jacobian(t[i] + 0.5 * h, y_mid.col(i), p, Jm, Jpm);
       Eigen::MatrixXd &A = blocks.A[i], &B = blocks.B[i], &C = blocks.C[i];
       // A = -I - h/6 J_i - h/3 Jm - h^2/12 Jm J_i
-      product.noalias() = Jm.lazyProduct(J[i]);
+      product.noalias() = Jm * J[i];
       A = (-h / 6.0) * J[i] - (h / 3.0) * Jm - h2 * product;
       A.diagonal().array() -= 1.0;
       // B = I - h/6 J_{i+1} - h/3 Jm + h^2/12 Jm J_{i+1}
-      product.noalias() = Jm.lazyProduct(J[i + 1]);
+      product.noalias() = Jm * J[i + 1];
       B = (-h / 6.0) * J[i + 1] - (h / 3.0) * Jm + h2 * product;
       B.diagonal().array() += 1.0;
       // C = -h/6 (Jp_i + 4 Jpm + Jp_{i+1}) + h^2/12 Jm (Jp_{i+1} - Jp_i)
@@ -278,9 +278,14 @@ struct NewtonOutcome {
 };
 
 /// Damped Newton with the affine-invariant test of Deuflhard, as in solve_bvp: the step from one
-/// factorisation is judged by the size of the next Newton correction computed with it. A new
-/// Jacobian every iteration: keeping it after full steps (BVP_SOLVER, solve_bvp) let the iterates
-/// of paper 001's continuation wander off (T -> 0.3 s from 16 s) where full Newton converges.
+/// factorisation is judged by the size of the next Newton correction computed with it. That
+/// correction is also the next chord step (the same factorisation): it is taken as is when the
+/// last step was full and shrank the correction below kChordContraction of itself, where Newton
+/// converges quadratically and an older Jacobian still contracts. Reusing it after every full
+/// step, as BVP_SOLVER and solve_bvp do, let the iterates of paper 001's continuation wander off
+/// (T -> 0.3 s from 16 s) where full Newton converges.
+constexpr double kChordContraction = 0.1;
+
 NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
                      const CollocationOptions& options, NewtonMatrix& matrix, Eigen::VectorXd& F) {
   constexpr double sigma = 0.2, tau = 0.5;
@@ -288,17 +293,22 @@ NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
   NewtonOutcome out;
   Eigen::VectorXd z = c.pack(y, p), step, next, z_new;
   c.residuals(y, p, F);
+  bool reuse = false;  // the last full step contracted fast: `next` is the chord step
   for (; out.iterations < options.max_newton_iterations; ++out.iterations) {
     if (c.newton_converged(F, options.tolerance, options.bc_tolerance)) {
       out.converged = true;
       break;
     }
-    ++out.factorisations;
-    if (!matrix.factorize(c, y, p)) {
-      out.singular = true;
-      return out;
+    if (reuse) {
+      step = next;
+    } else {
+      ++out.factorisations;
+      if (!matrix.factorize(c, y, p)) {
+        out.singular = true;
+        return out;
+      }
+      matrix.solve(-F, step);
     }
-    matrix.solve(-F, step);
     if (!step.allFinite()) {
       out.singular = true;
       return out;
@@ -314,6 +324,12 @@ NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
       descent = F.allFinite() && next.squaredNorm() < (1.0 - 2.0 * alpha * sigma) * cost;
       if (!descent) alpha *= tau;
     }
+    if (!descent && reuse) {  // the chord step failed: a fresh Jacobian at the same iterate
+      c.unpack(z, y, p);
+      c.residuals(y, p, F);
+      reuse = false;
+      continue;
+    }
     if (!descent && options.stop_without_descent) {
       // solve_bvp takes the smallest step anyway; from a poor guess that walks the iterate far
       // away and refinement then spends thousands of nodes on it. Stop at the last good iterate.
@@ -323,6 +339,7 @@ NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
       return out;
     }
     z = z_new;
+    reuse = alpha == 1.0 && next.squaredNorm() < kChordContraction * kChordContraction * cost;
   }
   if (!out.converged)
     out.converged = c.newton_converged(F, options.tolerance, options.bc_tolerance);

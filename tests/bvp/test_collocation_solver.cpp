@@ -79,20 +79,37 @@ TEST(CollocationSolver, FourthOrderUnderMeshHalving) {
 
 // Bratu's problem y'' + exp(y) = 0, y(0) = y(1) = 0, lower branch:
 // y = -2 ln(cosh((x - 1/2) theta / 2) / cosh(theta / 4)) with theta = sqrt(2) cosh(theta / 4).
-TEST(CollocationSolver, NonlinearBratuProblem) {
-  const BvpProblem P = testing::bratu_problem();
+double bratu_lower_branch(double x) {
   const auto theta_equation = [](double th) { return th - std::sqrt(2.0) * std::cosh(th / 4.0); };
   std::uintmax_t it = 100;
   const auto root = boost::math::tools::bisect(theta_equation, 0.0, 4.0,
                                                boost::math::tools::eps_tolerance<double>(50), it);
   const double theta = 0.5 * (root.first + root.second);
-  const auto exact = [&](double x) {
-    return -2.0 * std::log(std::cosh((x - 0.5) * theta / 2.0) / std::cosh(theta / 4.0));
-  };
-  const BvpSolution s = solve_bvp(P, uniform_mesh(0.0, 1.0, 5), Mat::Zero(2, 5), Vec(0));
+  return -2.0 * std::log(std::cosh((x - 0.5) * theta / 2.0) / std::cosh(theta / 4.0));
+}
+
+TEST(CollocationSolver, NonlinearBratuProblem) {
+  const BvpSolution s =
+      solve_bvp(testing::bratu_problem(), uniform_mesh(0.0, 1.0, 5), Mat::Zero(2, 5), Vec(0));
   ASSERT_EQ(s.status, Status::success) << s.message;
   const Trajectory tr = s.trajectory();
-  for (double x = 0.0; x <= 1.0; x += 0.01) EXPECT_NEAR(tr.state(x)[0], exact(x), 1e-6) << x;
+  for (double x = 0.0; x <= 1.0; x += 0.01)
+    EXPECT_NEAR(tr.state(x)[0], bratu_lower_branch(x), 1e-6) << x;
+}
+
+// Once a full Newton step shrinks the next correction tenfold, that correction (from the same
+// factorisation) is taken as the next step: fewer factorisations than iterations, and the
+// converged solution is the same as Newton's (the collocation residual decides convergence).
+TEST(CollocationSolver, NewtonReusesTheFactorisationWhileItContractsFast) {
+  CollocationOptions tight;
+  tight.tolerance = 1e-10;
+  const BvpSolution s = solve_bvp(testing::bratu_problem(), uniform_mesh(0.0, 1.0, 5),
+                                  Mat::Zero(2, 5), Vec(0), tight);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  EXPECT_LT(s.jacobian_evaluations, s.newton_iterations);
+  EXPECT_LE(s.max_rms_residual, 1e-10);
+  const Trajectory tr = s.trajectory();
+  EXPECT_NEAR(tr.state(0.5)[0], bratu_lower_branch(0.5), 1e-9);
 }
 
 // Bratu's problem past its fold has no solution. With the permissive Newton (smallest steps taken
