@@ -26,7 +26,8 @@ target_include_directories(test_bvp PRIVATE ${PROJECT_SOURCE_DIR}/src)
 mintime_test(test_indirect LABEL unit SOURCES indirect/test_time_energy_solver.cpp LIBS mintime::indirect)
 mintime_test(test_indirect_pedro LABEL slow SOURCES indirect/test_pedro_arm_indirect.cpp
              LIBS mintime::indirect mintime::models)
-mintime_test(test_continuation_start LABEL unit SOURCES indirect/test_continuation_start.cpp
+mintime_test(test_continuation_start LABEL unit
+             SOURCES indirect/test_continuation_start.cpp indirect/test_weight_continuation.cpp
              LIBS mintime::indirect mintime::models)
 file(GLOB models_tests CONFIGURE_DEPENDS models/test_*.cpp)
 mintime_test(test_models LABEL unit SOURCES ${models_tests} LIBS mintime::models mintime::ode)

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "mintime/core/error.hpp"
+#include "mintime/indirect/weight_continuation.hpp"
 
 namespace mintime::indirect {
 namespace {
@@ -578,11 +579,10 @@ class FinalTimeSearch {
   int walk_ = 0;
 };
 
-}  // namespace
-
-IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
-                                   const ocp::TimeEnergyProblem& problem,
-                                   const ContinuationOptions& options) {
+/// solve_time_energy with the problem's weights only.
+IndirectSolution solve_with_given_weights(ocp::DifferentiableDynamics& dynamics,
+                                          const ocp::TimeEnergyProblem& problem,
+                                          const ContinuationOptions& options) {
   const int nx = dynamics.state_dim();
   problem.validate(nx, dynamics.control_dim());
   validate_continuation(options);
@@ -686,6 +686,108 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
     return out;
   }
   return continue_time_energy(dynamics, problem, out, options);
+}
+
+std::string weights_text(const Eigen::VectorXd& w) {
+  std::ostringstream text;
+  text.precision(3);
+  text << '[';
+  for (Eigen::Index j = 0; j < w.size(); ++j) text << (j ? ", " : "") << w[j];
+  text << ']';
+  return text.str();
+}
+
+}  // namespace
+
+namespace {
+
+/// The log of `earlier` followed by the steps `later` added after `from_size` entries of its own.
+void append_log(std::vector<ContinuationStep>& earlier, const IndirectSolution& later,
+                std::size_t from_size) {
+  earlier.insert(earlier.end(), later.log.begin() + static_cast<std::ptrdiff_t>(from_size),
+                 later.log.end());
+}
+
+/// solve_time_energy's second route, after the first (`given`, with the problem's weights)
+/// failed: the continuation with `balanced` weights to eps_end, then the weights changed to the
+/// problem's there (continue_in_weights); where that stalls (a fold in the weights, typical where
+/// eps_end still weighs energy heavily), the balanced continuation goes on to kLowerEps eps_end,
+/// where the controls are near bang-bang and the weights matter little, changes them there and
+/// rises back to eps_end with the problem's weights.
+IndirectSolution through_balanced_weights(ocp::DifferentiableDynamics& dynamics,
+                                          const ocp::TimeEnergyProblem& problem,
+                                          const ContinuationOptions& options,
+                                          const Eigen::VectorXd& balanced,
+                                          const IndirectSolution& given) {
+  constexpr double kLowerEps = 1e-2;
+  const std::string label = "balanced weights: ";
+  ContinuationOptions labelled = options;
+  if (options.progress)
+    labelled.progress = [&](const ContinuationStep& step) {
+      ContinuationStep shown = step;
+      shown.message = label + step.message;
+      options.progress(shown);
+    };
+  ocp::TimeEnergyProblem balanced_problem = problem;
+  balanced_problem.weights = balanced;
+  const std::string route = "the problem's weights failed (" + given.message +
+                            "); input-balanced weights W = " + weights_text(balanced) + ": ";
+  IndirectSolution first = solve_with_given_weights(dynamics, balanced_problem, labelled);
+  for (ContinuationStep& step : first.log) step.message = label + step.message;
+  std::vector<ContinuationStep> log = given.log;
+  append_log(log, first, 0);
+  first.log.clear();
+  if (first.status != Status::success) {
+    IndirectSolution out = given;
+    out.log = std::move(log);
+    out.message = route + first.message;
+    return out;
+  }
+  IndirectSolution out = continue_in_weights(dynamics, problem, first, balanced, options);
+  append_log(log, out, 0);
+  std::string message =
+      route + "reached eps = " + std::to_string(first.eps) + ", then " + out.message;
+  if (out.status != Status::success) {
+    ContinuationOptions lower = labelled;
+    lower.eps_end = kLowerEps * options.eps_end;
+    const std::string at_lower = "; through eps = " + std::to_string(lower.eps_end) + ": ";
+    const IndirectSolution deeper = continue_time_energy(dynamics, balanced_problem, first, lower);
+    append_log(log, deeper, 0);
+    if (deeper.status != Status::success) {
+      message += at_lower + deeper.message;
+    } else {
+      IndirectSolution changed = continue_in_weights(dynamics, problem, deeper, balanced, options);
+      append_log(log, changed, deeper.log.size());
+      if (changed.status != Status::success) {
+        message += at_lower + changed.message;
+      } else {
+        changed.log.clear();
+        out = continue_time_energy(dynamics, problem, changed, options);
+        append_log(log, out, 0);
+        message = route + "reached eps = " + std::to_string(lower.eps_end) +
+                  ", changed the weights there and came back: " + out.message;
+      }
+    }
+  }
+  out.log = std::move(log);
+  out.message = std::move(message);
+  return out;
+}
+
+}  // namespace
+
+IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
+                                   const ocp::TimeEnergyProblem& problem,
+                                   const ContinuationOptions& options) {
+  IndirectSolution out = solve_with_given_weights(dynamics, problem, options);
+  if (out.status == Status::success || !options.balanced_weights_start) return out;
+  // Weights within a factor kCloseWeights of each other in shape make the same start problem.
+  constexpr double kCloseWeights = 10.0;
+  const Eigen::VectorXd balanced = input_balanced_weights(dynamics, problem);
+  if (balanced.size() == 0) return out;
+  const Eigen::ArrayXd ratio = balanced.array() / problem.weight_vector(balanced.size()).array();
+  if (ratio.maxCoeff() < kCloseWeights * ratio.minCoeff()) return out;
+  return through_balanced_weights(dynamics, problem, options, balanced, out);
 }
 
 IndirectSolution solve_minimum_energy(ocp::DifferentiableDynamics& dynamics,

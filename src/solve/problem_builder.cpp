@@ -356,6 +356,7 @@ BuiltProblem build_problem(const io::ProblemFile& f) {
   o.final_time_guess = f.solver.final_time_guess;
   o.final_time_search = f.solver.final_time_search;
   o.max_time_rise = f.solver.max_time_rise;
+  o.balanced_weights_start = f.solver.balanced_start;
   o.initial_nodes = f.solver.initial_nodes;
   o.collocation.tolerance = f.solver.tolerance;
   o.intermediate_tolerance = f.solver.intermediate_tolerance;

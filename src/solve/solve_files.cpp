@@ -148,7 +148,8 @@ Json problem_json(const io::ProblemFile& f, const BuiltProblem& built) {
                  {"eps_factor", o.first_factor},
                  {"min_eps_factor", o.min_factor},
                  {"max_eps_factor", o.max_factor},
-                 {"max_time_rise", o.max_time_rise}};
+                 {"max_time_rise", o.max_time_rise},
+                 {"balanced_start", o.balanced_weights_start}};
   j["checks"] = {{"final_state_error", c.final_state_error},
                  {"hamiltonian", c.hamiltonian},
                  {"minimum_condition", c.minimum_condition}};

@@ -192,6 +192,7 @@ TEST(ContinuationStart, PumaFromATooLongGuess) {
   options.eps_start = 0.1;
   options.eps_end = 1e-3;
   options.final_time_guess = 1.0;
+  options.balanced_weights_start = false;  // the logs below follow one continuation
 
   options.final_time_search = 0;
   options.max_time_rise = -1.0;  // no test: T rises along the path

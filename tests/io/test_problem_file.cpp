@@ -219,6 +219,7 @@ TEST(ProblemFile, NanInfinityAndRanges) {
   expect_error(di_with(7, "solver: {final_time_search: 1.5}"), 7, "solver.final_time_search");
   expect_error(di_with(7, "solver: {max_time_rise: -0.1}"), 7, "solver.max_time_rise", ">= 0");
   expect_error(di_with(7, "solver: {max_time_rise: .nan}"), 7, "solver.max_time_rise");
+  expect_error(di_with(7, "solver: {balanced_start: 1}"), 7, "solver.balanced_start");
 }
 
 TEST(ProblemFile, UnreachableTolerance) {

@@ -61,6 +61,11 @@ struct ContinuationOptions {
   /// this share of the last T has jumped to another, worse extremal, and is retried shorter.
   /// Negative: no such test.
   double max_time_rise = 1e-4;
+  /// When the continuation with the problem's weights W fails: solve again with input-balanced
+  /// weights (input_balanced_weights, the controls' cost scaled by their effect on the rates),
+  /// then continue in the weights to W at eps_end (continue_in_weights). Skipped where the
+  /// balanced weights are W up to a factor 10 in shape.
+  bool balanced_weights_start = true;
   /// Called after every attempt (eps, T, nodes, residual); empty for quiet.
   std::function<void(const ContinuationStep&)> progress;
 };

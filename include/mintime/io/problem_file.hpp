@@ -95,6 +95,7 @@ struct ProblemSolver {
   double min_eps_factor = 0.05;
   double max_eps_factor = 0.98;
   double max_time_rise = 1e-4;  ///< share of T a continuation step may rise by, >= 0
+  bool balanced_start = true;   ///< retry with input-balanced weights when the solve fails
 };
 
 /// Limits the independent checks of a solution must meet for the run to count as a success.

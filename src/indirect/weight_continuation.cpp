@@ -1,0 +1,118 @@
+#include "mintime/indirect/weight_continuation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <sstream>
+#include <utility>
+
+#include "mintime/core/error.hpp"
+
+namespace mintime::indirect {
+
+Eigen::VectorXd input_balanced_weights(ocp::DifferentiableDynamics& dynamics,
+                                       const ocp::TimeEnergyProblem& problem) {
+  const int nu = dynamics.control_dim();
+  problem.validate(dynamics.state_dim(), nu);
+  // A free start component takes the target's value, as in the first guess.
+  Eigen::VectorXd x = problem.initial_state;
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+    if (!std::isfinite(x[i]))
+      x[i] = std::isfinite(problem.final_state[i]) ? problem.final_state[i] : 0.0;
+  Eigen::MatrixXd fu;
+  dynamics.input_matrix(x, fu);
+  const Eigen::VectorXd norms = fu.colwise().squaredNorm().transpose();
+  if (norms.size() != nu || !norms.allFinite() || !(norms.minCoeff() > 0.0)) return {};
+  const Eigen::VectorXd W = problem.weight_vector(nu);
+  const double scale = std::exp(W.array().log().mean() - norms.array().log().mean());
+  return scale * norms;
+}
+
+namespace {
+
+/// Linear extrapolation in s through the last two solutions, on the current one's mesh; the
+/// current one itself where that leaves T > 0 or finite values.
+bvp::BvpSolution secant_guess(const std::optional<std::pair<double, bvp::BvpSolution>>& previous,
+                              double s_now, const bvp::BvpSolution& now, double s_next) {
+  bvp::BvpSolution guess = now;
+  if (!previous || !(s_now > previous->first)) return guess;
+  const double r = (s_next - s_now) / (s_now - previous->first);
+  const Trajectory before = previous->second.trajectory();
+  for (std::size_t i = 0; i < now.mesh.size(); ++i)
+    guess.y.col(i) = now.y.col(i) + r * (now.y.col(i) - before.state(now.mesh[i]));
+  guess.p = now.p + r * (now.p - previous->second.p);
+  if (!(guess.p[0] > 0.0) || !guess.y.allFinite()) return now;
+  return guess;
+}
+
+}  // namespace
+
+IndirectSolution continue_in_weights(ocp::DifferentiableDynamics& dynamics,
+                                     const ocp::TimeEnergyProblem& problem,
+                                     const IndirectSolution& from,
+                                     const Eigen::VectorXd& from_weights,
+                                     const ContinuationOptions& options) {
+  const int nu = dynamics.control_dim();
+  problem.validate(dynamics.state_dim(), nu);
+  check::size("continue_in_weights from_weights", nu, from_weights.size());
+  if (!from_weights.allFinite() || !(from_weights.minCoeff() > 0.0))
+    throw InvalidArgument("continue_in_weights from_weights: expected finite values > 0");
+  if (from.bvp.mesh.size() < 2 || from.bvp.p.size() != 1)
+    throw InvalidArgument("continue_in_weights: expected a free-time PMP solution to start from");
+  const Eigen::ArrayXd log_from = from_weights.array().log(),
+                       log_to = problem.weight_vector(nu).array().log();
+  // Near a fold of the path in s the steps shrink while each success doubles them again: a step
+  // grows only after two successes in a row, and the continuation stops below kSmallestStep.
+  constexpr double kSmallestStep = 1.0 / 256.0;
+  bool last_succeeded = false;
+  IndirectSolution out = from;
+  std::optional<std::pair<double, bvp::BvpSolution>> previous;
+  double s = 0.0, step = 0.25;
+  for (int attempt = 0; attempt < options.max_steps && s < 1.0; ++attempt) {
+    const double next = std::min(1.0, s + step);
+    ocp::TimeEnergyProblem at = problem;  // at s = 1 the problem's own weights, not a rounding
+    if (next < 1.0) at.weights = ((1.0 - next) * log_from + next * log_to).exp().matrix();
+    bvp::CollocationOptions collocation = options.collocation;
+    if (next < 1.0)
+      collocation.tolerance = std::max(collocation.tolerance, options.intermediate_tolerance);
+    IndirectSolution attempt_solution = solve_from_guess(
+        dynamics, at, out.eps, secant_guess(previous, s, out.bvp, next), collocation);
+    ContinuationStep entry = attempt_solution.log.back();
+    std::ostringstream label;
+    label.precision(4);
+    label << "weights s = " << next << ": ";
+    entry.message = label.str() + entry.message;
+    out.log.push_back(entry);
+    if (options.progress) options.progress(entry);
+    if (attempt_solution.status == Status::success) {
+      previous.emplace(s, std::move(out.bvp));
+      std::vector<ContinuationStep> log = std::move(out.log);
+      out = std::move(attempt_solution);
+      out.log = std::move(log);
+      s = next;
+      if (last_succeeded) step = std::min(1.0, 2.0 * step);
+      last_succeeded = true;
+    } else {
+      step *= 0.5;
+      last_succeeded = false;
+      if (step < kSmallestStep) break;
+    }
+  }
+  std::ostringstream message;
+  message.precision(4);
+  if (s >= 1.0) {
+    out.status = Status::success;
+    message << "reached the problem's weights at eps = " << out.eps << ": T = " << out.final_time
+            << " s on " << out.bvp.mesh.size() << " nodes";
+  } else {
+    out.status = Status::not_converged;
+    message << "the continuation in the weights stalled at s = " << s
+            << " of 1 (T = " << out.final_time << " s at eps = " << out.eps
+            << "; that solution is for weights between the balanced and the problem's): "
+            << out.log.back().message;
+  }
+  out.message = message.str();
+  return out;
+}
+
+}  // namespace mintime::indirect
