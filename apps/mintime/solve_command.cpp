@@ -85,8 +85,11 @@ int run(const SolveArguments& args) {
       std::cout << outcome.message << "\n";
     } else {
       std::cout << "status " << to_string(outcome.status) << ": " << s.message << "\n";
-      if (s.eps > 0.0)
-        std::cout << "T = " << format("%.10g", s.final_time) << " s"
+      // Without a mesh nothing converged: its T is only the guess.
+      const bool solved = outcome.status == Status::success;
+      if (s.eps > 0.0 && !s.time.empty())
+        std::cout << (solved ? "T = " : "last solution found: T = ")
+                  << format("%.10g", s.final_time) << " s"
                   << (built.fixed_final_time > 0.0 ? " (given)"
                                                    : " at eps = " + format("%g", s.eps))
                   << " (" << s.time.size() << " nodes, " << format("%.3f", outcome.solve_seconds)
