@@ -1,9 +1,18 @@
 #include "almost_block_diagonal.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
 namespace mintime::bvp::detail {
+namespace {
+
+/// row -= l pivot over n entries; the rows never overlap (restrict lets the loop vectorise).
+void subtract_multiple(double* __restrict row, const double* __restrict pivot, double l, int n) {
+  for (int i = 0; i < n; ++i) row[i] -= l * pivot[i];
+}
+
+}  // namespace
 
 AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(const CollocationBlocks& b) {
   n_ = b.n;
@@ -39,20 +48,26 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(const Collocatio
     std::vector<int>& perm = permutation_[j];
     perm.resize(window_rows);
     for (int r = 0; r < window_rows; ++r) perm[r] = r;
+    // Plain loops over the rows' storage: the rows are short (2n + k), and Eigen's per-row
+    // expressions cost more in set-up than in arithmetic there.
+    double* const data = W.data();
     for (int c = 0; c < n; ++c) {
       int pivot = c;
       for (int r = c + 1; r < window_rows; ++r)
-        if (std::abs(W(r, c)) > std::abs(W(pivot, c))) pivot = r;
-      if (!(std::abs(W(pivot, c)) > 0.0)) return Outcome::singular;
+        if (std::abs(data[r * width + c]) > std::abs(data[pivot * width + c])) pivot = r;
+      double* const pivot_row = data + c * width;
       if (pivot != c) {
-        W.row(c).swap(W.row(pivot));
+        std::swap_ranges(pivot_row, pivot_row + width, data + pivot * width);
         std::swap(perm[c], perm[pivot]);
       }
-      const int rest = width - c - 1;
+      const double diagonal = pivot_row[c];
+      if (!(std::abs(diagonal) > 0.0)) return Outcome::singular;
       for (int r = c + 1; r < window_rows; ++r) {
-        const double l = W(r, c) / W(c, c);
-        W(r, c) = l;
-        if (l != 0.0) W.row(r).tail(rest) -= l * W.row(c).tail(rest);
+        double* const row = data + r * width;
+        const double l = row[c] / diagonal;
+        row[c] = l;
+        if (l == 0.0) continue;
+        subtract_multiple(row + c + 1, pivot_row + c + 1, l, width - c - 1);
       }
     }
     carry.leftCols(n) = W.bottomRows(left_).middleCols(n, n);
