@@ -520,7 +520,10 @@ bvp::BvpSolution fixed_time_from_guesses(ocp::DifferentiableDynamics& dynamics,
 /// bisects geometrically. A start that does not converge tells no side (T too short for the
 /// bounds, or so long that the minimum-energy motion strays far from the guess): T walks outwards
 /// from the guess, x2, /2, x4, /4, ..., inside the bounds; with one bound known, it first bisects
-/// between that bound and the nearest failure beyond it. 0 when nothing is left to try.
+/// between that bound and the nearest failure beyond it. With failures between the two bounds, T
+/// bisects between each bound and the failure nearest to it, the sides in turn, the too-short one
+/// first (its neighbours scale to eps just above eps_end): near a converged start Newton is most
+/// likely to converge again. 0 when nothing is left to try.
 class FinalTimeSearch {
  public:
   explicit FinalTimeSearch(double guess) : guess_(guess), tried_{guess} {}
@@ -532,19 +535,25 @@ class FinalTimeSearch {
     double above = kInf, below = 0.0;  // the nearest failures between the bounds
     for (const double T : failures_) {
       if (T > low_ && T < high_) {
-        if (low_ > 0.0) above = std::min(above, T);
-        if (std::isfinite(high_)) below = std::max(below, T);
+        above = std::min(above, T);
+        below = std::max(below, T);
       }
     }
+    // Each side's bisection point; not finite or 0 where that side has nothing to bisect.
+    const double from_low = std::sqrt(low_ * std::min(above, high_));
+    const double from_high = std::sqrt(std::max(below, low_) * high_);
+    const bool low_side = std::isfinite(from_low) && from_low > 0.0;
+    const bool high_side = std::isfinite(from_high) && from_high > 0.0;
     double T = 0.0;
-    if (low_ > 0.0 && std::isfinite(high_))  // a failure between the bounds: nothing to bisect
-      T = std::isfinite(above) ? 0.0 : std::sqrt(low_ * high_);
-    else if (low_ > 0.0 && std::isfinite(above))
-      T = std::sqrt(low_ * above);
-    else if (std::isfinite(high_) && below > 0.0)
-      T = std::sqrt(below * high_);
-    else
+    if (!low_side && !high_side) {
       T = walk();
+    } else if (low_side && high_side && from_low != from_high) {
+      const double first = low_turn_ ? from_low : from_high;
+      T = fresh(first) ? first : low_turn_ ? from_high : from_low;
+      low_turn_ = T == from_high;
+    } else {
+      T = low_side ? from_low : from_high;
+    }
     return fresh(T) ? take(T) : 0.0;
   }
 
@@ -576,6 +585,7 @@ class FinalTimeSearch {
   double guess_, low_ = 0.0, high_ = kInf;
   std::vector<double> failures_, tried_;
   int walk_ = 0;
+  bool low_turn_ = true;  // whose bisection comes next, with failures between the bounds
 };
 
 }  // namespace

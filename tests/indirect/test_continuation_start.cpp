@@ -182,6 +182,57 @@ ocp::TimeEnergyProblem puma_move() {
           {}};
 }
 
+/// The options of `mintime solve` for the PUMA 600: eps 0.1 -> 1e-3 from a 1 s guess, the quintic
+/// joint path as the second guess.
+ContinuationOptions puma_options(const ocp::TimeEnergyProblem& problem) {
+  ContinuationOptions options;
+  options.eps_start = 0.1;
+  options.eps_end = 1e-3;
+  options.final_time_guess = 1.0;
+  options.guess_path =
+      models::quintic_arm_path(puma_model(), problem.initial_state, problem.final_state);
+  return options;
+}
+
+ocp::TimeEnergyProblem puma_move_to(double q1, double q2, double q3) {
+  const double deg = std::numbers::pi / 180.0;
+  auto problem = puma_move();
+  problem.final_state.head(3) << q1 * deg, q2 * deg, q3 * deg;
+  return problem;
+}
+
+/// The distinct T of the fixed-time starts, in the order tried (a T may be tried from two guesses).
+std::vector<double> distinct_fixed_times(const IndirectSolution& s) {
+  std::vector<double> T;
+  for (const ContinuationStep& step : s.log)
+    if (step.fixed_time && (T.empty() || step.final_time != T.back())) T.push_back(step.final_time);
+  return T;
+}
+
+// (0, 0, 0) -> (-62, 5, 30) deg: the start at the 1 s guess is too long to scale, the walk's 0.5 s
+// too short (eps' = 3.3e-4), and the bisection point 0.71 s between them fails from both guesses.
+// The search goes on around that failure: between the too-short bound and it, then between it and
+// the too-long bound, in turn, every T tried once.
+TEST(ContinuationStart, PumaSearchBisectsAroundAFailureBetweenTheBounds) {
+  auto dynamics = puma_torques();
+  const auto problem = puma_move_to(-62, 5, 30);
+  ContinuationOptions options = puma_options(problem);
+  options.max_steps = 1;  // the search is what is tested
+  const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+  const std::vector<double> tried = distinct_fixed_times(s);
+  ASSERT_GE(tried.size(), 5u);
+  const double failure = std::sqrt(0.5);
+  EXPECT_EQ(tried[0], 1.0);
+  EXPECT_EQ(tried[1], 0.5);
+  EXPECT_DOUBLE_EQ(tried[2], failure);
+  EXPECT_DOUBLE_EQ(tried[3], std::sqrt(0.5 * failure));
+  EXPECT_DOUBLE_EQ(tried[4], std::sqrt(failure * 1.0));
+  for (std::size_t a = 0; a < tried.size(); ++a)
+    for (std::size_t b = 0; b < a; ++b)
+      EXPECT_GE(std::max(tried[a], tried[b]), 1.01 * std::min(tried[a], tried[b]))
+          << tried[a] << " repeats " << tried[b];
+}
+
 // The PUMA 600 under gravity with a 1 s guess: the fixed-time start at 1 s is too long to scale
 // (h0 >= 0). Solved from there without the search, the free-time problem lands on an extremal
 // along which T rises as eps falls, which no branch of minimisers does; the continuation then

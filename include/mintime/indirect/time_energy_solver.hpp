@@ -38,8 +38,8 @@ struct ContinuationOptions {
   double final_time_guess = 1.0;  ///< [s], for the first BVP
   /// Further attempts of the fixed-time start at other T when it fails at final_time_guess or,
   /// with scaled_start, cannot be scaled into a free-time solution above eps_end: T walks
-  /// outwards (x2, /2, x4, ...) and bisects between the converged starts that bound it
-  /// (docs/derivations/pmp_time_energy.md).
+  /// outwards (x2, /2, x4, ...) and bisects between the converged starts that bound it, and
+  /// between each of them and the nearest T that failed (docs/derivations/pmp_time_energy.md).
   int final_time_search = 10;
   /// Start the free-time continuation where the fixed-time start is already an exact free-time
   /// solution: eps and the costates scaled together until H = 0 (see solve_time_energy). False
