@@ -366,6 +366,9 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
   // The solution before out.bvp, for the secant predictor in log eps.
   std::optional<std::pair<double, bvp::BvpSolution>> previous;
   std::optional<bvp::SolutionDerivative> tangent;  // of out.bvp in log eps
+  // out.bvp solved at the final tolerance.
+  const bool loose = options.intermediate_tolerance > options.collocation.tolerance;
+  bool polished = !loose;
   for (int step = 0; step < options.max_steps && before_end(out.eps); ++step) {
     const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, eps);
     Eigen::MatrixXd y_guess = out.bvp.y;
@@ -407,7 +410,28 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
       out.eps = eps;
       out.final_time = s.p[0];
       factor = std::max(options.min_factor, factor * factor);
+      polished = !loose;
     } else {
+      if (!polished && !before_end(eps)) {
+        // The step to eps_end starts from a solution at the intermediate tolerance, on the coarse
+        // mesh fitted to it, and asks for the final one; where T(eps) is steep, Newton fails from
+        // there on the steps before eps_end too, and succeeds from the same solution on a finer
+        // mesh. The current solution is re-solved at the final tolerance at its own eps (it nearly
+        // solves that BVP already), and the step retried from it and its mesh.
+        polished = true;
+        const bvp::BvpSolution fine =
+            bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, out.eps), out.bvp.mesh,
+                           out.bvp.y, out.bvp.p, options.collocation);
+        out.log.push_back(step_of(out.eps, fine));
+        out.log.back().message = "at the final tolerance: " + out.log.back().message;
+        if (options.progress) options.progress(out.log.back());
+        if (out.log.back().accepted) {
+          out.bvp = fine;
+          out.final_time = fine.p[0];
+          tangent.reset();
+          continue;
+        }
+      }
       // A shorter step; where eps_end clamps it, shorter until it is a different eps at all.
       do factor = std::sqrt(factor);
       while (factor <= options.max_factor && towards_end(out.eps, factor) == eps);

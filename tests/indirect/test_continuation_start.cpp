@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -231,6 +232,29 @@ TEST(ContinuationStart, PumaSearchBisectsAroundAFailureBetweenTheBounds) {
     for (std::size_t b = 0; b < a; ++b)
       EXPECT_GE(std::max(tried[a], tried[b]), 1.01 * std::min(tried[a], tried[b]))
           << tried[a] << " repeats " << tried[b];
+}
+
+// (0, 0, 0) -> (-64, 56, -27) deg: the search ends at 0.755 s (eps' = 8.6e-4, below eps_end), and
+// T(eps) is steep on the way up (0.755 s to 0.901 s by eps_end). From the coarse mesh of a step at
+// the intermediate tolerance every later step fails; the solution re-solved at the final tolerance
+// at its own eps carries a finer mesh, from which the steps reach eps_end.
+TEST(ContinuationStart, PumaSteepRiseReachesEpsEndFromAFinerMesh) {
+  auto dynamics = puma_torques();
+  const auto problem = puma_move_to(-64, 56, -27);
+  const IndirectSolution s = solve_time_energy(dynamics, problem, puma_options(problem));
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  EXPECT_NEAR(s.final_time, 0.900614, 1e-6);
+  const auto polish = std::find_if(s.log.begin(), s.log.end(), [](const ContinuationStep& step) {
+    return step.message.starts_with("at the final tolerance");
+  });
+  ASSERT_NE(polish, s.log.end());
+  EXPECT_TRUE(polish->accepted);
+  EXPECT_LT(polish->eps, 1e-3);
+  expect_time_follows_eps(s, 1e-4);
+  const SolutionChecks checks = check_solution(dynamics, problem, s);
+  EXPECT_LT(checks.final_state_error, 1e-5);  // the open-loop integration amplifies the residual
+  EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
+  EXPECT_LT(checks.max_minimum_condition_violation, 1e-6);
 }
 
 // The PUMA 600 under gravity with a 1 s guess: the fixed-time start at 1 s is too long to scale
