@@ -28,6 +28,8 @@ mintime_test(test_indirect_pedro LABEL slow SOURCES indirect/test_pedro_arm_indi
              LIBS mintime::indirect mintime::models)
 mintime_test(test_continuation_start LABEL unit SOURCES indirect/test_continuation_start.cpp
              LIBS mintime::indirect mintime::models)
+mintime_test(test_continuation_start_slow LABEL slow
+             SOURCES indirect/slow/test_puma_continuation.cpp LIBS mintime::indirect mintime::models)
 file(GLOB models_tests CONFIGURE_DEPENDS models/test_*.cpp)
 mintime_test(test_models LABEL unit SOURCES ${models_tests} LIBS mintime::models mintime::ode)
 file(GLOB ocp_tests CONFIGURE_DEPENDS ocp/test_*.cpp)

@@ -518,25 +518,101 @@ bvp::BvpSolution fixed_time_start(ocp::DifferentiableDynamics& dynamics,
   return bvp::solve_bvp(fixed, mesh, y, Eigen::VectorXd(0), collocation);
 }
 
-/// fixed_time_start from the straight line, then from options.guess_path where that fails
-/// (Newton's region of convergence is a matter of luck from any guess); every attempt is logged
-/// in `out` (messages prefixed by `label`) and reported to options.progress.
+/// fixed_time_start from one guess (options.guess_path when use_path, else the straight line),
+/// logged in `log` (the message prefixed by `label`) and reported to options.progress.
+bvp::BvpSolution fixed_time_attempt(ocp::DifferentiableDynamics& dynamics,
+                                    const ocp::TimeEnergyProblem& problem,
+                                    const ContinuationOptions& options, double eps, double T,
+                                    bool use_path, const bvp::CollocationOptions& collocation,
+                                    const std::string& label, std::vector<ContinuationStep>& log) {
+  const bvp::BvpSolution s =
+      fixed_time_start(dynamics, problem, options, eps, T, use_path, collocation);
+  log.push_back({eps, s.status == Status::success, T, static_cast<int>(s.mesh.size()),
+                 s.max_rms_residual,
+                 label + (use_path ? " from the guess path: " : ": ") + s.message, true});
+  if (options.progress) options.progress(log.back());
+  return s;
+}
+
+/// fixed_time_attempt from the straight line, then from options.guess_path where that fails
+/// (Newton's region of convergence is a matter of luck from any guess); from_path says which
+/// guess the result comes from.
 bvp::BvpSolution fixed_time_from_guesses(ocp::DifferentiableDynamics& dynamics,
                                          const ocp::TimeEnergyProblem& problem,
                                          const ContinuationOptions& options, double eps, double T,
                                          const bvp::CollocationOptions& collocation,
-                                         const std::string& label, IndirectSolution& out) {
+                                         const std::string& label, IndirectSolution& out,
+                                         bool& from_path) {
   bvp::BvpSolution s;
   for (const bool use_path : {false, true}) {
     if (use_path && !options.guess_path) break;
-    s = fixed_time_start(dynamics, problem, options, eps, T, use_path, collocation);
-    out.log.push_back({eps, s.status == Status::success, T, static_cast<int>(s.mesh.size()),
-                       s.max_rms_residual,
-                       label + (use_path ? " from the guess path: " : ": ") + s.message, true});
-    if (options.progress) options.progress(out.log.back());
+    s = fixed_time_attempt(dynamics, problem, options, eps, T, use_path, collocation, label,
+                           out.log);
+    from_path = use_path;
     if (s.status == Status::success) break;
   }
   return s;
+}
+
+/// A fixed-time solution as the start of the free-time problem: at eps with T = the fixed time.
+struct FreeTimeStart {
+  double eps = 0.0, T = 0.0;
+  std::vector<double> mesh;
+  Eigen::MatrixXd y;
+};
+
+/// The fixed-time solution s (T, solved at eps_start) scaled into an exact free-time solution.
+/// H is constant along it, H = c + h0 (c the time weight). Scaling eps and the costates by one
+/// factor k leaves u = clamp(-sigma / eps) and the costate equations unchanged and turns H into
+/// c + k h0: with k = -c / h0 (h0 < 0) the same trajectory is an exact free-time solution at
+/// eps = k eps_start, T = the fixed time (k < 1 when that T is shorter than the optimum at
+/// eps_start). The continuation starts there instead of asking Newton to grow the costates by
+/// orders of magnitude. eps = 0 where h0 >= 0 or k is beyond 1e6: too long a T to scale.
+FreeTimeStart scaled_start(ocp::DifferentiableDynamics& dynamics,
+                           const ocp::TimeEnergyProblem& problem,
+                           const ContinuationOptions& options, double T,
+                           const bvp::BvpSolution& s) {
+  const int nx = dynamics.state_dim();
+  PmpPoint end(dynamics, problem, options.eps_start);
+  const Eigen::VectorXd x1 = s.y.col(s.y.cols() - 1).head(nx);
+  const Eigen::VectorXd lam1 = s.y.col(s.y.cols() - 1).tail(nx);
+  end.evaluate(x1, lam1);
+  const double h0 = ocp::hamiltonian(end.cost, end.law.u, lam1, end.f) - problem.time_weight;
+  const double k = -problem.time_weight / h0;
+  FreeTimeStart start{0.0, T, s.mesh, s.y};
+  if (h0 < 0.0 && k < 1e6) {
+    start.eps = k * options.eps_start;
+    start.y.bottomRows(nx) *= k;
+  }
+  return start;
+}
+
+/// The first free-time BVP from `start` (still far from its solution when the scaling does not
+/// apply), then the continuation to eps_end; the log goes on from `log`. A failure of the first
+/// BVP is reported after `failure_prefix`.
+IndirectSolution free_time_from(ocp::DifferentiableDynamics& dynamics,
+                                const ocp::TimeEnergyProblem& problem,
+                                const ContinuationOptions& options, const FreeTimeStart& start,
+                                std::vector<ContinuationStep> log,
+                                const std::string& failure_prefix = "") {
+  IndirectSolution out;
+  out.log = std::move(log);
+  const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, start.eps);
+  bvp::CollocationOptions first = collocation_at(options, start.eps == options.eps_end);
+  first.stop_without_descent = false;
+  out.bvp = bvp::solve_bvp(P, start.mesh, start.y, Eigen::VectorXd::Constant(1, start.T), first);
+  out.log.push_back(step_of(start.eps, out.bvp));
+  if (options.progress) options.progress(out.log.back());
+  out.eps = start.eps;
+  out.final_time = out.bvp.p[0];
+  if (out.log.back().accepted) return continue_time_energy(dynamics, problem, out, options);
+  out.status = failure_status(out.bvp);
+  std::ostringstream message;
+  message.precision(4);
+  message << failure_prefix << "the first free-time BVP (eps = " << start.eps
+          << ") failed: " << out.log.back().message;
+  out.message = message.str();
+  return out;
 }
 
 /// The T of the next fixed-time start. Converged starts bound it: one too short for the scaling
@@ -617,109 +693,114 @@ class FinalTimeSearch {
 IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
                                    const ocp::TimeEnergyProblem& problem,
                                    const ContinuationOptions& options) {
-  const int nx = dynamics.state_dim();
-  problem.validate(nx, dynamics.control_dim());
+  problem.validate(dynamics.state_dim(), dynamics.control_dim());
   validate_continuation(options);
   if (!(options.eps_end <= options.eps_start))
     throw InvalidArgument("ContinuationOptions: expected eps_end <= eps_start");
 
   IndirectSolution out;
   if (trivial_transfer(problem, out)) return out;
-  Eigen::VectorXd p = Eigen::VectorXd::Constant(1, options.final_time_guess);
-  double eps = options.eps_start;
-  std::vector<double> mesh;
-  Eigen::MatrixXd y;
   // The fixed-time start is searched over T (FinalTimeSearch): a T too short for the bounds has
   // no solution (the controls saturate everywhere and Newton's matrix is singular); a T too long
   // (h0 >= 0, e.g. holding an arm against gravity costs energy over time) cannot be scaled into
   // a free-time solution, and the free-time solve from it can land on an extremal that is no
   // minimiser; under gravity the minimum-energy motion of a long T also strays far from any guess.
+  // A fuel term's dead zone |sigma| <= F does not scale with the costates: no scaled start.
+  const bool scaling = options.scaled_start && !problem.has_fuel();
   FinalTimeSearch search(options.final_time_guess);
-  bool scaled_start = false;
-  struct {
-    double eps = 0.0, T = 0.0;
-    std::vector<double> mesh;
-    Eigen::MatrixXd y;
-  } below_end;
+  std::optional<FreeTimeStart> start;
+  // Scaled past eps_end, a start is a solution below it, from which the continuation could rise
+  // to eps_end: kept in case no T gives one above (rising from near bang-bang is harder).
+  std::vector<FreeTimeStart> below_end;
+  std::vector<double> straight_line;  // T whose start came from the straight line
+  bool falling = false;               // start scaled above eps_end
   for (int attempt = 0; attempt <= options.final_time_search; ++attempt) {
     const double T = attempt == 0 ? options.final_time_guess : search.next();
     if (!(T > 0.0)) break;
-    const bvp::BvpSolution start =
+    bool from_path = false;
+    const bvp::BvpSolution fixed =
         fixed_time_from_guesses(dynamics, problem, options, options.eps_start, T,
-                                collocation_at(options, false), "fixed-time start", out);
-    if (start.status != Status::success) {
+                                collocation_at(options, false), "fixed-time start", out, from_path);
+    if (fixed.status != Status::success) {
       search.failed(T);
       continue;
     }
-    mesh = start.mesh;
-    y = start.y;
-    p[0] = T;
-    // A fuel term's dead zone |sigma| <= F does not scale with the costates: no scaled start.
-    if (!options.scaled_start || problem.has_fuel()) break;
-    // H is constant along the fixed-time solution, H = c + h0 (c the time weight). Scaling eps
-    // and the costates by one factor k leaves u = clamp(-sigma / eps) and the costate equations
-    // unchanged and turns H into c + k h0: with k = -c / h0 (h0 < 0) the same trajectory is an
-    // exact free-time solution at eps = k eps_start, T = the fixed time (k < 1 when that T is
-    // shorter than the optimum at eps_start). The continuation starts there instead of asking
-    // Newton to grow the costates by orders of magnitude.
-    PmpPoint end(dynamics, problem, options.eps_start);
-    const Eigen::VectorXd x1 = y.col(y.cols() - 1).head(nx), lam1 = y.col(y.cols() - 1).tail(nx);
-    end.evaluate(x1, lam1);
-    const double h0 = ocp::hamiltonian(end.cost, end.law.u, lam1, end.f) - problem.time_weight;
-    const double k = -problem.time_weight / h0, scaled = k * options.eps_start;
-    if (h0 < 0.0 && scaled > options.eps_end && scaled < 1e6 * options.eps_start) {
-      eps = scaled;
-      y.bottomRows(nx) *= k;
-      scaled_start = true;
+    // Not scaled: solved at eps_start as it is (the last one, when none scales).
+    start = FreeTimeStart{options.eps_start, T, fixed.mesh, fixed.y};
+    if (!scaling) break;
+    if (!from_path) straight_line.push_back(T);
+    FreeTimeStart scaled = scaled_start(dynamics, problem, options, T, fixed);
+    if (scaled.eps > options.eps_end) {
+      start = std::move(scaled);
+      falling = true;
       break;
     }
-    // Scaled past eps_end, the start is a solution below it, from which the continuation could
-    // rise to eps_end: kept in case no T gives one above (rising from near bang-bang is harder).
-    if (h0 < 0.0 && scaled > 1e-6 * options.eps_end && scaled > below_end.eps) {
-      below_end = {scaled, T, start.mesh, start.y};
-      below_end.y.bottomRows(nx) *= k;
-    }
-    if (h0 < 0.0 && scaled <= options.eps_end)
+    if (scaled.eps > 0.0)
       search.too_short(T);
     else
       search.too_long(T);
+    if (scaled.eps > 1e-6 * options.eps_end) below_end.push_back(std::move(scaled));
   }
-  if (!scaled_start && below_end.eps > 0.0) {
-    eps = below_end.eps;
-    p[0] = below_end.T;
-    mesh = below_end.mesh;
-    y = below_end.y;
+  const auto closest_first = [](const FreeTimeStart& a, const FreeTimeStart& b) {
+    return a.eps > b.eps;
+  };
+  std::stable_sort(below_end.begin(), below_end.end(), closest_first);
+  if (!falling && !below_end.empty()) {
+    start = std::move(below_end.front());
+    below_end.erase(below_end.begin());
   }
-  const bool started = y.size() != 0;
-  if (!started)  // no fixed-time start converged: the free-time problem from the guess
+  if (!start) {  // no fixed-time start converged: the free-time problem from the guess
+    start = FreeTimeStart{options.eps_start, options.final_time_guess, {}, {}};
     fixed_time_start_guess(dynamics, problem, options, options.eps_start, options.final_time_guess,
-                           false, mesh, y);
-  // The first free-time step (still far from its solution when the scaling does not apply).
-  const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, eps);
-  bvp::CollocationOptions first = collocation_at(options, eps == options.eps_end);
-  first.stop_without_descent = false;
-  out.bvp = bvp::solve_bvp(P, mesh, y, p, first);
-  out.log.push_back(step_of(eps, out.bvp));
-  if (options.progress) options.progress(out.log.back());
-  out.eps = eps;
-  out.final_time = out.bvp.p[0];
-  if (!out.log.back().accepted) {
-    out.status = failure_status(out.bvp);
-    std::ostringstream message;
-    message.precision(4);
-    if (!started) {
-      message << "no fixed-time start converged, for T =";
-      double last = 0.0;
-      for (const ContinuationStep& step : out.log)
-        if (step.fixed_time && step.final_time != last) message << ' ' << (last = step.final_time);
-      message << " s (is the target reachable within the bounds? a final_time_guess near the "
-                 "expected time helps), and ";
-    }
-    message << "the first free-time BVP (eps = " << eps << ") failed: " << out.log.back().message;
-    out.message = message.str();
-    return out;
+                           false, start->mesh, start->y);
+    std::ostringstream prefix;
+    prefix.precision(4);
+    prefix << "no fixed-time start converged, for T =";
+    double last = 0.0;
+    for (const ContinuationStep& step : out.log)
+      if (step.fixed_time && step.final_time != last) prefix << ' ' << (last = step.final_time);
+    prefix << " s (is the target reachable within the bounds? a final_time_guess near the "
+              "expected time helps), and ";
+    return free_time_from(dynamics, problem, options, *start, std::move(out.log), prefix.str());
   }
-  return continue_time_energy(dynamics, problem, out, options);
+  IndirectSolution first = free_time_from(dynamics, problem, options, *start, std::move(out.log));
+  if (first.status == Status::success || !scaling) return first;
+
+  // No start converged above eps_end, or the continuation failed from the one that did (from
+  // below, a branch of extremals can fold back short of eps_end). Other extremals may reach it:
+  // the guess path at each T where the straight line converged (it often lands on another
+  // extremal there), then the starts kept below eps_end, each once, closest to eps_end first.
+  std::vector<ContinuationStep> log = std::move(first.log);
+  std::vector<FreeTimeStart> above_end;
+  if (options.guess_path) {
+    for (const double T : straight_line) {
+      const bvp::BvpSolution fixed =
+          fixed_time_attempt(dynamics, problem, options, options.eps_start, T, true,
+                             collocation_at(options, false), "another fixed-time start", log);
+      if (fixed.status != Status::success) continue;
+      FreeTimeStart scaled = scaled_start(dynamics, problem, options, T, fixed);
+      if (scaled.eps > options.eps_end)
+        above_end.push_back(std::move(scaled));
+      else if (scaled.eps > 1e-6 * options.eps_end)
+        below_end.push_back(std::move(scaled));
+    }
+  }
+  // Above eps_end the nearest first (the shortest continuation), then the nearest below it.
+  std::stable_sort(above_end.begin(), above_end.end(),
+                   [](const FreeTimeStart& a, const FreeTimeStart& b) { return a.eps < b.eps; });
+  std::stable_sort(below_end.begin(), below_end.end(), closest_first);
+  above_end.insert(above_end.end(), std::make_move_iterator(below_end.begin()),
+                   std::make_move_iterator(below_end.end()));
+  for (const FreeTimeStart& other : above_end) {
+    IndirectSolution s = free_time_from(dynamics, problem, options, other, std::move(log));
+    if (s.status == Status::success) return s;
+    log = std::move(s.log);
+  }
+  first.log = std::move(log);
+  if (!above_end.empty())
+    first.message += "; from " + std::to_string(above_end.size()) + " further start" +
+                     (above_end.size() == 1 ? "" : "s") + " the continuation failed too";
+  return first;
 }
 
 IndirectSolution solve_minimum_energy(ocp::DifferentiableDynamics& dynamics,
@@ -737,8 +818,9 @@ IndirectSolution solve_minimum_energy(ocp::DifferentiableDynamics& dynamics,
   out.fixed_time = true;
   out.eps = 1.0;  // J = int (1/2) u'Wu: the time term is a constant T
   out.final_time = final_time;
+  bool from_path = false;
   out.bvp = fixed_time_from_guesses(dynamics, problem, options, 1.0, final_time,
-                                    options.collocation, "minimum energy", out);
+                                    options.collocation, "minimum energy", out, from_path);
   out.status = out.bvp.status;
   out.message =
       out.status == Status::success

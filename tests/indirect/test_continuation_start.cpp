@@ -9,10 +9,8 @@
 
 #include "mintime/indirect/solution_checks.hpp"
 #include "mintime/indirect/time_energy_solver.hpp"
-#include "mintime/models/arm_derivatives.hpp"
-#include "mintime/models/arm_guess_path.hpp"
-#include "mintime/models/presets.hpp"
 #include "support/double_integrator_dynamics.hpp"
+#include "support/puma_problem.hpp"
 
 namespace mintime::indirect {
 namespace {
@@ -164,49 +162,23 @@ TEST(ContinuationStart, RisesToEpsEndFromAStartBelowIt) {
   }
 }
 
-models::ArmDynamics puma_model() {
-  return models::ArmDynamics(models::puma600_three_joints(), {}, models::ArmStateForm::torque);
-}
-
-ocp::DynamicsAdapter<models::ArmDerivatives> puma_torques() {
-  return ocp::DynamicsAdapter<models::ArmDerivatives>(models::ArmDerivatives(puma_model()));
-}
+using testing::puma_model;
+using testing::puma_move_to;
+using testing::puma_options;
+using testing::puma_torques;
 
 ocp::TimeEnergyProblem puma_move() {
-  const double deg = std::numbers::pi / 180.0;
-  Eigen::VectorXd target = Eigen::VectorXd::Zero(6);
-  target.head(3) << 30 * deg, -40 * deg, 60 * deg;
-  return {Eigen::VectorXd::Zero(6),
-          target,
-          Eigen::Vector3d(-300, -400, -200),
-          Eigen::Vector3d(300, 400, 200),
-          {}};
+  return puma_move_to(30, -40, 60);
 }
 
-/// The options of `mintime solve` for the PUMA 600: eps 0.1 -> 1e-3 from a 1 s guess, the quintic
-/// joint path as the second guess.
-ContinuationOptions puma_options(const ocp::TimeEnergyProblem& problem) {
-  ContinuationOptions options;
-  options.eps_start = 0.1;
-  options.eps_end = 1e-3;
-  options.final_time_guess = 1.0;
-  options.guess_path =
-      models::quintic_arm_path(puma_model(), problem.initial_state, problem.final_state);
-  return options;
-}
-
-ocp::TimeEnergyProblem puma_move_to(double q1, double q2, double q3) {
-  const double deg = std::numbers::pi / 180.0;
-  auto problem = puma_move();
-  problem.final_state.head(3) << q1 * deg, q2 * deg, q3 * deg;
-  return problem;
-}
-
-/// The distinct T of the fixed-time starts, in the order tried (a T may be tried from two guesses).
-std::vector<double> distinct_fixed_times(const IndirectSolution& s) {
+/// The distinct T of the search's fixed-time starts, in the order tried (a T may be tried from
+/// two guesses).
+std::vector<double> searched_fixed_times(const IndirectSolution& s) {
   std::vector<double> T;
   for (const ContinuationStep& step : s.log)
-    if (step.fixed_time && (T.empty() || step.final_time != T.back())) T.push_back(step.final_time);
+    if (step.fixed_time && step.message.starts_with("fixed-time start") &&
+        (T.empty() || step.final_time != T.back()))
+      T.push_back(step.final_time);
   return T;
 }
 
@@ -218,10 +190,11 @@ TEST(ContinuationStart, PumaSearchBisectsAroundAFailureBetweenTheBounds) {
   auto dynamics = puma_torques();
   const auto problem = puma_move_to(-62, 5, 30);
   ContinuationOptions options = puma_options(problem);
+  options.final_time_search = 4;
   options.max_steps = 1;  // the search is what is tested
   const IndirectSolution s = solve_time_energy(dynamics, problem, options);
-  const std::vector<double> tried = distinct_fixed_times(s);
-  ASSERT_GE(tried.size(), 5u);
+  const std::vector<double> tried = searched_fixed_times(s);
+  ASSERT_EQ(tried.size(), 5u);
   const double failure = std::sqrt(0.5);
   EXPECT_EQ(tried[0], 1.0);
   EXPECT_EQ(tried[1], 0.5);

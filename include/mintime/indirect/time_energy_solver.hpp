@@ -98,8 +98,11 @@ std::pair<bvp::RhsDerivative, bvp::BoundaryDerivative> pmp_log_eps_derivative(
 /// (T = final_time_guess) problem from states interpolated linearly and costates that make u* the
 /// control fitting that line best; its solution then starts the free-time problem, at the eps
 /// where it is one exactly when options.scaled_start (H = 1 + h0 is constant along it, and scaling
-/// eps and the costates by -1 / h0 leaves u* unchanged and makes H = 0). Returns the last accepted
-/// solution with its continuation log; status success only when eps_end was reached.
+/// eps and the costates by -1 / h0 leaves u* unchanged and makes H = 0). When the continuation
+/// fails from that start, it runs from the other starts found (and from the guess path at each T
+/// where the straight line converged) until one reaches eps_end. Returns the last accepted
+/// solution with its continuation log (of the first start, when none reaches eps_end); status
+/// success only when eps_end was reached.
 IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
                                    const ocp::TimeEnergyProblem& problem,
                                    const ContinuationOptions& options = {});
