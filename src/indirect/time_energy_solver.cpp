@@ -412,12 +412,15 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
       factor = std::max(options.min_factor, factor * factor);
       polished = !loose;
     } else {
-      if (!polished && !before_end(eps)) {
-        // The step to eps_end starts from a solution at the intermediate tolerance, on the coarse
-        // mesh fitted to it, and asks for the final one; where T(eps) is steep, Newton fails from
-        // there on the steps before eps_end too, and succeeds from the same solution on a finer
-        // mesh. The current solution is re-solved at the final tolerance at its own eps (it nearly
-        // solves that BVP already), and the step retried from it and its mesh.
+      // A shorter step; where eps_end clamps it, shorter until it is a different eps at all.
+      do factor = std::sqrt(factor);
+      while (factor <= options.max_factor && towards_end(out.eps, factor) == eps);
+      if (factor > options.max_factor) {
+        if (polished) break;
+        // Stalled from a solution at the intermediate tolerance, on the coarse mesh fitted to it:
+        // where T(eps) is steep, Newton fails from there even on short steps and succeeds from
+        // the same solution on a finer mesh. It is re-solved at the final tolerance at its own
+        // eps (it nearly solves that BVP already), and the steps start over from it.
         polished = true;
         const bvp::BvpSolution fine =
             bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, out.eps), out.bvp.mesh,
@@ -425,17 +428,12 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
         out.log.push_back(step_of(out.eps, fine));
         out.log.back().message = "at the final tolerance: " + out.log.back().message;
         if (options.progress) options.progress(out.log.back());
-        if (out.log.back().accepted) {
-          out.bvp = fine;
-          out.final_time = fine.p[0];
-          tangent.reset();
-          continue;
-        }
+        if (!out.log.back().accepted) break;
+        out.bvp = fine;
+        out.final_time = fine.p[0];
+        tangent.reset();
+        factor = options.first_factor;
       }
-      // A shorter step; where eps_end clamps it, shorter until it is a different eps at all.
-      do factor = std::sqrt(factor);
-      while (factor <= options.max_factor && towards_end(out.eps, factor) == eps);
-      if (factor > options.max_factor) break;
     }
     eps = towards_end(out.eps, factor);
   }

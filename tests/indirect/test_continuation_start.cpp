@@ -208,9 +208,9 @@ TEST(ContinuationStart, PumaSearchBisectsAroundAFailureBetweenTheBounds) {
 }
 
 // (0, 0, 0) -> (-64, 56, -27) deg: the search ends at 0.755 s (eps' = 8.6e-4, below eps_end), and
-// T(eps) is steep on the way up (0.755 s to 0.901 s by eps_end). From the coarse mesh of a step at
-// the intermediate tolerance every later step fails; the solution re-solved at the final tolerance
-// at its own eps carries a finer mesh, from which the steps reach eps_end.
+// T(eps) is steep on the way up (0.755 s to 0.901 s by eps_end). On the coarse meshes of the
+// intermediate tolerance the rise stalls at eps = 9.2e-4; that solution re-solved at the final
+// tolerance carries a finer mesh, from which the next step reaches eps_end.
 TEST(ContinuationStart, PumaSteepRiseReachesEpsEndFromAFinerMesh) {
   auto dynamics = puma_torques();
   const auto problem = puma_move_to(-64, 56, -27);

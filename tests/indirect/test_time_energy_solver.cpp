@@ -46,16 +46,11 @@ TEST(TimeEnergySolver, DoubleIntegratorApproachesTheMinimumTime) {
   ASSERT_EQ(s.status, Status::success) << s.message;
   EXPECT_NEAR(s.final_time, 2.0, 2e-3);
   EXPECT_GE(s.final_time, 2.0);
-  double previous = 1e9, previous_eps = 0.0;
+  double previous = 1e9;
   for (const auto& step : s.log) {
     if (!step.accepted) continue;
-    // A step at the eps before it re-solves that solution at the final tolerance: T moves by the
-    // discretisation error, not with eps.
-    if (step.eps != previous_eps) {
-      EXPECT_LT(step.final_time, previous + 1e-12) << "eps " << step.eps;
-    }
+    EXPECT_LT(step.final_time, previous + 1e-12) << "eps " << step.eps;
     previous = step.final_time;
-    previous_eps = step.eps;
   }
   // Bang-bang shape: saturated at the start and the end, switching near T/2.
   EXPECT_NEAR(s.controls(0, 0), 1.0, 1e-6);

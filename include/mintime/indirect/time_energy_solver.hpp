@@ -53,7 +53,9 @@ struct ContinuationOptions {
   bvp::CollocationOptions collocation{};
   /// Collocation tolerance of the steps before eps_end (never below collocation.tolerance): they
   /// only need to start the next step, and a loose tolerance keeps their meshes small. 0 solves
-  /// every step at collocation.tolerance (when each T(eps) along the way is a result).
+  /// every step at collocation.tolerance (when each T(eps) along the way is a result). Where the
+  /// continuation stalls, the solution it stalled at is re-solved at collocation.tolerance and
+  /// the steps start over from its finer mesh.
   double intermediate_tolerance = 1e-2;
   Predictor predictor = Predictor::tangent;
   /// Along a branch of local minimisers T falls as eps falls (dT/d eps = -eps dE/d eps >= 0, E
