@@ -3,15 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "mintime/indirect/solution_checks.hpp"
 #include "mintime/indirect/time_energy_solver.hpp"
-#include "mintime/models/arm_derivatives.hpp"
-#include "mintime/models/arm_guess_path.hpp"
-#include "mintime/models/presets.hpp"
 #include "support/double_integrator_dynamics.hpp"
+#include "support/puma_problem.hpp"
 
 namespace mintime::indirect {
 namespace {
@@ -163,23 +162,72 @@ TEST(ContinuationStart, RisesToEpsEndFromAStartBelowIt) {
   }
 }
 
-models::ArmDynamics puma_model() {
-  return models::ArmDynamics(models::puma600_three_joints(), {}, models::ArmStateForm::torque);
-}
-
-ocp::DynamicsAdapter<models::ArmDerivatives> puma_torques() {
-  return ocp::DynamicsAdapter<models::ArmDerivatives>(models::ArmDerivatives(puma_model()));
-}
+using testing::puma_model;
+using testing::puma_move_to;
+using testing::puma_options;
+using testing::puma_torques;
 
 ocp::TimeEnergyProblem puma_move() {
-  const double deg = std::numbers::pi / 180.0;
-  Eigen::VectorXd target = Eigen::VectorXd::Zero(6);
-  target.head(3) << 30 * deg, -40 * deg, 60 * deg;
-  return {Eigen::VectorXd::Zero(6),
-          target,
-          Eigen::Vector3d(-300, -400, -200),
-          Eigen::Vector3d(300, 400, 200),
-          {}};
+  return puma_move_to(30, -40, 60);
+}
+
+/// The distinct T of the search's fixed-time starts, in the order tried (a T may be tried from
+/// two guesses).
+std::vector<double> searched_fixed_times(const IndirectSolution& s) {
+  std::vector<double> T;
+  for (const ContinuationStep& step : s.log)
+    if (step.fixed_time && step.message.starts_with("fixed-time start") &&
+        (T.empty() || step.final_time != T.back()))
+      T.push_back(step.final_time);
+  return T;
+}
+
+// (0, 0, 0) -> (-62, 5, 30) deg: the start at the 1 s guess is too long to scale, the walk's 0.5 s
+// too short (eps' = 3.3e-4), and the bisection point 0.71 s between them fails from both guesses.
+// The search goes on around that failure: between the too-short bound and it, then between it and
+// the too-long bound, in turn, every T tried once.
+TEST(ContinuationStart, PumaSearchBisectsAroundAFailureBetweenTheBounds) {
+  auto dynamics = puma_torques();
+  const auto problem = puma_move_to(-62, 5, 30);
+  ContinuationOptions options = puma_options(problem);
+  options.final_time_search = 4;
+  options.max_steps = 1;  // the search is what is tested
+  const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+  const std::vector<double> tried = searched_fixed_times(s);
+  ASSERT_EQ(tried.size(), 5u);
+  const double failure = std::sqrt(0.5);
+  EXPECT_EQ(tried[0], 1.0);
+  EXPECT_EQ(tried[1], 0.5);
+  EXPECT_DOUBLE_EQ(tried[2], failure);
+  EXPECT_DOUBLE_EQ(tried[3], std::sqrt(0.5 * failure));
+  EXPECT_DOUBLE_EQ(tried[4], std::sqrt(failure * 1.0));
+  for (std::size_t a = 0; a < tried.size(); ++a)
+    for (std::size_t b = 0; b < a; ++b)
+      EXPECT_GE(std::max(tried[a], tried[b]), 1.01 * std::min(tried[a], tried[b]))
+          << tried[a] << " repeats " << tried[b];
+}
+
+// (0, 0, 0) -> (-64, 56, -27) deg: the search ends at 0.755 s (eps' = 8.6e-4, below eps_end), and
+// T(eps) is steep on the way up (0.755 s to 0.901 s by eps_end). On the coarse meshes of the
+// intermediate tolerance the rise stalls at eps = 9.2e-4; that solution re-solved at the final
+// tolerance carries a finer mesh, from which the next step reaches eps_end.
+TEST(ContinuationStart, PumaSteepRiseReachesEpsEndFromAFinerMesh) {
+  auto dynamics = puma_torques();
+  const auto problem = puma_move_to(-64, 56, -27);
+  const IndirectSolution s = solve_time_energy(dynamics, problem, puma_options(problem));
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  EXPECT_NEAR(s.final_time, 0.900614, 1e-6);
+  const auto polish = std::find_if(s.log.begin(), s.log.end(), [](const ContinuationStep& step) {
+    return step.message.starts_with("at the final tolerance");
+  });
+  ASSERT_NE(polish, s.log.end());
+  EXPECT_TRUE(polish->accepted);
+  EXPECT_LT(polish->eps, 1e-3);
+  expect_time_follows_eps(s, 1e-4);
+  const SolutionChecks checks = check_solution(dynamics, problem, s);
+  EXPECT_LT(checks.final_state_error, 1e-5);  // the open-loop integration amplifies the residual
+  EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
+  EXPECT_LT(checks.max_minimum_condition_violation, 1e-6);
 }
 
 // The PUMA 600 under gravity with a 1 s guess: the fixed-time start at 1 s is too long to scale

@@ -38,8 +38,8 @@ struct ContinuationOptions {
   double final_time_guess = 1.0;  ///< [s], for the first BVP
   /// Further attempts of the fixed-time start at other T when it fails at final_time_guess or,
   /// with scaled_start, cannot be scaled into a free-time solution above eps_end: T walks
-  /// outwards (x2, /2, x4, ...) and bisects between the converged starts that bound it
-  /// (docs/derivations/pmp_time_energy.md).
+  /// outwards (x2, /2, x4, ...) and bisects between the converged starts that bound it, and
+  /// between each of them and the nearest T that failed (docs/derivations/pmp_time_energy.md).
   int final_time_search = 10;
   /// Start the free-time continuation where the fixed-time start is already an exact free-time
   /// solution: eps and the costates scaled together until H = 0 (see solve_time_energy). False
@@ -53,7 +53,9 @@ struct ContinuationOptions {
   bvp::CollocationOptions collocation{};
   /// Collocation tolerance of the steps before eps_end (never below collocation.tolerance): they
   /// only need to start the next step, and a loose tolerance keeps their meshes small. 0 solves
-  /// every step at collocation.tolerance (when each T(eps) along the way is a result).
+  /// every step at collocation.tolerance (when each T(eps) along the way is a result). Where the
+  /// continuation stalls, the solution it stalled at is re-solved at collocation.tolerance and
+  /// the steps start over from its finer mesh.
   double intermediate_tolerance = 1e-2;
   Predictor predictor = Predictor::tangent;
   /// Along a branch of local minimisers T falls as eps falls (dT/d eps = -eps dE/d eps >= 0, E
@@ -103,8 +105,11 @@ std::pair<bvp::RhsDerivative, bvp::BoundaryDerivative> pmp_log_eps_derivative(
 /// (T = final_time_guess) problem from states interpolated linearly and costates that make u* the
 /// control fitting that line best; its solution then starts the free-time problem, at the eps
 /// where it is one exactly when options.scaled_start (H = 1 + h0 is constant along it, and scaling
-/// eps and the costates by -1 / h0 leaves u* unchanged and makes H = 0). Returns the last accepted
-/// solution with its continuation log; status success only when eps_end was reached.
+/// eps and the costates by -1 / h0 leaves u* unchanged and makes H = 0). When the continuation
+/// fails from that start, it runs from the other starts found (and from the guess path at each T
+/// where the straight line converged) until one reaches eps_end. Returns the last accepted
+/// solution with its continuation log (of the first start, when none reaches eps_end); status
+/// success only when eps_end was reached.
 IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
                                    const ocp::TimeEnergyProblem& problem,
                                    const ContinuationOptions& options = {});
