@@ -275,6 +275,7 @@ struct NewtonOutcome {
   bool no_descent = false;  ///< the damped step found no decrease: Newton diverges from here
   int iterations = 0;
   int factorisations = 0;
+  int chord_steps = 0;
 };
 
 /// Damped Newton with the affine-invariant test of Deuflhard, as in solve_bvp: the step from one
@@ -316,7 +317,8 @@ NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
     const double cost = step.squaredNorm();
     double alpha = 1.0;
     bool descent = false;
-    for (int trial = 0; trial <= trials && !descent; ++trial) {
+    const int tries = reuse ? 0 : trials;  // a chord step is taken whole or not at all
+    for (int trial = 0; trial <= tries && !descent; ++trial) {
       z_new = z + alpha * step;
       c.unpack(z_new, y, p);
       c.residuals(y, p, F);
@@ -324,10 +326,11 @@ NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
       descent = F.allFinite() && next.squaredNorm() < (1.0 - 2.0 * alpha * sigma) * cost;
       if (!descent) alpha *= tau;
     }
-    if (!descent && reuse) {  // the chord step failed: a fresh Jacobian at the same iterate
-      c.unpack(z, y, p);
+    if (!descent && reuse) {  // the chord step failed: a fresh Jacobian at the same iterate,
+      c.unpack(z, y, p);      // in the same iteration
       c.residuals(y, p, F);
       reuse = false;
+      --out.iterations;
       continue;
     }
     if (!descent && options.stop_without_descent) {
@@ -339,6 +342,7 @@ NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
       return out;
     }
     z = z_new;
+    if (reuse) ++out.chord_steps;
     reuse = alpha == 1.0 && next.squaredNorm() < kChordContraction * kChordContraction * cost;
   }
   if (!out.converged)
@@ -550,6 +554,7 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
     const NewtonOutcome newton_outcome = newton(c, y, p, options, matrix, F);
     s.newton_iterations += newton_outcome.iterations;
     s.jacobian_evaluations += newton_outcome.factorisations;
+    s.chord_steps += newton_outcome.chord_steps;
     s.mesh = mesh;
     s.y = y;
     s.yp = c.node_rates();
@@ -565,6 +570,7 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
     if (before_coarsening && !met) {
       before_coarsening->newton_iterations = s.newton_iterations;
       before_coarsening->jacobian_evaluations = s.jacobian_evaluations;
+      before_coarsening->chord_steps = s.chord_steps;
       before_coarsening->log = s.log;
       return *before_coarsening;
     }

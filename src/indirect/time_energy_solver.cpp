@@ -217,6 +217,7 @@ void validate_continuation(const ContinuationOptions& options) {
     throw InvalidArgument(
         "ContinuationOptions: expected 0 < min_factor <= first_factor <= max_factor < 1");
   check::positive("ContinuationOptions.final_time_guess [s]", options.final_time_guess);
+  if (options.max_steps < 1) throw InvalidArgument("ContinuationOptions.max_steps: expected >= 1");
   if (options.initial_nodes < 3)
     throw InvalidArgument("ContinuationOptions.initial_nodes: expected >= 3");
   if (options.final_time_search < 0 || options.final_time_search > 100)
@@ -837,49 +838,57 @@ IndirectSolution through_balanced_weights(ocp::DifferentiableDynamics& dynamics,
       shown.message = label + step.message;
       options.progress(shown);
     };
+  const auto labelled_steps = [&](IndirectSolution& s) {
+    for (ContinuationStep& step : s.log) step.message = label + step.message;
+  };
   ocp::TimeEnergyProblem balanced_problem = problem;
   balanced_problem.weights = balanced;
-  const std::string route = "the problem's weights failed (" + given.message +
-                            "); input-balanced weights W = " + weights_text(balanced) + ": ";
-  IndirectSolution first = solve_with_given_weights(dynamics, balanced_problem, labelled);
-  for (ContinuationStep& step : first.log) step.message = label + step.message;
+  std::ostringstream route;
+  route.precision(4);
+  route << "the problem's weights failed (" << given.message
+        << "); with input-balanced weights W = " << weights_text(balanced) << ": ";
   std::vector<ContinuationStep> log = given.log;
+  // Unless the problem's weights are reached, the answer is the first route's failure: what the
+  // other routes found is for other weights.
+  const auto failed = [&](const std::string& why) {
+    IndirectSolution out = given;
+    out.log = log;
+    out.message = route.str() + why;
+    return out;
+  };
+  IndirectSolution first = solve_with_given_weights(dynamics, balanced_problem, labelled);
+  labelled_steps(first);
   append_log(log, first, 0);
   first.log.clear();
-  if (first.status != Status::success) {
-    IndirectSolution out = given;
-    out.log = std::move(log);
-    out.message = route + first.message;
-    return out;
-  }
+  if (first.status != Status::success) return failed(first.message);
+  route << "reached eps = " << first.eps << ", then ";
   IndirectSolution out = continue_in_weights(dynamics, problem, first, balanced, options);
   append_log(log, out, 0);
-  std::string message =
-      route + "reached eps = " + std::to_string(first.eps) + ", then " + out.message;
-  if (out.status != Status::success) {
-    ContinuationOptions lower = labelled;
-    lower.eps_end = kLowerEps * options.eps_end;
-    const std::string at_lower = "; through eps = " + std::to_string(lower.eps_end) + ": ";
-    const IndirectSolution deeper = continue_time_energy(dynamics, balanced_problem, first, lower);
-    append_log(log, deeper, 0);
-    if (deeper.status != Status::success) {
-      message += at_lower + deeper.message;
-    } else {
-      IndirectSolution changed = continue_in_weights(dynamics, problem, deeper, balanced, options);
-      append_log(log, changed, deeper.log.size());
-      if (changed.status != Status::success) {
-        message += at_lower + changed.message;
-      } else {
-        changed.log.clear();
-        out = continue_time_energy(dynamics, problem, changed, options);
-        append_log(log, out, 0);
-        message = route + "reached eps = " + std::to_string(lower.eps_end) +
-                  ", changed the weights there and came back: " + out.message;
-      }
-    }
+  if (out.status == Status::success) {
+    out.log = std::move(log);
+    out.message = route.str() + out.message;
+    return out;
   }
+  ContinuationOptions lower = labelled;
+  lower.eps_end = kLowerEps * options.eps_end;
+  std::ostringstream through;
+  through.precision(4);
+  through << out.message << "; on to eps = " << lower.eps_end << " instead: ";
+  IndirectSolution deeper = continue_time_energy(dynamics, balanced_problem, first, lower);
+  labelled_steps(deeper);
+  append_log(log, deeper, 0);
+  if (deeper.status != Status::success) return failed(through.str() + deeper.message);
+  const IndirectSolution changed =
+      continue_in_weights(dynamics, problem, deeper, balanced, options);
+  append_log(log, changed, deeper.log.size());
+  if (changed.status != Status::success) return failed(through.str() + changed.message);
+  IndirectSolution from = changed;
+  from.log.clear();
+  out = continue_time_energy(dynamics, problem, from, options);
+  append_log(log, out, 0);
+  through << changed.message << ", then with them back up: " << out.message;
   out.log = std::move(log);
-  out.message = std::move(message);
+  out.message = route.str() + through.str();  // a partial result for the problem's weights
   return out;
 }
 

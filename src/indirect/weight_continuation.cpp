@@ -59,6 +59,7 @@ IndirectSolution continue_in_weights(ocp::DifferentiableDynamics& dynamics,
     throw InvalidArgument("continue_in_weights from_weights: expected finite values > 0");
   if (from.bvp.mesh.size() < 2 || from.bvp.p.size() != 1)
     throw InvalidArgument("continue_in_weights: expected a free-time PMP solution to start from");
+  if (options.max_steps < 1) throw InvalidArgument("ContinuationOptions.max_steps: expected >= 1");
   const Eigen::ArrayXd log_from = from_weights.array().log(),
                        log_to = problem.weight_vector(nu).array().log();
   // Near a fold of the path in s the steps shrink while each success doubles them again: a step
@@ -93,7 +94,7 @@ IndirectSolution continue_in_weights(ocp::DifferentiableDynamics& dynamics,
       if (last_succeeded) step = std::min(1.0, 2.0 * step);
       last_succeeded = true;
     } else {
-      step *= 0.5;
+      step = 0.5 * std::min(step, 1.0 - s);  // a step capped at s = 1 shrinks from what it was
       last_succeeded = false;
       if (step < kSmallestStep) break;
     }
@@ -108,8 +109,8 @@ IndirectSolution continue_in_weights(ocp::DifferentiableDynamics& dynamics,
     out.status = Status::not_converged;
     message << "the continuation in the weights stalled at s = " << s
             << " of 1 (T = " << out.final_time << " s at eps = " << out.eps
-            << "; that solution is for weights between the balanced and the problem's): "
-            << out.log.back().message;
+            << ", for weights between the start's and the problem's)";
+    if (!out.log.empty()) message << ": " << out.log.back().message;
   }
   out.message = message.str();
   return out;

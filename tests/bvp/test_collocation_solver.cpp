@@ -106,7 +106,8 @@ TEST(CollocationSolver, NewtonReusesTheFactorisationWhileItContractsFast) {
   const BvpSolution s = solve_bvp(testing::bratu_problem(), uniform_mesh(0.0, 1.0, 5),
                                   Mat::Zero(2, 5), Vec(0), tight);
   ASSERT_EQ(s.status, Status::success) << s.message;
-  EXPECT_LT(s.jacobian_evaluations, s.newton_iterations);
+  EXPECT_GT(s.chord_steps, 0);
+  EXPECT_EQ(s.jacobian_evaluations + s.chord_steps, s.newton_iterations);
   EXPECT_LE(s.max_rms_residual, 1e-10);
   const Trajectory tr = s.trajectory();
   EXPECT_NEAR(tr.state(0.5)[0], bratu_lower_branch(0.5), 1e-9);

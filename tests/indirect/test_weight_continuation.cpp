@@ -87,12 +87,31 @@ TEST(ContinueInWeights, ReachesTheClosedFormOfTheTargetWeights) {
   EXPECT_NEAR(start.final_time, closed_form_time(0.1, b, d, from), 1e-6);
 
   const ocp::TimeEnergyProblem target = two_channel_move(d, to);
+  options.intermediate_tolerance = 0.0;  // every step's T is then a result
   const IndirectSolution s = continue_in_weights(dynamics, target, start, from, options);
   ASSERT_EQ(s.status, Status::success) << s.message;
   EXPECT_EQ(s.eps, 0.1);
   EXPECT_NEAR(s.final_time, closed_form_time(0.1, b, d, to), 1e-6);
   EXPECT_GT(std::abs(s.final_time - start.final_time), 0.1);  // the weights matter here
   EXPECT_NE(s.log.back().message.find("weights s = 1"), std::string::npos) << s.log.back().message;
+  // Each step at W(s) = from^(1 - s) to^s, read from its log entry.
+  int steps = 0;
+  for (std::size_t k = start.log.size(); k < s.log.size(); ++k) {
+    const ContinuationStep& step = s.log[k];
+    const std::size_t at = step.message.find("weights s = ");
+    ASSERT_NE(at, std::string::npos) << step.message;
+    const double sk = std::stod(step.message.substr(at + 12));
+    const Eigen::Vector2d W = (from.array().log() * (1.0 - sk) + to.array().log() * sk).exp();
+    ASSERT_TRUE(step.accepted) << step.message;
+    EXPECT_NEAR(step.final_time, closed_form_time(0.1, b, d, W), 1e-6) << step.message;
+    ++steps;
+  }
+  EXPECT_GE(steps, 2);
+
+  options.max_steps = 1;  // one step of 1/4: the continuation stops short, and says so
+  const IndirectSolution short_of = continue_in_weights(dynamics, target, start, from, options);
+  EXPECT_EQ(short_of.status, Status::not_converged);
+  EXPECT_NE(short_of.message.find("stalled at s = 0.25"), std::string::npos) << short_of.message;
   const SolutionChecks checks = check_solution(dynamics, target, s);
   EXPECT_LT(checks.final_state_error, 1e-6);
   EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);

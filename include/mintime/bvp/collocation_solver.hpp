@@ -45,7 +45,8 @@ struct BvpSolution {
   double max_rms_residual = 0.0;
   double bc_residual = 0.0;
   int newton_iterations = 0;     ///< in total
-  int jacobian_evaluations = 0;  ///< sparse factorisations
+  int jacobian_evaluations = 0;  ///< factorisations of the Newton matrix
+  int chord_steps = 0;           ///< Newton steps taken with an earlier step's factorisation
   std::vector<BvpIterationLog> log;
 
   /// The C1 cubic solution as a Trajectory (states and rates; no controls).

@@ -4,9 +4,9 @@
 // of solve_time_energy weighs every control alike; for an arm whose light distal joints follow a
 // heavy base, int u'u dt is lowest when the light joints swing far and act as reaction wheels
 // (a 10 deg move of a 3-link arm in 1 s: the last joint swings to 75 deg), far from any guessed
-// path, and Newton does not find it. With W_j proportional to the squared norm of column j of
-// fu = df/du the energy is about the squared rate error the controls cause (int |ddq|^2 for an
-// arm), smallest near a smooth path. docs/derivations/pmp_time_energy.md.
+// path, and Newton does not find it. W_j proportional to the squared norm of column j of
+// fu = df/du (the diagonal of fu'fu, which weighs the rate error |fu u|^2 the controls cause)
+// puts the controls on the scales of their effects. docs/derivations/pmp_time_energy.md.
 
 #include "mintime/indirect/time_energy_solver.hpp"
 
