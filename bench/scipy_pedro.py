@@ -105,13 +105,14 @@ start: {{q: [0, 0], dq: [0, 0]}}
 target: {{q: [45, 60], dq: [0, 0]}}
 cost: {{type: time_energy, eps_start: 10, eps_end: 0.002}}
 solver: {{tolerance: {tolerance}, max_nodes: {max_nodes}, initial_nodes: 41, final_time_guess: 2.0{intermediate}}}
+# The comparison is at the given tolerance: no re-solve at a tighter one to meet the checks.
+checks: {{final_state_error: 1, hamiltonian: 1}}
 """)
     out = os.path.join(directory, "out")
     start = time.perf_counter()
-    # Exit 5: solved, but the self-checks' 1e-6 limits are tighter than a loose tolerance gives.
     code = subprocess.run([binary, "solve", problem, "--out", out, "--no-plots", "-q"]).returncode
     wall = time.perf_counter() - start
-    if code not in (0, 5):
+    if code != 0:
         raise SystemExit(f"mintime solve exited with {code}")
     with open(os.path.join(out, "summary.json")) as f:
         summary = json.load(f)

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <sstream>
 
 namespace mintime::solve {
 namespace {
@@ -14,6 +15,20 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 bool within(double value, double limit) {
   return std::isfinite(value) && value <= limit;
 }
+
+bool passes(const indirect::SolutionChecks& c, const io::ProblemChecks& limit) {
+  return within(c.final_state_error, limit.final_state_error) &&
+         within(c.max_abs_hamiltonian, limit.hamiltonian) &&
+         within(c.max_minimum_condition_violation, limit.minimum_condition);
+}
+
+/// Tighter collocation tolerances tried when a free-time solution misses its checks: the
+/// forward integration of the control amplifies the collocation error where the motion is
+/// unstable open-loop (an arm under gravity), so the tolerance that meets the residual can leave
+/// the final state 1e-6 away.
+constexpr double kTighterBy = 10.0;
+constexpr int kTighterTries = 2;
+constexpr double kTightestTolerance = 1e-10;
 
 }  // namespace
 
@@ -43,9 +58,45 @@ SolveOutcome solve_problem(BuiltProblem& built) {
   out.check_seconds = seconds_since(check_start);
   out.checked = true;
   const io::ProblemChecks& limit = built.check_limits;
-  out.checks_passed = within(out.checks.final_state_error, limit.final_state_error) &&
-                      within(out.checks.max_abs_hamiltonian, limit.hamiltonian) &&
-                      within(out.checks.max_minimum_condition_violation, limit.minimum_condition);
+  out.checks_passed = passes(out.checks, limit);
+  // A free-time solution that misses a check is solved again from itself at a tighter tolerance
+  // (the minimum condition holds at the nodes by construction: no tolerance changes it).
+  bvp::CollocationOptions tighter = built.options.collocation;
+  for (int attempt = 0;
+       attempt < kTighterTries && !out.checks_passed && !out.solution.fixed_time &&
+       within(out.checks.max_minimum_condition_violation, limit.minimum_condition) &&
+       tighter.tolerance / kTighterBy >= kTightestTolerance;
+       ++attempt) {
+    tighter.tolerance /= kTighterBy;
+    const auto again_start = std::chrono::steady_clock::now();
+    indirect::IndirectSolution again = indirect::solve_from_guess(
+        *built.dynamics, built.problem, out.solution.eps, out.solution.bvp, tighter);
+    out.solve_seconds += seconds_since(again_start);
+    std::vector<indirect::ContinuationStep> log = out.solution.log;
+    for (indirect::ContinuationStep& step : again.log) {
+      std::ostringstream label;
+      label << "at tolerance " << tighter.tolerance << " for the checks: ";
+      step.message = label.str() + step.message;
+      if (built.options.progress) built.options.progress(step);
+      log.push_back(step);
+    }
+    if (again.status != Status::success) {
+      out.solution.log = std::move(log);
+      break;
+    }
+    const auto recheck_start = std::chrono::steady_clock::now();
+    const indirect::SolutionChecks checks =
+        indirect::check_solution(*built.dynamics, built.problem, again);
+    out.check_seconds += seconds_since(recheck_start);
+    again.log = std::move(log);
+    std::ostringstream note;
+    note << "; solved again at tolerance " << tighter.tolerance << " to meet the checks";
+    again.message = out.solution.message + note.str();
+    out.solution = std::move(again);
+    out.checks = checks;
+    out.checks_passed = passes(checks, limit);
+    out.message = out.solution.message;
+  }
   if (!out.checks_passed) out.message += "; the solution fails its independent checks (see checks)";
   return out;
 }

@@ -406,5 +406,38 @@ TEST(SolveFiles, AFailureLeavesOnlyAFailedSummary) {
   fs::remove_all(dir);
 }
 
+// A two-link arm swinging up through the vertical under gravity: at tolerance 1e-6 the forward
+// integration of the control misses the target by 1.2e-6 (the motion is unstable open-loop), so
+// the solution is solved again from itself at 1e-7 and then passes; the same T as a solve at 1e-7
+// from the start.
+const char* const kSwingUp = R"(model:
+  dh:
+    convention: standard
+    links:
+      - {a: 0.5, mass: 3.0, com: [-0.25, 0, 0], inertia: {xx: 0, yy: 0.0625, zz: 0.0625}, effort: 40}
+      - {a: 0.4, mass: 2.0, com: [-0.2, 0, 0], inertia: {xx: 0, yy: 0.026667, zz: 0.026667}, effort: 20}
+  gravity: [0, -9.81, 0]
+  state_form: torque
+start: {q: [-90, 0]}
+target: {q: [90, 0]}
+cost: {eps_start: 0.1, eps_end: 0.001}
+)";
+
+TEST(SolveProblem, AMissedCheckIsSolvedAgainAtATighterTolerance) {
+  BuiltProblem b = build(std::string(kSwingUp) + "solver: {tolerance: 1e-6}\n");
+  const SolveOutcome o = solve_problem(b);
+  ASSERT_TRUE(o.success()) << o.message;
+  EXPECT_NE(o.message.find("solved again at tolerance 1e-07"), std::string::npos) << o.message;
+  EXPECT_NE(o.solution.log.back().message.find("for the checks"), std::string::npos);
+  EXPECT_LE(o.solution.bvp.max_rms_residual, 1e-7);
+  EXPECT_LT(o.checks.final_state_error, 1e-6);
+
+  BuiltProblem tight = build(std::string(kSwingUp) + "solver: {tolerance: 1e-7}\n");
+  const SolveOutcome direct = solve_problem(tight);
+  ASSERT_TRUE(direct.success()) << direct.message;
+  EXPECT_EQ(direct.message.find("solved again"), std::string::npos) << direct.message;
+  EXPECT_NEAR(o.solution.final_time, direct.solution.final_time, 1e-7);
+}
+
 }  // namespace
 }  // namespace mintime::solve
