@@ -1,8 +1,7 @@
 // Collocation BVP solver: cost of one solve on fixed meshes of 100 ... 10 000 nodes (Bratu's
-// problem, no refinement), reported per Newton iteration to show it grows linearly with the mesh.
+// problem, no refinement). The Newton iterations, factorisations and chord steps are the same on
+// every mesh (counters), so time proportional to nodes means cost per iteration linear in the mesh.
 #include <benchmark/benchmark.h>
-
-#include <cmath>
 
 #include "mintime/bvp/collocation_solver.hpp"
 #include "support/bvp_examples.hpp"
@@ -22,13 +21,14 @@ void BM_BratuFixedMesh(benchmark::State& state) {
   options.coarsen = false;
   options.max_nodes = nodes;
   const BvpProblem problem = mintime::testing::bratu_problem();
-  int iterations = 0;
+  BvpSolution s;
   for (auto _ : state) {
-    const BvpSolution s = solve_bvp(problem, mesh, Mat::Zero(2, nodes), Vec(0), options);
-    iterations = std::max(1, s.jacobian_evaluations);
+    s = solve_bvp(problem, mesh, Mat::Zero(2, nodes), Vec(0), options);
     benchmark::DoNotOptimize(s.y.data());
   }
-  state.counters["factorisations"] = iterations;
+  state.counters["newton_iterations"] = s.newton_iterations;
+  state.counters["factorisations"] = s.jacobian_evaluations;
+  state.counters["chord_steps"] = s.chord_steps;
   state.counters["nodes"] = nodes;
 }
 BENCHMARK(BM_BratuFixedMesh)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
