@@ -11,6 +11,7 @@
 #include "mintime/indirect/time_energy_solver.hpp"
 #include "support/double_integrator_dynamics.hpp"
 #include "support/puma_problem.hpp"
+#include "support/solution_expectations.hpp"
 
 namespace mintime::indirect {
 namespace {
@@ -224,10 +225,9 @@ TEST(ContinuationStart, PumaSteepRiseReachesEpsEndFromAFinerMesh) {
   EXPECT_TRUE(polish->accepted);
   EXPECT_LT(polish->eps, 1e-3);
   expect_time_follows_eps(s, 1e-4);
-  const SolutionChecks checks = check_solution(dynamics, problem, s);
-  EXPECT_LT(checks.final_state_error, 1e-5);  // the open-loop integration amplifies the residual
-  EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
-  EXPECT_LT(checks.max_minimum_condition_violation, 1e-6);
+  testing::expect_checks_pass(
+      dynamics, problem, s,
+      {.final_state_error = 1e-5});  // the open-loop integration amplifies the residual
 }
 
 // The PUMA 600 under gravity with a 1 s guess: the fixed-time start at 1 s is too long to scale
@@ -266,10 +266,7 @@ TEST(ContinuationStart, PumaFromATooLongGuess) {
   ASSERT_EQ(s.status, Status::success) << s.message;
   EXPECT_LT(s.final_time, 0.6);
   expect_time_follows_eps(s, 1e-7);
-  const SolutionChecks checks = check_solution(dynamics, puma_move(), s);
-  EXPECT_LT(checks.final_state_error, 1e-6);
-  EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
-  EXPECT_LT(checks.max_minimum_condition_violation, 1e-6);
+  testing::expect_checks_pass(dynamics, puma_move(), s);
 }
 
 // A large move of the PUMA 600 under gravity, (0, 0, 0) -> (86, 76, 45) deg: from the 1 s guess
@@ -291,10 +288,7 @@ TEST(ContinuationStart, PumaLargeMoveFoundByTheSearch) {
   ASSERT_EQ(s.status, Status::success) << s.message;
   EXPECT_GT(fixed_time_attempts(s).size(), 2u);
   expect_time_follows_eps(s, 1e-7);
-  const SolutionChecks checks = check_solution(dynamics, problem, s);
-  EXPECT_LT(checks.final_state_error, 1e-6);
-  EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
-  EXPECT_LT(checks.max_minimum_condition_violation, 1e-6);
+  testing::expect_checks_pass(dynamics, problem, s);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include "mintime/indirect/solution_checks.hpp"
 #include "mintime/indirect/time_energy_solver.hpp"
 #include "support/pedro_move.hpp"
+#include "support/solution_expectations.hpp"
 
 namespace mintime::indirect {
 namespace {
@@ -30,10 +31,7 @@ TEST(PedroArmIndirect, ContinuationSolutionsCheckThemselves) {
     EXPECT_LT(step.final_time, previous) << "eps " << step.eps;
     previous = step.final_time;
   }
-  const SolutionChecks checks = check_solution(dynamics, problem, s);
-  EXPECT_LT(checks.final_state_error, 1e-6);
-  EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
-  EXPECT_LT(checks.max_minimum_condition_violation, 1e-9);
+  testing::expect_checks_pass(dynamics, problem, s, {.minimum_condition = 1e-9});
   // The controls saturate somewhere (eps is small enough to press against the 12 V bound).
   EXPECT_NEAR(s.controls.cwiseAbs().maxCoeff(), 12.0, 1e-9);
 }

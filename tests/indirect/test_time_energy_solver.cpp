@@ -6,6 +6,7 @@
 #include "mintime/indirect/solution_checks.hpp"
 #include "mintime/indirect/time_energy_solver.hpp"
 #include "support/double_integrator_dynamics.hpp"
+#include "support/solution_expectations.hpp"
 
 namespace mintime::indirect {
 namespace {
@@ -70,10 +71,7 @@ TEST(TimeEnergySolver, SolutionsPassTheirChecks) {
   const auto problem = unit_move();
   const IndirectSolution s = solve_time_energy(dynamics, problem, from_eps_one(1e-2));
   ASSERT_EQ(s.status, Status::success) << s.message;
-  const SolutionChecks checks = check_solution(dynamics, problem, s);
-  EXPECT_LT(checks.final_state_error, 1e-6);
-  EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
-  EXPECT_LT(checks.max_minimum_condition_violation, 1e-12);
+  testing::expect_checks_pass(dynamics, problem, s, {.minimum_condition = 1e-12});
 }
 
 // The BVP's switching functions (the unclamped minimiser of H minus each bound) change sign exactly
@@ -295,10 +293,7 @@ TEST(TimeEnergySolver, MinimumEnergyWithBoundsAndATooShortTime) {
   ASSERT_EQ(s.status, Status::success) << s.message;
   EXPECT_NEAR(s.controls(0, 0), 1.0, 1e-9);
   EXPECT_NEAR(s.controls(0, s.controls.cols() - 1), -1.0, 1e-9);
-  const SolutionChecks checks = check_solution(dynamics, unit_move(), s);
-  EXPECT_LT(checks.final_state_error, 1e-6);
-  EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
-  EXPECT_LT(checks.max_minimum_condition_violation, 1e-12);
+  testing::expect_checks_pass(dynamics, unit_move(), s, {.minimum_condition = 1e-12});
   EXPECT_NE(solve_minimum_energy(dynamics, unit_move(), 1.5).status, Status::success);
   EXPECT_THROW(solve_minimum_energy(dynamics, unit_move(), 0.0), InvalidArgument);
   auto with_fuel = unit_move();
@@ -336,10 +331,7 @@ TEST(TimeEnergySolver, TimeFuelIsBangOffBang) {
           0.5 * (t - s.time[i - 1]) * (std::abs(s.controls(0, i)) + std::abs(s.controls(0, i - 1)));
   }
   EXPECT_NEAR(fuel, 2.0 * t1, 5e-3);
-  const SolutionChecks checks = check_solution(dynamics, problem, s);
-  EXPECT_LT(checks.final_state_error, 1e-6);
-  EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
-  EXPECT_LT(checks.max_minimum_condition_violation, 1e-9);
+  testing::expect_checks_pass(dynamics, problem, s, {.minimum_condition = 1e-9});
   problem.fuel_weights[0] = -1.0;
   EXPECT_THROW(solve_time_energy(dynamics, problem), InvalidArgument);
 }

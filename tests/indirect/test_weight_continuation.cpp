@@ -8,6 +8,7 @@
 #include "mintime/models/arm_derivatives.hpp"
 #include "mintime/models/dh.hpp"
 #include "mintime/ocp/dynamics_interface.hpp"
+#include "support/solution_expectations.hpp"
 
 namespace mintime::indirect {
 namespace {
@@ -112,10 +113,7 @@ TEST(ContinueInWeights, ReachesTheClosedFormOfTheTargetWeights) {
   const IndirectSolution short_of = continue_in_weights(dynamics, target, start, from, options);
   EXPECT_EQ(short_of.status, Status::not_converged);
   EXPECT_NE(short_of.message.find("stalled at s = 0.25"), std::string::npos) << short_of.message;
-  const SolutionChecks checks = check_solution(dynamics, target, s);
-  EXPECT_LT(checks.final_state_error, 1e-6);
-  EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
-  EXPECT_LT(checks.max_minimum_condition_violation, 1e-6);
+  testing::expect_checks_pass(dynamics, target, s);
 }
 
 TEST(ContinueInWeights, RejectsBadStarts) {
@@ -170,10 +168,7 @@ TEST(SolveTimeEnergy, ThreeLinkArmSolvesThroughBalancedWeights) {
   ASSERT_EQ(s.status, Status::success) << s.message;
   EXPECT_NE(s.message.find("input-balanced weights"), std::string::npos) << s.message;
   EXPECT_EQ(s.eps, 1e-5);
-  const SolutionChecks checks = check_solution(dynamics, move, s);  // with W = 1
-  EXPECT_LT(checks.final_state_error, 1e-5);
-  EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
-  EXPECT_LT(checks.max_minimum_condition_violation, 1e-6);
+  testing::expect_checks_pass(dynamics, move, s, {.final_state_error = 1e-5});  // with W = 1
   EXPECT_GT(saturated_time_share(move, s, 0.01), 0.5);  // near bang-bang at eps = 1e-5
   // Near the time-optimal limit the weights hardly matter: the balanced weights' own solution
   // takes about as long.

@@ -7,6 +7,7 @@
 #include "mintime/indirect/solution_checks.hpp"
 #include "mintime/indirect/time_energy_solver.hpp"
 #include "support/puma_problem.hpp"
+#include "support/solution_expectations.hpp"
 
 namespace mintime::indirect {
 namespace {
@@ -37,10 +38,7 @@ TEST(ContinuationStart, PumaFoldedRiseFallsBackToAnotherExtremal) {
     if (step->accepted && !step->fixed_time) highest = std::max(highest, step->eps);
   EXPECT_GT(highest, 8e-4);
   EXPECT_LT(highest, 9e-4);
-  const SolutionChecks checks = check_solution(dynamics, problem, s);
-  EXPECT_LT(checks.final_state_error, 1e-6);
-  EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);
-  EXPECT_LT(checks.max_minimum_condition_violation, 1e-6);
+  testing::expect_checks_pass(dynamics, problem, s);
 }
 
 }  // namespace
