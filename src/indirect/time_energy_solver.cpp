@@ -864,9 +864,12 @@ IndirectSolution through_balanced_weights(ocp::DifferentiableDynamics& dynamics,
   route << "reached eps = " << first.eps << ", then ";
   IndirectSolution out = continue_in_weights(dynamics, problem, first, balanced, options);
   append_log(log, out, 0);
+  // A success says first what it reached, then how.
+  const std::string why_balanced = "as the problem's weights failed: " + given.message;
   if (out.status == Status::success) {
     out.log = std::move(log);
-    out.message = route.str() + out.message;
+    out.message += "; started with input-balanced weights W = " + weights_text(balanced) +
+                   " and changed to the problem's at eps_end, " + why_balanced;
     return out;
   }
   ContinuationOptions lower = labelled;
@@ -886,8 +889,17 @@ IndirectSolution through_balanced_weights(ocp::DifferentiableDynamics& dynamics,
   from.log.clear();
   out = continue_time_energy(dynamics, problem, from, options);
   append_log(log, out, 0);
-  through << changed.message << ", then with them back up: " << out.message;
   out.log = std::move(log);
+  if (out.status == Status::success) {
+    std::ostringstream how;
+    how.precision(4);
+    how << "; started with input-balanced weights W = " << weights_text(balanced)
+        << ", changed to the problem's at eps = " << lower.eps_end
+        << " and rose back to eps_end with them, " << why_balanced;
+    out.message += how.str();
+    return out;
+  }
+  through << changed.message << ", then with them back up: " << out.message;
   out.message = route.str() + through.str();  // a partial result for the problem's weights
   return out;
 }
