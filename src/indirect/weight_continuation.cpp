@@ -14,13 +14,8 @@ Eigen::VectorXd input_balanced_weights(ocp::DifferentiableDynamics& dynamics,
                                        const ocp::TimeEnergyProblem& problem) {
   const int nu = dynamics.control_dim();
   problem.validate(dynamics.state_dim(), nu);
-  // A free start component takes the target's value, as in the first guess.
-  Eigen::VectorXd x = problem.initial_state;
-  for (Eigen::Index i = 0; i < x.size(); ++i)
-    if (!std::isfinite(x[i]))
-      x[i] = std::isfinite(problem.final_state[i]) ? problem.final_state[i] : 0.0;
-  Eigen::MatrixXd fu;
-  dynamics.input_matrix(x, fu);
+  Eigen::MatrixXd fu;  // states are finite (validate): a free component holds a guess value
+  dynamics.input_matrix(problem.initial_state, fu);
   const Eigen::VectorXd norms = fu.colwise().squaredNorm().transpose();
   if (norms.size() != nu || !norms.allFinite() || !(norms.minCoeff() > 0.0)) return {};
   const Eigen::VectorXd W = problem.weight_vector(nu);

@@ -136,8 +136,6 @@ Eigen::VectorXd to_si(const io::ProblemFile& f, const models::SerialChain& chain
   return v;
 }
 
-/// The state (q, dq[, i or ddq]) of a start or target section. Unset rates are zero; unset currents
-/// hold the arm still against gravity, i = g(q) / (N Kt).
 /// Components written `free` (NaN from the parser) become free at their end, with the other end's
 /// value (0 when free at both) as the value that shapes the first guess.
 void mark_free_components(ocp::TimeEnergyProblem& problem) {
@@ -155,6 +153,8 @@ void mark_free_components(ocp::TimeEnergyProblem& problem) {
   }
 }
 
+/// The state (q, dq[, i or ddq]) of a start or target section. Unset rates are zero; unset currents
+/// hold the arm still against gravity, i = g(q) / (N Kt).
 Eigen::VectorXd arm_state(const io::ProblemFile& f, const io::ProblemBoundary& b,
                           const std::string& section, const Arm& arm, ArmStateForm form) {
   const int n = arm.chain.dof();

@@ -30,6 +30,44 @@ constexpr double kTighterBy = 10.0;
 constexpr int kTighterTries = 2;
 constexpr double kTightestTolerance = 1e-10;
 
+/// The independent checks of out.solution against built.check_limits, timed.
+void check(BuiltProblem& built, SolveOutcome& out) {
+  const auto start = std::chrono::steady_clock::now();
+  out.checks = indirect::check_solution(*built.dynamics, built.problem, out.solution);
+  out.check_seconds += seconds_since(start);
+  out.checked = true;
+  out.checks_passed = passes(out.checks, built.check_limits);
+}
+
+/// Solves out.solution again from itself at `tolerance`, its log steps labelled and reported.
+/// On success it replaces out.solution; otherwise only its log grows. False when it failed.
+bool solve_again(BuiltProblem& built, SolveOutcome& out, double tolerance) {
+  bvp::CollocationOptions collocation = built.options.collocation;
+  collocation.tolerance = tolerance;
+  const auto start = std::chrono::steady_clock::now();
+  indirect::IndirectSolution again = indirect::solve_from_guess(
+      *built.dynamics, built.problem, out.solution.eps, out.solution.bvp, collocation);
+  out.solve_seconds += seconds_since(start);
+  std::ostringstream label;
+  label << "at tolerance " << tolerance << " for the checks: ";
+  for (indirect::ContinuationStep& step : again.log) {
+    step.message = label.str() + step.message;
+    if (built.options.progress) built.options.progress(step);
+  }
+  std::vector<indirect::ContinuationStep>& log = out.solution.log;
+  if (again.status != Status::success) {
+    log.insert(log.end(), again.log.begin(), again.log.end());
+    return false;
+  }
+  again.log.insert(again.log.begin(), log.begin(), log.end());
+  std::ostringstream note;
+  note << "; solved again at tolerance " << tolerance << " to meet the checks";
+  again.message = out.solution.message + note.str();
+  out.solution = std::move(again);
+  out.message = out.solution.message;
+  return true;
+}
+
 }  // namespace
 
 SolveOutcome solve_problem(BuiltProblem& built) {
@@ -53,49 +91,19 @@ SolveOutcome solve_problem(BuiltProblem& built) {
   out.message = out.solution.message;
   if (out.status != Status::success || out.solution.bvp.mesh.size() < 2) return out;
 
-  const auto check_start = std::chrono::steady_clock::now();
-  out.checks = indirect::check_solution(*built.dynamics, built.problem, out.solution);
-  out.check_seconds = seconds_since(check_start);
-  out.checked = true;
-  const io::ProblemChecks& limit = built.check_limits;
-  out.checks_passed = passes(out.checks, limit);
+  check(built, out);
   // A free-time solution that misses a check is solved again from itself at a tighter tolerance
   // (the minimum condition holds at the nodes by construction: no tolerance changes it).
-  bvp::CollocationOptions tighter = built.options.collocation;
+  const io::ProblemChecks& limit = built.check_limits;
+  double tolerance = built.options.collocation.tolerance;
   for (int attempt = 0;
        attempt < kTighterTries && !out.checks_passed && !out.solution.fixed_time &&
        within(out.checks.max_minimum_condition_violation, limit.minimum_condition) &&
-       tighter.tolerance / kTighterBy >= kTightestTolerance;
+       tolerance / kTighterBy >= kTightestTolerance;
        ++attempt) {
-    tighter.tolerance /= kTighterBy;
-    const auto again_start = std::chrono::steady_clock::now();
-    indirect::IndirectSolution again = indirect::solve_from_guess(
-        *built.dynamics, built.problem, out.solution.eps, out.solution.bvp, tighter);
-    out.solve_seconds += seconds_since(again_start);
-    std::vector<indirect::ContinuationStep> log = out.solution.log;
-    for (indirect::ContinuationStep& step : again.log) {
-      std::ostringstream label;
-      label << "at tolerance " << tighter.tolerance << " for the checks: ";
-      step.message = label.str() + step.message;
-      if (built.options.progress) built.options.progress(step);
-      log.push_back(step);
-    }
-    if (again.status != Status::success) {
-      out.solution.log = std::move(log);
-      break;
-    }
-    const auto recheck_start = std::chrono::steady_clock::now();
-    const indirect::SolutionChecks checks =
-        indirect::check_solution(*built.dynamics, built.problem, again);
-    out.check_seconds += seconds_since(recheck_start);
-    again.log = std::move(log);
-    std::ostringstream note;
-    note << "; solved again at tolerance " << tighter.tolerance << " to meet the checks";
-    again.message = out.solution.message + note.str();
-    out.solution = std::move(again);
-    out.checks = checks;
-    out.checks_passed = passes(checks, limit);
-    out.message = out.solution.message;
+    tolerance /= kTighterBy;
+    if (!solve_again(built, out, tolerance)) break;
+    check(built, out);
   }
   if (!out.checks_passed) out.message += "; the solution fails its independent checks (see checks)";
   return out;
