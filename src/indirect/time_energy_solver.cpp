@@ -206,6 +206,12 @@ std::pair<bvp::RhsDerivative, bvp::BoundaryDerivative> pmp_log_eps_derivative(
   return {rhs, bc};
 }
 
+void ContinuationOptions::record(std::vector<ContinuationStep>& log, ContinuationStep step) const {
+  step.message = step_label + step.message;
+  log.push_back(std::move(step));
+  if (progress) progress(log.back());
+}
+
 namespace {
 
 void validate_continuation(const ContinuationOptions& options) {
@@ -395,17 +401,17 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
     }
     const bvp::BvpSolution s = bvp::solve_bvp(P, out.bvp.mesh, y_guess, p_guess,
                                               collocation_at(options, !before_end(eps)));
-    out.log.push_back(step_of(eps, s));
-    if (out.log.back().accepted && options.max_time_rise >= 0.0 &&
+    ContinuationStep attempt = step_of(eps, s);
+    if (attempt.accepted && options.max_time_rise >= 0.0 &&
         (rising ? s.p[0] < out.final_time * (1.0 - options.max_time_rise)
                 : s.p[0] > out.final_time * (1.0 + options.max_time_rise))) {
-      out.log.back().accepted = false;
-      out.log.back().message += std::string("; rejected: T ") + (rising ? "fell" : "rose") +
-                                " from " + std::to_string(out.final_time) + " s as eps " +
-                                (rising ? "rose" : "fell") + " (another extremal)";
+      attempt.accepted = false;
+      attempt.message += std::string("; rejected: T ") + (rising ? "fell" : "rose") + " from " +
+                         std::to_string(out.final_time) + " s as eps " +
+                         (rising ? "rose" : "fell") + " (another extremal)";
     }
-    if (options.progress) options.progress(out.log.back());
-    if (out.log.back().accepted) {
+    options.record(out.log, attempt);
+    if (attempt.accepted) {
       previous.emplace(out.eps, std::move(out.bvp));
       tangent.reset();
       out.bvp = s;
@@ -427,10 +433,10 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
         const bvp::BvpSolution fine =
             bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, out.eps), out.bvp.mesh,
                            out.bvp.y, out.bvp.p, options.collocation);
-        out.log.push_back(step_of(out.eps, fine));
-        out.log.back().message = "at the final tolerance: " + out.log.back().message;
-        if (options.progress) options.progress(out.log.back());
-        if (!out.log.back().accepted) break;
+        ContinuationStep resolved = step_of(out.eps, fine);
+        resolved.message = "at the final tolerance: " + resolved.message;
+        options.record(out.log, resolved);
+        if (!resolved.accepted) break;
         out.bvp = fine;
         out.final_time = fine.p[0];
         tangent.reset();
@@ -527,10 +533,9 @@ bvp::BvpSolution fixed_time_attempt(ocp::DifferentiableDynamics& dynamics,
                                     const std::string& label, std::vector<ContinuationStep>& log) {
   const bvp::BvpSolution s =
       fixed_time_start(dynamics, problem, options, eps, T, use_path, collocation);
-  log.push_back({eps, s.status == Status::success, T, static_cast<int>(s.mesh.size()),
-                 s.max_rms_residual,
-                 label + (use_path ? " from the guess path: " : ": ") + s.message, true});
-  if (options.progress) options.progress(log.back());
+  options.record(log, {eps, s.status == Status::success, T, static_cast<int>(s.mesh.size()),
+                       s.max_rms_residual,
+                       label + (use_path ? " from the guess path: " : ": ") + s.message, true});
   return s;
 }
 
@@ -601,8 +606,7 @@ IndirectSolution free_time_from(ocp::DifferentiableDynamics& dynamics,
   bvp::CollocationOptions first = collocation_at(options, start.eps == options.eps_end);
   first.stop_without_descent = false;
   out.bvp = bvp::solve_bvp(P, start.mesh, start.y, Eigen::VectorXd::Constant(1, start.T), first);
-  out.log.push_back(step_of(start.eps, out.bvp));
-  if (options.progress) options.progress(out.log.back());
+  options.record(out.log, step_of(start.eps, out.bvp));
   out.eps = start.eps;
   out.final_time = out.bvp.p[0];
   if (out.log.back().accepted) return continue_time_energy(dynamics, problem, out, options);
@@ -830,17 +834,8 @@ IndirectSolution through_balanced_weights(ocp::DifferentiableDynamics& dynamics,
                                           const Eigen::VectorXd& balanced,
                                           const IndirectSolution& given) {
   constexpr double kLowerEps = 1e-2;
-  const std::string label = "balanced weights: ";
   ContinuationOptions labelled = options;
-  if (options.progress)
-    labelled.progress = [&](const ContinuationStep& step) {
-      ContinuationStep shown = step;
-      shown.message = label + step.message;
-      options.progress(shown);
-    };
-  const auto labelled_steps = [&](IndirectSolution& s) {
-    for (ContinuationStep& step : s.log) step.message = label + step.message;
-  };
+  labelled.step_label = options.step_label + "balanced weights: ";
   ocp::TimeEnergyProblem balanced_problem = problem;
   balanced_problem.weights = balanced;
   std::ostringstream route;
@@ -857,7 +852,6 @@ IndirectSolution through_balanced_weights(ocp::DifferentiableDynamics& dynamics,
     return out;
   };
   IndirectSolution first = solve_with_given_weights(dynamics, balanced_problem, labelled);
-  labelled_steps(first);
   append_log(log, first, 0);
   first.log.clear();
   if (first.status != Status::success) return failed(first.message);
@@ -877,8 +871,7 @@ IndirectSolution through_balanced_weights(ocp::DifferentiableDynamics& dynamics,
   std::ostringstream through;
   through.precision(4);
   through << out.message << "; on to eps = " << lower.eps_end << " instead: ";
-  IndirectSolution deeper = continue_time_energy(dynamics, balanced_problem, first, lower);
-  labelled_steps(deeper);
+  const IndirectSolution deeper = continue_time_energy(dynamics, balanced_problem, first, lower);
   append_log(log, deeper, 0);
   if (deeper.status != Status::success) return failed(through.str() + deeper.message);
   const IndirectSolution changed =

@@ -78,8 +78,7 @@ IndirectSolution continue_in_weights(ocp::DifferentiableDynamics& dynamics,
     label.precision(4);
     label << "weights s = " << next << ": ";
     entry.message = label.str() + entry.message;
-    out.log.push_back(entry);
-    if (options.progress) options.progress(entry);
+    options.record(out.log, std::move(entry));
     if (attempt_solution.status == Status::success) {
       previous.emplace(s, std::move(out.bvp));
       std::vector<ContinuationStep> log = std::move(out.log);

@@ -70,6 +70,12 @@ struct ContinuationOptions {
   bool balanced_weights_start = true;
   /// Called after every attempt (eps, T, nodes, residual); empty for quiet.
   std::function<void(const ContinuationStep&)> progress;
+  /// Put before the message of every step logged and reported under these options (which route
+  /// of the solver the step belongs to); empty for none.
+  std::string step_label;
+
+  /// Appends `step` to `log`, its message after step_label, and reports it to progress.
+  void record(std::vector<ContinuationStep>& log, ContinuationStep step) const;
 };
 
 struct IndirectSolution {
