@@ -33,7 +33,46 @@ Trajectory BvpSolution::trajectory() const {
   return out;
 }
 
+namespace detail {
+
+/// What solution_derivative needs of a converged solve's last Newton matrix.
+class Linearisation {
+ public:
+  std::vector<double> mesh;
+  Eigen::MatrixXd y_mid;              // the midpoints' y at the solution
+  std::vector<Eigen::MatrixXd> Jmid;  // rhs Jacobians at the midpoints, where J was factorised
+  AlmostBlockDiagonalLu lu;           // J (not for concurrent solves: it has scratch space)
+};
+
+}  // namespace detail
+
 namespace {
+
+/// d F / d lambda of the collocation equations for a scalar lambda the rhs and boundary
+/// conditions depend on: g = df/dlambda at fixed (y, p) enters each interval directly and through
+/// y_mid (whose rhs Jacobians are Jmid).
+void collocation_parameter_derivative(const std::vector<double>& t, const Eigen::MatrixXd& y,
+                                      const Eigen::VectorXd& p, const Eigen::MatrixXd& y_mid,
+                                      const std::vector<Eigen::MatrixXd>& Jmid,
+                                      const RhsDerivative& g,
+                                      const BoundaryDerivative& bc_derivative,
+                                      Eigen::VectorXd& dF) {
+  const int n = static_cast<int>(y.rows()), m = static_cast<int>(t.size());
+  const int k = static_cast<int>(p.size());
+  dF.resize(n * m + k);
+  Eigen::MatrixXd G(n, m);
+  for (int i = 0; i < m; ++i) g(t[i], y.col(i), p, G.col(i));
+  Eigen::VectorXd g_mid(n);
+  for (int i = 0; i + 1 < m; ++i) {
+    const double h = t[i + 1] - t[i];
+    g(t[i] + 0.5 * h, y_mid.col(i), p, g_mid);
+    g_mid.noalias() += Jmid[i] * (-h / 8.0 * (G.col(i + 1) - G.col(i)));
+    dF.segment(i * n, n) = -h / 6.0 * (G.col(i) + 4.0 * g_mid + G.col(i + 1));
+  }
+  Eigen::VectorXd bc(n + k);
+  bc_derivative(y.col(0), y.col(m - 1), p, bc);
+  dF.tail(n + k) = bc;
+}
 
 using Sparse = Eigen::SparseMatrix<double>;
 
@@ -129,25 +168,22 @@ class Collocation {
     return blocks;
   }
 
-  /// d F / d lambda for a scalar lambda the rhs and boundary conditions depend on, at the point of
-  /// the last residuals() and jacobian() calls: g = df/dlambda at fixed (y, p) enters each
-  /// interval directly and through y_mid.
+  /// d F / d lambda at the point of the last residuals() and jacobian() calls.
   void parameter_derivative(const Eigen::MatrixXd& y, const Eigen::VectorXd& p,
                             const RhsDerivative& g, const BoundaryDerivative& bc_derivative,
-                            Eigen::VectorXd& dF) {
-    dF.resize(unknowns());
-    Eigen::MatrixXd G(n, m);
-    for (int i = 0; i < m; ++i) g(t[i], y.col(i), p, G.col(i));
-    Eigen::VectorXd g_mid(n);
-    for (int i = 0; i + 1 < m; ++i) {
-      const double h = t[i + 1] - t[i];
-      g(t[i] + 0.5 * h, y_mid.col(i), p, g_mid);
-      g_mid.noalias() += Jmid[i] * (-h / 8.0 * (G.col(i + 1) - G.col(i)));
-      dF.segment(i * n, n) = -h / 6.0 * (G.col(i) + 4.0 * g_mid + G.col(i + 1));
-    }
-    Eigen::VectorXd bc(n + k);
-    bc_derivative(y.col(0), y.col(m - 1), p, bc);
-    dF.tail(n + k) = bc;
+                            Eigen::VectorXd& dF) const {
+    collocation_parameter_derivative(t, y, p, y_mid, Jmid, g, bc_derivative, dF);
+  }
+
+  /// The midpoints' values and Jacobians with a factorisation of the Newton matrix they belong to,
+  /// moved out: the solve is over.
+  std::shared_ptr<const detail::Linearisation> release(detail::AlmostBlockDiagonalLu lu) {
+    auto out = std::make_shared<detail::Linearisation>();
+    out->mesh = t;
+    out->y_mid = std::move(y_mid);
+    out->Jmid = std::move(Jmid);
+    out->lu = std::move(lu);
+    return out;
   }
 
   /// jacobian()'s blocks as one sparse matrix. Every entry of every block is stored, zero or not,
@@ -254,6 +290,12 @@ class NewtonMatrix {
     }
     sparse_lu_.factorize(J);
     return sparse_lu_.info() == Eigen::Success;
+  }
+
+  /// The block LU's factorisation (the last one) taken out, when the block LU was used.
+  std::optional<detail::AlmostBlockDiagonalLu> take_block_lu() {
+    if (!structured_) return std::nullopt;
+    return std::move(blocks_lu_);
   }
 
   void solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
@@ -618,6 +660,8 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
       }
       s.status = Status::success;
       s.message = converged_message(s);
+      if (options.keep_linearisation && newton_outcome.factorisations > 0)
+        if (auto lu = matrix.take_block_lu()) s.linearisation = c.release(std::move(*lu));
       return s;
     }
     if (!(s.max_rms_residual > options.tolerance)) {  // residual fine, boundary conditions not met
@@ -682,12 +726,19 @@ SolutionDerivative solution_derivative(const BvpProblem& problem, const BvpSolut
   SolutionDerivative out;
   Collocation c(problem, mesh);
   Eigen::VectorXd F, dF, dz;
-  c.residuals(solution.y, solution.p, F);
-  NewtonMatrix matrix;
-  if (!matrix.factorize(c, solution.y, solution.p)) return out;
-  // After jacobian(), which left the midpoints' Jacobians.
-  c.parameter_derivative(solution.y, solution.p, rhs_derivative, boundary_derivative, dF);
-  matrix.solve(-dF, dz);
+  const detail::Linearisation* kept = solution.linearisation.get();
+  if (kept && kept->mesh == mesh && kept->y_mid.rows() == problem.state_dim) {
+    collocation_parameter_derivative(mesh, solution.y, solution.p, kept->y_mid, kept->Jmid,
+                                     rhs_derivative, boundary_derivative, dF);
+    kept->lu.solve(-dF, dz);
+  } else {
+    c.residuals(solution.y, solution.p, F);
+    NewtonMatrix matrix;
+    if (!matrix.factorize(c, solution.y, solution.p)) return out;
+    // After jacobian(), which left the midpoints' Jacobians.
+    c.parameter_derivative(solution.y, solution.p, rhs_derivative, boundary_derivative, dF);
+    matrix.solve(-dF, dz);
+  }
   if (!dz.allFinite()) return out;
   c.unpack(dz, out.dy, out.dp);
   out.status = Status::success;

@@ -386,6 +386,7 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
         const auto [rhs, bc] = pmp_log_eps_derivative(dynamics, problem, out.eps);
         tangent = bvp::solution_derivative(pmp_boundary_value_problem(dynamics, problem, out.eps),
                                            out.bvp, rhs, bc);
+        out.bvp.linearisation.reset();
       }
       if (tangent->status == Status::success) {
         const double step_log = std::log(eps / out.eps);
@@ -399,8 +400,10 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
     } else if (previous) {
       secant_predictor(*previous, out.eps, out.bvp, eps, y_guess, p_guess);
     }
-    const bvp::BvpSolution s = bvp::solve_bvp(P, out.bvp.mesh, y_guess, p_guess,
-                                              collocation_at(options, !before_end(eps)));
+    // An accepted step's last Newton matrix gives the next tangent without a new Jacobian.
+    bvp::CollocationOptions collocation = collocation_at(options, !before_end(eps));
+    collocation.keep_linearisation = options.predictor == Predictor::tangent;
+    bvp::BvpSolution s = bvp::solve_bvp(P, out.bvp.mesh, y_guess, p_guess, collocation);
     ContinuationStep attempt = step_of(eps, s);
     if (attempt.accepted && options.max_time_rise >= 0.0 &&
         (rising ? s.p[0] < out.final_time * (1.0 - options.max_time_rise)
@@ -414,9 +417,9 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
     if (attempt.accepted) {
       previous.emplace(out.eps, std::move(out.bvp));
       tangent.reset();
-      out.bvp = s;
+      out.bvp = std::move(s);
       out.eps = eps;
-      out.final_time = s.p[0];
+      out.final_time = out.bvp.p[0];
       factor = std::max(options.min_factor, factor * factor);
       polished = !loose;
     } else {
@@ -445,6 +448,7 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
     }
     eps = towards_end(out.eps, factor);
   }
+  out.bvp.linearisation.reset();
   fill_from_bvp(dynamics, problem, out);
   const int m = static_cast<int>(out.bvp.mesh.size());
   std::ostringstream message;

@@ -297,25 +297,32 @@ TEST(CollocationSolver, NodesAtSwitchingsReplaceRepeatedHalving) {
             << nearest << "\n";
 }
 
-// y'' + lambda exp(y) = 0 (Bratu with a parameter): the derivative of the solution in lambda equals
-// central differences of two solves on the same mesh.
-TEST(CollocationSolver, SolutionDerivativeEqualsDifferencesOfSolves) {
-  const auto bratu = [](double lambda) {
-    BvpProblem P = testing::bratu_problem();
-    P.rhs = [lambda](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Vec> f) {
-      f << y[1], -lambda * std::exp(y[0]);
-    };
-    P.rhs_jacobian = [lambda](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Mat> J,
-                              Eigen::Ref<Mat>) { J << 0, 1, -lambda * std::exp(y[0]), 0; };
-    return P;
+// y'' + lambda exp(y) = 0: Bratu with a parameter.
+BvpProblem bratu(double lambda) {
+  BvpProblem P = testing::bratu_problem();
+  P.rhs = [lambda](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Vec> f) {
+    f << y[1], -lambda * std::exp(y[0]);
   };
-  const auto mesh = uniform_mesh(0.0, 1.0, 21);
-  const BvpSolution s = solve_bvp(bratu(1.0), mesh, Mat::Zero(2, 21), Vec(0));
-  ASSERT_EQ(s.status, Status::success) << s.message;
-  const SolutionDerivative d = solution_derivative(
+  P.rhs_jacobian = [lambda](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Mat> J,
+                            Eigen::Ref<Mat>) { J << 0, 1, -lambda * std::exp(y[0]), 0; };
+  return P;
+}
+
+SolutionDerivative bratu_derivative(const BvpSolution& s) {
+  return solution_derivative(
       bratu(1.0), s,
       [](double, ConstVectorRef y, ConstVectorRef, Eigen::Ref<Vec> g) { g << 0, -std::exp(y[0]); },
       [](ConstVectorRef, ConstVectorRef, ConstVectorRef, Eigen::Ref<Vec> r) { r.setZero(); });
+}
+
+// The derivative of Bratu's solution in lambda equals central differences of two solves on the
+// same mesh.
+TEST(CollocationSolver, SolutionDerivativeEqualsDifferencesOfSolves) {
+  const auto mesh = uniform_mesh(0.0, 1.0, 21);
+  const BvpSolution s = solve_bvp(bratu(1.0), mesh, Mat::Zero(2, 21), Vec(0));
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  EXPECT_FALSE(s.linearisation);  // not asked for
+  const SolutionDerivative d = bratu_derivative(s);
   ASSERT_EQ(d.status, Status::success);
   CollocationOptions fixed_mesh;
   fixed_mesh.max_mesh_iterations = 1;
@@ -330,6 +337,51 @@ TEST(CollocationSolver, SolutionDerivativeEqualsDifferencesOfSolves) {
   const Mat differences = (up.y - down.y) / (2.0 * delta);
   EXPECT_GT(d.dy.cwiseAbs().maxCoeff(), 0.01);
   EXPECT_LT((d.dy - differences).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+// With keep_linearisation the derivative comes from the last Newton matrix, factorised at an
+// iterate a few Newton steps before the solution (chord steps followed): here within 2 % of a
+// fresh Jacobian's, and as a predictor within a small factor of the exact tangent.
+TEST(CollocationSolver, KeptLinearisationGivesTheSolutionDerivative) {
+  const auto mesh = uniform_mesh(0.0, 1.0, 21);
+  CollocationOptions keep;
+  keep.keep_linearisation = true;
+  const BvpSolution s = solve_bvp(bratu(1.0), mesh, Mat::Zero(2, 21), Vec(0), keep);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  ASSERT_TRUE(s.linearisation);
+  BvpSolution fresh = s;
+  fresh.linearisation.reset();
+  const SolutionDerivative kept = bratu_derivative(s), exact = bratu_derivative(fresh);
+  ASSERT_EQ(kept.status, Status::success);
+  ASSERT_EQ(exact.status, Status::success);
+  const double scale = exact.dy.cwiseAbs().maxCoeff();
+  const double gap = (kept.dy - exact.dy).cwiseAbs().maxCoeff();
+  EXPECT_GT(scale, 0.01);
+  EXPECT_LT(gap, 2e-2 * scale);
+  // As a predictor for lambda = 1.1: far better than none, close to the exact tangent.
+  CollocationOptions fixed_mesh;
+  fixed_mesh.max_mesh_iterations = 1;
+  fixed_mesh.coarsen = false;
+  fixed_mesh.tolerance = 1e-10;
+  const BvpSolution next = solve_bvp(bratu(1.1), s.mesh, s.y, Vec(0), fixed_mesh);
+  ASSERT_EQ(next.mesh.size(), s.mesh.size());
+  const auto miss = [&](const Mat& dy) { return (s.y + 0.1 * dy - next.y).cwiseAbs().maxCoeff(); };
+  const double none = miss(Mat::Zero(2, 21)), with_kept = miss(kept.dy),
+               with_exact = miss(exact.dy);
+  EXPECT_LT(with_kept, 0.1 * none);
+  EXPECT_LT(with_kept, 3.0 * with_exact);
+  std::cout << "kept vs fresh Jacobian: |d dy| " << gap << " of " << scale
+            << "; predictor miss at lambda 1.1: " << with_kept << " (exact tangent " << with_exact
+            << ", none " << none << ")\n";
+
+  // A failed solve keeps nothing.
+  CollocationOptions one_pass = keep;
+  one_pass.max_mesh_iterations = 1;
+  one_pass.tolerance = 1e-10;
+  const BvpSolution failed =
+      solve_bvp(bratu(1.0), uniform_mesh(0.0, 1.0, 5), Mat::Zero(2, 5), Vec(0), one_pass);
+  ASSERT_NE(failed.status, Status::success);
+  EXPECT_FALSE(failed.linearisation);
 }
 
 TEST(CollocationSolver, RejectsBadInput) {

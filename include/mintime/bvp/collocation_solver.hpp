@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@ struct CollocationOptions {
   /// (a cheap failure that lets a continuation shorten its step); false takes the smallest step
   /// anyway and goes on, as solve_bvp does (slower to fail, sometimes recovers from a far guess).
   bool stop_without_descent = true;
+  /// Keep the factorised Newton matrix of a converged solve's last pass in the solution
+  /// (BvpSolution::linearisation), so that solution_derivative reuses it instead of building and
+  /// factorising a new Jacobian. It holds O(m n^2) memory until the solution drops it.
+  bool keep_linearisation = false;
 };
 
 /// One pass over a mesh: Newton on the collocation equations, then the residual check.
@@ -33,6 +38,10 @@ struct BvpIterationLog {
   double max_rms_residual;  ///< after the Newton solve (NaN when it failed)
   double bc_residual;
 };
+
+namespace detail {
+class Linearisation;  // the Newton matrix of a solve's last pass, factorised
+}
 
 struct BvpSolution {
   Status status = Status::not_converged;
@@ -48,6 +57,10 @@ struct BvpSolution {
   int jacobian_evaluations = 0;  ///< factorisations of the Newton matrix
   int chord_steps = 0;           ///< Newton steps taken with an earlier step's factorisation
   std::vector<BvpIterationLog> log;
+  /// With CollocationOptions::keep_linearisation, on success: the last pass's factorised Newton
+  /// matrix (at the last iterate that was factorised, a few Newton steps before y) when that pass
+  /// factorised one; empty otherwise. reset() it to free the memory.
+  std::shared_ptr<const detail::Linearisation> linearisation;
 
   /// The C1 cubic solution as a Trajectory (states and rates; no controls).
   Trajectory trajectory() const;
@@ -67,8 +80,9 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
 
 /// How a collocation solution moves with a scalar lambda the problem depends on: the linearised
 /// collocation equations J (dy, dp) = -dF/dlambda on the solution's mesh (one Jacobian and one
-/// factorisation), dF/dlambda from df/dlambda and dbc/dlambda. The Euler predictor of a
-/// continuation in lambda.
+/// factorisation; or none with the solution's kept linearisation, whose J is the last Newton
+/// matrix, exact to the distance of its iterate from the solution), dF/dlambda from df/dlambda
+/// and dbc/dlambda. The Euler predictor of a continuation in lambda.
 struct SolutionDerivative {
   Status status = Status::numerical_failure;  ///< success, or the Jacobian is singular
   Eigen::MatrixXd dy;                         ///< state_dim x nodes
