@@ -69,6 +69,7 @@ int run(const SolveArguments& args) {
     else
       std::cout << "eps " << built.options.eps_start << " -> " << built.options.eps_end;
     std::cout << ", tolerance " << built.options.collocation.tolerance << "\n";
+    for (const std::string& w : built.warnings) std::cout << "  warning: " << w << "\n";
     if (!args.check_only) built.options.progress = print_step;
   }
   if (args.check_only) {

@@ -213,6 +213,42 @@ Eigen::VectorXd arm_state(const io::ProblemFile& f, const io::ProblemBoundary& b
   return x;
 }
 
+/// A warning when the bounds cannot hold the arm at rest in a start or target state that is at rest
+/// (q given, dq = 0, ddq = 0 in the jerk form): the holding input is g(q) as torques, or
+/// R g / (N Kt) as voltages (the holding current at zero speed, di/dt = 0). Such a target is
+/// reached, if at all, only in passing, and a rest-to-rest solve usually finds nothing: the
+/// warning says why before the solver does not.
+void warn_if_not_holdable(const Arm& arm, ArmStateForm form, const Eigen::VectorXd& state,
+                          const std::string& section, const Eigen::VectorXd& lower,
+                          const Eigen::VectorXd& upper, std::vector<std::string>& warnings) {
+  const int n = arm.chain.dof();
+  const Eigen::VectorXd q = state.head(n);
+  const bool at_rest = q.allFinite() && (state.segment(n, n).array() == 0.0).all() &&
+                       (form != ArmStateForm::voltage_jerk || (state.tail(n).array() == 0.0).all());
+  if (!at_rest) return;
+  models::SerialChainData<double> data(arm.chain);
+  Eigen::VectorXd hold = models::gravity_torques(arm.chain, data, q);
+  const bool voltage = form != ArmStateForm::torque;
+  if (voltage)
+    for (int j = 0; j < n; ++j)
+      hold[j] *= arm.motors[j].resistance / arm.motors[j].joint_torque_per_amp();
+  std::string outside;
+  for (int j = 0; j < n; ++j)
+    if (!(hold[j] >= lower[j] && hold[j] <= upper[j]))
+      outside += (outside.empty() ? "" : ", ") + std::to_string(j + 1) + " ([" + number(lower[j]) +
+                 ", " + number(upper[j]) + "])";
+  if (outside.empty()) return;
+  std::ostringstream values;
+  values.precision(4);
+  for (int j = 0; j < n; ++j) values << (j ? ", " : "") << hold[j];
+  warnings.push_back(
+      section + ": holding the arm at rest there against gravity needs " +
+      (voltage ? "u = (" : "tau = (") + values.str() +
+      (voltage ? ") V" : ") (N m, N for prismatic joints)") + ", outside the bounds on joint " +
+      outside + ": it cannot stay at rest there" +
+      (section == "target" ? ", and a move that ends at rest may have no solution" : ""));
+}
+
 void build_arm(const io::ProblemFile& f, BuiltProblem& out) {
   Arm arm = arm_model(f);
   const int n = arm.chain.dof();
@@ -256,6 +292,8 @@ void build_arm(const io::ProblemFile& f, BuiltProblem& out) {
 
   out.problem.initial_state = arm_state(f, f.start, "start", arm, form);
   out.problem.final_state = arm_state(f, f.target, "target", arm, form);
+  warn_if_not_holdable(arm, form, out.problem.initial_state, "start", lower, upper, out.warnings);
+  warn_if_not_holdable(arm, form, out.problem.final_state, "target", lower, upper, out.warnings);
   mark_free_components(out.problem);
   out.problem.control_lower = lower;
   out.problem.control_upper = upper;

@@ -120,6 +120,7 @@ Json problem_json(const io::ProblemFile& f, const BuiltProblem& built) {
   if (!built.problem.final_free.empty()) j["target_free"] = built.problem.final_free;
   j["bounds"] = {{"lower", vec(built.problem.control_lower)},
                  {"upper", vec(built.problem.control_upper)}};
+  if (!built.warnings.empty()) j["warnings"] = built.warnings;
   const Json weights = vec(built.problem.weight_vector(static_cast<int>(built.controls.size())));
   if (built.fixed_final_time > 0.0)
     j["cost"] = {{"type", "energy"}, {"final_time", built.fixed_final_time}, {"weights", weights}};

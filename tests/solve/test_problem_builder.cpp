@@ -235,6 +235,45 @@ TEST(ProblemBuilder, DefaultCurrentsHoldTheArmStill) {
   EXPECT_NEAR(f.norm(), 0.0, 1e-12);  // at rest with u = R i: an equilibrium
 }
 
+// The link's gravity moment at q = 0 is m |g| r = 2 * 9.81 * 0.25 = 4.905 N m, and none at 90 deg:
+// bounds below it cannot hold the start at rest (a warning, not an error).
+TEST(ProblemBuilder, WarnsWhenTheBoundsCannotHoldARestState) {
+  const std::string vertical = "gravity: [0, -9.81, 0]";
+  const auto replaced = [](std::string text, const std::string& from, const std::string& to) {
+    return text.replace(text.find(from), from.size(), to);
+  };
+  const BuiltProblem weak = build(dh_link(", effort: 4", vertical, "rotor_inertia: true", ""));
+  ASSERT_EQ(weak.warnings.size(), 1u);
+  EXPECT_NE(weak.warnings[0].find("start: holding"), std::string::npos) << weak.warnings[0];
+  EXPECT_NE(weak.warnings[0].find("tau = (4.905)"), std::string::npos) << weak.warnings[0];
+  EXPECT_NE(weak.warnings[0].find("joint 1 ([-4, 4])"), std::string::npos) << weak.warnings[0];
+  EXPECT_TRUE(build(dh_link(", effort: 5", vertical, "rotor_inertia: true", "")).warnings.empty());
+  // Moving at the start: nothing to hold.
+  const std::string moving = replaced(dh_link(", effort: 4", vertical, "rotor_inertia: true", ""),
+                                      "start: {q: [0]}", "start: {q: [0], dq: [1]}");
+  EXPECT_TRUE(build(moving).warnings.empty());
+  // Voltages: the holding current g / (N Kt) = 0.981 A through R = 1 Ohm needs 0.981 V.
+  const std::string motors = "motors: {R: 1, L: 0.001, Ke: 0.1, Kt: 0.1, N: 50}";
+  const BuiltProblem low =
+      build(dh_link("", vertical, motors, "") + "bounds: {lower: -0.5, upper: 0.5}\n");
+  ASSERT_EQ(low.warnings.size(), 1u);
+  EXPECT_NE(low.warnings[0].find("u = (0.981) V"), std::string::npos) << low.warnings[0];
+  EXPECT_TRUE(build(dh_link("", vertical, motors, "") + "bounds: {lower: -1, upper: 1}\n")
+                  .warnings.empty());
+  // The same at the target, where it may leave no solution.
+  const std::string down =
+      replaced(dh_link(", effort: 4", vertical, "rotor_inertia: true", ""),
+               "start: {q: [0]}\ntarget: {q: [90]}", "start: {q: [90]}\ntarget: {q: [0]}");
+  const BuiltProblem to_horizontal = build(down);
+  ASSERT_EQ(to_horizontal.warnings.size(), 1u);
+  EXPECT_NE(to_horizontal.warnings[0].find("target: holding"), std::string::npos);
+  EXPECT_NE(to_horizontal.warnings[0].find("may have no solution"), std::string::npos);
+  // The summary carries them.
+  const io::ProblemFile file = io::parse_problem_string(down, "p.yaml");
+  const auto j = nlohmann::json::parse(summary_json(file, build_problem(file), SolveOutcome{}));
+  EXPECT_EQ(j["problem"]["warnings"], nlohmann::json(to_horizontal.warnings));
+}
+
 TEST(ProblemBuilder, JointLimitsAndUrdf) {
   const fs::path dir = fs::path(MINTIME_SOURCE_DIR) / "examples" / "data";
   const std::string urdf =

@@ -33,6 +33,8 @@ struct BuiltProblem {
   std::vector<std::string> joint_names;  ///< arm models only
   std::string state_form;                ///< "torque", "voltage_current", ...; "linear"
   std::string description;               ///< one line, e.g. "preset pedro_two_link, 2 joints"
+  /// About the problem, not errors: e.g. a rest state that the bounds cannot hold against gravity.
+  std::vector<std::string> warnings;
 
   /// The target equals the start exactly (free final time): the answer is T = 0 and nothing is
   /// solved. With a fixed final time the arm still has to be held for that time: never trivial.
