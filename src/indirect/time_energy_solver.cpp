@@ -9,6 +9,7 @@
 #include <sstream>
 #include <utility>
 
+#include "homotopy_steps.hpp"
 #include "mintime/core/error.hpp"
 #include "mintime/indirect/weight_continuation.hpp"
 
@@ -61,7 +62,7 @@ class PmpPoint {
 
 bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics,
                                            const ocp::TimeEnergyProblem& problem, double eps,
-                                           double fixed_time) {
+                                           double fixed_time, double end_hamiltonian) {
   const int nx = dynamics.state_dim(), nu = dynamics.control_dim();
   problem.validate(nx, nu);
   check::positive("eps (energy perturbation)", eps);
@@ -137,7 +138,8 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
     start_index[i] = problem.initial_is_free(i) ? nx + i : i;
     end_index[i] = problem.final_is_free(i) ? nx + i : i;
   }
-  P.boundary = [point, nx, x0, xf, start_index, end_index, free_time](
+  check::finite("end_hamiltonian", end_hamiltonian);
+  P.boundary = [point, nx, x0, xf, start_index, end_index, free_time, end_hamiltonian](
                    bvp::ConstVectorRef ya, bvp::ConstVectorRef yb, bvp::ConstVectorRef,
                    Eigen::Ref<Eigen::VectorXd> r) {
     for (int i = 0; i < nx; ++i) {
@@ -147,7 +149,7 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
     if (!free_time) return;
     const Eigen::VectorXd x = yb.head(nx), lam = yb.tail(nx);
     point->evaluate(x, lam);
-    r[2 * nx] = ocp::hamiltonian(point->cost, point->law.u, lam, point->f);
+    r[2 * nx] = ocp::hamiltonian(point->cost, point->law.u, lam, point->f) - end_hamiltonian;
   };
   P.boundary_jacobian = [point, nx, start_index, end_index, free_time](
                             bvp::ConstVectorRef, bvp::ConstVectorRef yb, bvp::ConstVectorRef,
@@ -405,7 +407,7 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
     collocation.keep_linearisation = options.predictor == Predictor::tangent;
     bvp::BvpSolution s = bvp::solve_bvp(P, out.bvp.mesh, y_guess, p_guess, collocation);
     ContinuationStep attempt = step_of(eps, s);
-    if (attempt.accepted && options.max_time_rise >= 0.0 &&
+    if (attempt.accepted && options.max_time_rise >= 0.0 && !problem.has_fuel() &&
         (rising ? s.p[0] < out.final_time * (1.0 - options.max_time_rise)
                 : s.p[0] > out.final_time * (1.0 + options.max_time_rise))) {
       attempt.accepted = false;
@@ -596,14 +598,68 @@ FreeTimeStart scaled_start(ocp::DifferentiableDynamics& dynamics,
   return start;
 }
 
+/// From a fixed-time solution to the free-time problem where the scaling does not apply (a fuel
+/// term's dead zone |sigma| <= F does not scale with the costates): the free-time BVP with the
+/// boundary condition H(T) = (1 - s) H0, H0 the fixed-time solution's constant H, for s from 0 (the
+/// fixed-time solution itself, at its T) to 1, where it is the free-time problem at start.eps.
+/// The first BVP with H(T) = 0 asks Newton to move T and rescale every costate at once; this
+/// moves them a step at a time (detail::HomotopySteps). Empty when s = 1 is not reached.
+std::optional<IndirectSolution> hamiltonian_homotopy(ocp::DifferentiableDynamics& dynamics,
+                                                     const ocp::TimeEnergyProblem& problem,
+                                                     const ContinuationOptions& options,
+                                                     const FreeTimeStart& start,
+                                                     std::vector<ContinuationStep>& log) {
+  const int nx = dynamics.state_dim();
+  PmpPoint end(dynamics, problem, start.eps);
+  const Eigen::VectorXd x1 = start.y.col(start.y.cols() - 1).head(nx);
+  const Eigen::VectorXd lam1 = start.y.col(start.y.cols() - 1).tail(nx);
+  end.evaluate(x1, lam1);
+  const double h0 = ocp::hamiltonian(end.cost, end.law.u, lam1, end.f);
+  if (!std::isfinite(h0)) return std::nullopt;
+  bvp::BvpSolution now;
+  now.mesh = start.mesh;
+  now.y = start.y;
+  now.p = Eigen::VectorXd::Constant(1, start.T);
+  std::optional<std::pair<double, bvp::BvpSolution>> previous;
+  detail::HomotopySteps steps;
+  for (int attempt = 0; attempt < options.max_steps && !steps.done(); ++attempt) {
+    const double s = steps.s(), next = steps.next();
+    const bvp::BvpSolution guess = detail::secant_guess(previous, s, now, next);
+    const bvp::BvpProblem P =
+        pmp_boundary_value_problem(dynamics, problem, start.eps, 0.0, (1.0 - next) * h0);
+    bvp::BvpSolution solved =
+        bvp::solve_bvp(P, guess.mesh, guess.y, guess.p, collocation_at(options, false));
+    ContinuationStep entry = step_of(start.eps, solved);
+    std::ostringstream label;
+    label.precision(4);
+    label << "H(T) = " << (1.0 - next) * h0 << " (s = " << next << "): ";
+    entry.message = label.str() + entry.message;
+    options.record(log, std::move(entry));
+    if (log.back().accepted) {
+      previous.emplace(s, std::move(now));
+      now = std::move(solved);
+      steps.accept();
+    } else if (!steps.reject()) {
+      return std::nullopt;
+    }
+  }
+  if (!steps.done()) return std::nullopt;
+  IndirectSolution out;
+  out.bvp = std::move(now);
+  out.eps = start.eps;
+  out.final_time = out.bvp.p[0];
+  return out;
+}
+
 /// The first free-time BVP from `start` (still far from its solution when the scaling does not
-/// apply), then the continuation to eps_end; the log goes on from `log`. A failure of the first
-/// BVP is reported after `failure_prefix`.
+/// apply), then the continuation to eps_end; the log goes on from `log`. With `homotopy` (start
+/// is an unscaled fixed-time solution) a failed first BVP is tried again through
+/// hamiltonian_homotopy. A failure of the first BVP is reported after `failure_prefix`.
 IndirectSolution free_time_from(ocp::DifferentiableDynamics& dynamics,
                                 const ocp::TimeEnergyProblem& problem,
                                 const ContinuationOptions& options, const FreeTimeStart& start,
                                 std::vector<ContinuationStep> log,
-                                const std::string& failure_prefix = "") {
+                                const std::string& failure_prefix = "", bool homotopy = false) {
   IndirectSolution out;
   out.log = std::move(log);
   const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, start.eps);
@@ -614,11 +670,19 @@ IndirectSolution free_time_from(ocp::DifferentiableDynamics& dynamics,
   out.eps = start.eps;
   out.final_time = out.bvp.p[0];
   if (out.log.back().accepted) return continue_time_energy(dynamics, problem, out, options);
-  out.status = failure_status(out.bvp);
   std::ostringstream message;
   message.precision(4);
   message << failure_prefix << "the first free-time BVP (eps = " << start.eps
           << ") failed: " << out.log.back().message;
+  if (homotopy) {
+    if (std::optional<IndirectSolution> free =
+            hamiltonian_homotopy(dynamics, problem, options, start, out.log)) {
+      free->log = std::move(out.log);
+      return continue_time_energy(dynamics, problem, *free, options);
+    }
+    message << "; through H(T) = (1 - s) H0 from the fixed-time start it failed too";
+  }
+  out.status = failure_status(out.bvp);
   out.message = message.str();
   return out;
 }
@@ -770,7 +834,8 @@ IndirectSolution solve_with_given_weights(ocp::DifferentiableDynamics& dynamics,
               "expected time helps), and ";
     return free_time_from(dynamics, problem, options, *start, std::move(out.log), prefix.str());
   }
-  IndirectSolution first = free_time_from(dynamics, problem, options, *start, std::move(out.log));
+  IndirectSolution first = free_time_from(dynamics, problem, options, *start, std::move(out.log),
+                                          "", !scaling && options.hamiltonian_homotopy);
   if (first.status == Status::success || !scaling) return first;
 
   // No start converged above eps_end, or the continuation failed from the one that did (from

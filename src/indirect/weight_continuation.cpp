@@ -6,6 +6,7 @@
 #include <sstream>
 #include <utility>
 
+#include "homotopy_steps.hpp"
 #include "mintime/core/error.hpp"
 
 namespace mintime::indirect {
@@ -23,25 +24,6 @@ Eigen::VectorXd input_balanced_weights(ocp::DifferentiableDynamics& dynamics,
   return scale * norms;
 }
 
-namespace {
-
-/// Linear extrapolation in s through the last two solutions, on the current one's mesh; the
-/// current one itself where that leaves T > 0 or finite values.
-bvp::BvpSolution secant_guess(const std::optional<std::pair<double, bvp::BvpSolution>>& previous,
-                              double s_now, const bvp::BvpSolution& now, double s_next) {
-  bvp::BvpSolution guess = now;
-  if (!previous || !(s_now > previous->first)) return guess;
-  const double r = (s_next - s_now) / (s_now - previous->first);
-  const Trajectory before = previous->second.trajectory();
-  for (std::size_t i = 0; i < now.mesh.size(); ++i)
-    guess.y.col(i) = now.y.col(i) + r * (now.y.col(i) - before.state(now.mesh[i]));
-  guess.p = now.p + r * (now.p - previous->second.p);
-  if (!(guess.p[0] > 0.0) || !guess.y.allFinite()) return now;
-  return guess;
-}
-
-}  // namespace
-
 IndirectSolution continue_in_weights(ocp::DifferentiableDynamics& dynamics,
                                      const ocp::TimeEnergyProblem& problem,
                                      const IndirectSolution& from,
@@ -57,22 +39,18 @@ IndirectSolution continue_in_weights(ocp::DifferentiableDynamics& dynamics,
   if (options.max_steps < 1) throw InvalidArgument("ContinuationOptions.max_steps: expected >= 1");
   const Eigen::ArrayXd log_from = from_weights.array().log(),
                        log_to = problem.weight_vector(nu).array().log();
-  // Near a fold of the path in s the steps shrink while each success doubles them again: a step
-  // grows only after two successes in a row, and the continuation stops below kSmallestStep.
-  constexpr double kSmallestStep = 1.0 / 256.0;
-  bool last_succeeded = false;
+  detail::HomotopySteps steps;
   IndirectSolution out = from;
   std::optional<std::pair<double, bvp::BvpSolution>> previous;
-  double s = 0.0, step = 0.25;
-  for (int attempt = 0; attempt < options.max_steps && s < 1.0; ++attempt) {
-    const double next = std::min(1.0, s + step);
+  for (int attempt = 0; attempt < options.max_steps && !steps.done(); ++attempt) {
+    const double s = steps.s(), next = steps.next();
     ocp::TimeEnergyProblem at = problem;  // at s = 1 the problem's own weights, not a rounding
     if (next < 1.0) at.weights = ((1.0 - next) * log_from + next * log_to).exp().matrix();
     bvp::CollocationOptions collocation = options.collocation;
     if (next < 1.0)
       collocation.tolerance = std::max(collocation.tolerance, options.intermediate_tolerance);
     IndirectSolution attempt_solution = solve_from_guess(
-        dynamics, at, out.eps, secant_guess(previous, s, out.bvp, next), collocation);
+        dynamics, at, out.eps, detail::secant_guess(previous, s, out.bvp, next), collocation);
     ContinuationStep entry = attempt_solution.log.back();
     std::ostringstream label;
     label.precision(4);
@@ -84,15 +62,12 @@ IndirectSolution continue_in_weights(ocp::DifferentiableDynamics& dynamics,
       std::vector<ContinuationStep> log = std::move(out.log);
       out = std::move(attempt_solution);
       out.log = std::move(log);
-      s = next;
-      if (last_succeeded) step = std::min(1.0, 2.0 * step);
-      last_succeeded = true;
-    } else {
-      step = 0.5 * std::min(step, 1.0 - s);  // a step capped at s = 1 shrinks from what it was
-      last_succeeded = false;
-      if (step < kSmallestStep) break;
+      steps.accept();
+    } else if (!steps.reject()) {
+      break;
     }
   }
+  const double s = steps.s();
   std::ostringstream message;
   message.precision(4);
   if (s >= 1.0) {

@@ -606,7 +606,7 @@ void solver_section(Parser& p, const Entry& e) {
               {"tolerance", "intermediate_tolerance", "bc_tolerance", "max_nodes", "initial_nodes",
                "max_newton_iterations", "max_mesh_iterations", "final_time_guess",
                "final_time_search", "max_steps", "eps_factor", "min_eps_factor", "max_eps_factor",
-               "max_time_rise", "balanced_start"});
+               "max_time_rise", "balanced_start", "hamiltonian_homotopy"});
   if (m.has("tolerance"))
     s.tolerance = in_range(p, m.get("tolerance"), 1e-13, 0.1,
                            "a relative residual: below 1e-13 rounding errors prevent it, above "
@@ -641,6 +641,8 @@ void solver_section(Parser& p, const Entry& e) {
     if (!(s.max_time_rise >= 0.0)) p.fail(m.get("max_time_rise"), "a share >= 0");
   }
   if (m.has("balanced_start")) s.balanced_start = boolean(p, m.get("balanced_start"));
+  if (m.has("hamiltonian_homotopy"))
+    s.hamiltonian_homotopy = boolean(p, m.get("hamiltonian_homotopy"));
   const auto factor = [&](const char* key, double& value) {
     if (m.has(key)) value = any_number(p, m.get(key));
     if (!(value > 0.0 && value < 1.0)) p.fail(m.get(key), "a number in (0, 1)");

@@ -395,6 +395,7 @@ BuiltProblem build_problem(const io::ProblemFile& f) {
   o.final_time_search = f.solver.final_time_search;
   o.max_time_rise = f.solver.max_time_rise;
   o.balanced_weights_start = f.solver.balanced_start;
+  o.hamiltonian_homotopy = f.solver.hamiltonian_homotopy;
   o.initial_nodes = f.solver.initial_nodes;
   o.collocation.tolerance = f.solver.tolerance;
   o.intermediate_tolerance = f.solver.intermediate_tolerance;

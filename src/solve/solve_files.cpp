@@ -150,7 +150,8 @@ Json problem_json(const io::ProblemFile& f, const BuiltProblem& built) {
                  {"min_eps_factor", o.min_factor},
                  {"max_eps_factor", o.max_factor},
                  {"max_time_rise", o.max_time_rise},
-                 {"balanced_start", o.balanced_weights_start}};
+                 {"balanced_start", o.balanced_weights_start},
+                 {"hamiltonian_homotopy", o.hamiltonian_homotopy}};
   j["checks"] = {{"final_state_error", c.final_state_error},
                  {"hamiltonian", c.hamiltonian},
                  {"minimum_condition", c.minimum_condition}};

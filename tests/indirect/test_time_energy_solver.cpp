@@ -305,16 +305,25 @@ TEST(TimeEnergySolver, MinimumEnergyWithBoundsAndATooShortTime) {
 // (eps/2) u^2 with eps -> 0: bang-off-bang, full thrust for t1 = sqrt(c / (c + 2)), a coast, full
 // braking for t1; J = c (t1 + 1/t1) + 2 t1 is least there, T* = t1 + 1/t1 (2.3094 s for c = 1).
 // The fixed-time start solves the problem without the fuel term first.
-TEST(TimeEnergySolver, TimeFuelIsBangOffBang) {
-  DoubleIntegrator dynamics;
+ocp::TimeEnergyProblem unit_move_with_fuel() {
   auto problem = unit_move();
   problem.time_weight = 1.0;
   problem.fuel_weights = Eigen::VectorXd::Ones(1);
+  return problem;
+}
+
+ContinuationOptions time_fuel_options() {
   // eps W |u| well above F at the start, or the dead zone |sigma| <= F swallows the whole
   // minimum-energy guess.
   ContinuationOptions options = from_eps_one(1e-4);
   options.eps_start = 100.0;
-  const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+  return options;
+}
+
+TEST(TimeEnergySolver, TimeFuelIsBangOffBang) {
+  DoubleIntegrator dynamics;
+  auto problem = unit_move_with_fuel();
+  const IndirectSolution s = solve_time_energy(dynamics, problem, time_fuel_options());
   ASSERT_EQ(s.status, Status::success) << s.message;
   const double t1 = std::sqrt(1.0 / 3.0);
   EXPECT_NEAR(s.final_time, t1 + 1.0 / t1, 5e-3);
@@ -334,6 +343,29 @@ TEST(TimeEnergySolver, TimeFuelIsBangOffBang) {
   testing::expect_checks_pass(dynamics, problem, s, {.minimum_condition = 1e-9});
   problem.fuel_weights[0] = -1.0;
   EXPECT_THROW(solve_time_energy(dynamics, problem), InvalidArgument);
+}
+
+// A fuel term's fixed-time start cannot be scaled into a free-time solution. From a long first T
+// (30 s) the free-time BVP started at that start lands on T <= 0; the free-time BVPs with
+// H(T) = (1 - s) H0 lead from the start (s = 0) to it, and the continuation on to T* = 2.3094 s.
+TEST(TimeEnergySolver, UnscaledStartReachesFreeTimeThroughTheHamiltonian) {
+  DoubleIntegrator dynamics;
+  const auto problem = unit_move_with_fuel();
+  ContinuationOptions options = time_fuel_options();
+  options.final_time_guess = 30.0;
+  options.hamiltonian_homotopy = false;
+  const IndirectSolution direct = solve_time_energy(dynamics, problem, options);
+  EXPECT_NE(direct.status, Status::success);
+  options.hamiltonian_homotopy = true;
+  const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  const double t1 = std::sqrt(1.0 / 3.0);
+  EXPECT_NEAR(s.final_time, t1 + 1.0 / t1, 5e-3);
+  int homotopy_steps = 0;
+  for (const ContinuationStep& step : s.log)
+    if (step.accepted && step.message.rfind("H(T) = ", 0) == 0) ++homotopy_steps;
+  EXPECT_GE(homotopy_steps, 2);
+  testing::expect_checks_pass(dynamics, problem, s, {.minimum_condition = 1e-9});
 }
 
 }  // namespace

@@ -220,6 +220,8 @@ TEST(ProblemFile, NanInfinityAndRanges) {
   expect_error(di_with(7, "solver: {max_time_rise: -0.1}"), 7, "solver.max_time_rise", ">= 0");
   expect_error(di_with(7, "solver: {max_time_rise: .nan}"), 7, "solver.max_time_rise");
   expect_error(di_with(7, "solver: {balanced_start: 1}"), 7, "solver.balanced_start");
+  expect_error(di_with(7, "solver: {hamiltonian_homotopy: yes please}"), 7,
+               "solver.hamiltonian_homotopy");
 }
 
 TEST(ProblemFile, UnreachableTolerance) {

@@ -45,6 +45,10 @@ struct ContinuationOptions {
   /// solution: eps and the costates scaled together until H = 0 (see solve_time_energy). False
   /// follows eps_start -> eps_end literally (as a paper's continuation does).
   bool scaled_start = true;
+  /// Where the start is not scaled (a fuel term, or scaled_start false) and the free-time BVP
+  /// from the fixed-time start fails: reach it through H(T) = (1 - s) H0 instead, s = 0 -> 1
+  /// (H0 the start's constant H), then continue in eps from there.
+  bool hamiltonian_homotopy = true;
   int initial_nodes = 41;
   /// The path that starts the fixed-time problem: states x and rates dx/dt at s = t / T in [0, 1]
   /// for a motion lasting T. Empty: the straight line from start to target (rate (xf - x0) / T).
@@ -61,7 +65,7 @@ struct ContinuationOptions {
   /// Along a branch of local minimisers T falls as eps falls (dT/d eps = -eps dE/d eps >= 0, E
   /// the energy integral; docs/derivations/pmp_time_energy.md): a step whose T rises by more than
   /// this share of the last T has jumped to another, worse extremal, and is retried shorter.
-  /// Negative: no such test.
+  /// Negative: no such test. Not applied with a fuel term, where T may rise as eps falls.
   double max_time_rise = 1e-4;
   /// When the continuation with the problem's weights W fails: solve again with input-balanced
   /// weights (input_balanced_weights, the controls' cost scaled by their effect on the rates),
@@ -96,10 +100,11 @@ struct IndirectSolution {
 /// Pontryagin's conditions of a TimeEnergyProblem as a BVP in s = t / T in [0, 1]:
 ///   y = (x, lam), dy/ds = T (f(x, u*), -fx' lam), u* = argmin H, x(0) = x0, x(1) = xf, H(1) = 0.
 /// With fixed_time > 0 the final time is that value instead (no parameter, no H(1) = 0): the
-/// minimum-energy problem used to start the continuation from zero costates.
+/// minimum-energy problem used to start the continuation from zero costates. With free time,
+/// end_hamiltonian replaces the 0 of H(1) = 0 (the homotopy from a fixed-time solution).
 bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics,
                                            const ocp::TimeEnergyProblem& problem, double eps,
-                                           double fixed_time = 0.0);
+                                           double fixed_time = 0.0, double end_hamiltonian = 0.0);
 
 /// d/d(log eps) of pmp_boundary_value_problem's right-hand side and boundary conditions (free
 /// final time) at fixed (y, T), for bvp::solution_derivative: the tangent predictor.

@@ -94,8 +94,9 @@ struct ProblemSolver {
   double eps_factor = 0.5;        ///< first eps ratio eps_(k+1)/eps_k
   double min_eps_factor = 0.05;
   double max_eps_factor = 0.98;
-  double max_time_rise = 1e-4;  ///< share of T a continuation step may rise by, >= 0
-  bool balanced_start = true;   ///< retry with input-balanced weights when the solve fails
+  double max_time_rise = 1e-4;       ///< share of T a continuation step may rise by, >= 0
+  bool balanced_start = true;        ///< retry with input-balanced weights when the solve fails
+  bool hamiltonian_homotopy = true;  ///< unscaled start: reach free time through H(T) = (1-s) H0
 };
 
 /// Limits the independent checks of a solution must meet for the run to count as a success.
