@@ -76,8 +76,15 @@ def costate_rate(x, u, lam):
     return out
 
 
+# Calls of the right-hand side and the mesh points they covered (its finite-difference Jacobian
+# included): how much work scipy did, next to its time.
+CALLS = {"rhs": 0, "points": 0}
+
+
 def pmp(eps, fixed_time=None):
     def rhs(s, y, p=None):
+        CALLS["rhs"] += 1
+        CALLS["points"] += y.shape[1]
         T = fixed_time if fixed_time is not None else p[0]
         x, lam = y[:6], y[6:]
         u = control(lam, eps)
@@ -177,7 +184,8 @@ def main(argv):
     if T is None:
         print(f"scipy solve_bvp failed at eps = {eps:g} after {theirs:.1f} s: {message}")
         return 1
-    print(f"scipy:   T* = {T:.6f} s ({message}), wall {theirs:.3f} s")
+    print(f"scipy:   T* = {T:.6f} s ({message}), wall {theirs:.3f} s; {CALLS['rhs']} calls of "
+          f"the rhs over {CALLS['points']} points, {1e6 * theirs / CALLS['points']:.2f} us a point")
     print(f"ratio scipy / mintime (solve time): {theirs / summary['solve_seconds']:.0f}x; "
           f"|T difference| {abs(T - summary['final_time']):.2e} s")
     return 0
