@@ -570,6 +570,7 @@ struct FreeTimeStart {
   double eps = 0.0, T = 0.0;
   std::vector<double> mesh;
   Eigen::MatrixXd y;
+  bool scaled = false;  ///< an exact free-time solution; else a fixed-time one (H = H0 != 0)
 };
 
 /// The fixed-time solution s (T, solved at eps_start) scaled into an exact free-time solution.
@@ -594,14 +595,16 @@ FreeTimeStart scaled_start(ocp::DifferentiableDynamics& dynamics,
   if (h0 < 0.0 && k < 1e6) {
     start.eps = k * options.eps_start;
     start.y.bottomRows(nx) *= k;
+    start.scaled = true;
   }
   return start;
 }
 
 /// From a fixed-time solution to the free-time problem where the scaling does not apply (a fuel
-/// term's dead zone |sigma| <= F does not scale with the costates): the free-time BVP with the
-/// boundary condition H(T) = (1 - s) H0, H0 the fixed-time solution's constant H, for s from 0 (the
-/// fixed-time solution itself, at its T) to 1, where it is the free-time problem at start.eps.
+/// term's dead zone |sigma| <= F does not scale with the costates; h0 >= 0; scaled_start off):
+/// the free-time BVP with the boundary condition H(T) = (1 - s) H0, H0 the fixed-time solution's
+/// constant H, for s from 0 (the fixed-time solution itself, at its T) to 1, where it is the
+/// free-time problem at start.eps (solved at the final tolerance when that is eps_end).
 /// The first BVP with H(T) = 0 asks Newton to move T and rescale every costate at once; this
 /// moves them a step at a time (detail::HomotopySteps). Empty when s = 1 is not reached.
 std::optional<IndirectSolution> hamiltonian_homotopy(ocp::DifferentiableDynamics& dynamics,
@@ -628,7 +631,8 @@ std::optional<IndirectSolution> hamiltonian_homotopy(ocp::DifferentiableDynamics
     const bvp::BvpProblem P =
         pmp_boundary_value_problem(dynamics, problem, start.eps, 0.0, (1.0 - next) * h0);
     bvp::BvpSolution solved =
-        bvp::solve_bvp(P, guess.mesh, guess.y, guess.p, collocation_at(options, false));
+        bvp::solve_bvp(P, guess.mesh, guess.y, guess.p,
+                       collocation_at(options, next >= 1.0 && start.eps == options.eps_end));
     ContinuationStep entry = step_of(start.eps, solved);
     std::ostringstream label;
     label.precision(4);
@@ -835,7 +839,7 @@ IndirectSolution solve_with_given_weights(ocp::DifferentiableDynamics& dynamics,
     return free_time_from(dynamics, problem, options, *start, std::move(out.log), prefix.str());
   }
   IndirectSolution first = free_time_from(dynamics, problem, options, *start, std::move(out.log),
-                                          "", !scaling && options.hamiltonian_homotopy);
+                                          "", !start->scaled && options.hamiltonian_homotopy);
   if (first.status == Status::success || !scaling) return first;
 
   // No start converged above eps_end, or the continuation failed from the one that did (from

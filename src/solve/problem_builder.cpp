@@ -214,10 +214,10 @@ Eigen::VectorXd arm_state(const io::ProblemFile& f, const io::ProblemBoundary& b
 }
 
 /// A warning when the bounds cannot hold the arm at rest in a start or target state that is at rest
-/// (q given, dq = 0, ddq = 0 in the jerk form): the holding input is g(q) as torques, or
-/// R g / (N Kt) as voltages (the holding current at zero speed, di/dt = 0). Such a target is
-/// reached, if at all, only in passing, and a rest-to-rest solve usually finds nothing: the
-/// warning says why before the solver does not.
+/// (q given, dq = 0, and ddq = 0 in the jerk form or i the holding current g / (N Kt) in the
+/// current form): the holding input is g(q) as torques, or R g / (N Kt) as voltages (the holding
+/// current at zero speed, di/dt = 0). Such a target is reached, if at all, only in passing, and a
+/// rest-to-rest solve usually finds nothing: the warning says why before the solver fails.
 void warn_if_not_holdable(const Arm& arm, ArmStateForm form, const Eigen::VectorXd& state,
                           const std::string& section, const Eigen::VectorXd& lower,
                           const Eigen::VectorXd& upper, std::vector<std::string>& warnings) {
@@ -228,6 +228,11 @@ void warn_if_not_holdable(const Arm& arm, ArmStateForm form, const Eigen::Vector
   if (!at_rest) return;
   models::SerialChainData<double> data(arm.chain);
   Eigen::VectorXd hold = models::gravity_torques(arm.chain, data, q);
+  if (form == ArmStateForm::voltage_current)
+    for (int j = 0; j < n; ++j) {  // other currents accelerate the arm: it is not at rest
+      const double current = hold[j] / arm.motors[j].joint_torque_per_amp();
+      if (!(std::abs(state[2 * n + j] - current) <= 1e-9 * (1.0 + std::abs(current)))) return;
+    }
   const bool voltage = form != ArmStateForm::torque;
   if (voltage)
     for (int j = 0; j < n; ++j)

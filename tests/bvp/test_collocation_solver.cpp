@@ -358,6 +358,7 @@ TEST(CollocationSolver, KeptLinearisationGivesTheSolutionDerivative) {
   const double gap = (kept.dy - exact.dy).cwiseAbs().maxCoeff();
   EXPECT_GT(scale, 0.01);
   EXPECT_LT(gap, 2e-2 * scale);
+  EXPECT_GT(gap, 1e-8 * scale);  // the kept matrix was used: it is not the solution's own
   // As a predictor for lambda = 1.1: far better than none, close to the exact tangent.
   CollocationOptions fixed_mesh;
   fixed_mesh.max_mesh_iterations = 1;

@@ -361,11 +361,20 @@ TEST(TimeEnergySolver, UnscaledStartReachesFreeTimeThroughTheHamiltonian) {
   ASSERT_EQ(s.status, Status::success) << s.message;
   const double t1 = std::sqrt(1.0 / 3.0);
   EXPECT_NEAR(s.final_time, t1 + 1.0 / t1, 5e-3);
+  EXPECT_LE(s.bvp.max_rms_residual, options.collocation.tolerance);
   int homotopy_steps = 0;
   for (const ContinuationStep& step : s.log)
     if (step.accepted && step.message.rfind("H(T) = ", 0) == 0) ++homotopy_steps;
   EXPECT_GE(homotopy_steps, 2);
   testing::expect_checks_pass(dynamics, problem, s, {.minimum_condition = 1e-9});
+
+  // eps_end = eps_start: the homotopy's last step is the answer, at the final tolerance.
+  options.eps_end = options.eps_start;
+  const IndirectSolution at_start = solve_time_energy(dynamics, problem, options);
+  ASSERT_EQ(at_start.status, Status::success) << at_start.message;
+  EXPECT_LE(at_start.bvp.max_rms_residual, options.collocation.tolerance);
+  EXPECT_EQ(at_start.eps, options.eps_start);
+  testing::expect_checks_pass(dynamics, problem, at_start);
 }
 
 }  // namespace

@@ -254,14 +254,23 @@ TEST(ProblemBuilder, WarnsWhenTheBoundsCannotHoldARestState) {
   const std::string moving = replaced(dh_link(", effort: 4", vertical, "rotor_inertia: true", ""),
                                       "start: {q: [0]}", "start: {q: [0], dq: [1]}");
   EXPECT_TRUE(build(moving).warnings.empty());
-  // Voltages: the holding current g / (N Kt) = 0.981 A through R = 1 Ohm needs 0.981 V.
-  const std::string motors = "motors: {R: 1, L: 0.001, Ke: 0.1, Kt: 0.1, N: 50}";
-  const BuiltProblem low =
-      build(dh_link("", vertical, motors, "") + "bounds: {lower: -0.5, upper: 0.5}\n");
+  // Voltages: the holding current g / (N Kt) = 0.981 A through R = 2 Ohm needs +1.962 V (not
+  // g / (N Ke) nor without R, and of that sign: the bounds are not symmetric).
+  const std::string motors = "motors: {R: 2, L: 0.001, Ke: 0.2, Kt: 0.1, N: 50}";
+  const std::string low_bounds = "bounds: {lower: -3, upper: 1.5}\n";
+  const BuiltProblem low = build(dh_link("", vertical, motors, "") + low_bounds);
   ASSERT_EQ(low.warnings.size(), 1u);
-  EXPECT_NE(low.warnings[0].find("u = (0.981) V"), std::string::npos) << low.warnings[0];
-  EXPECT_TRUE(build(dh_link("", vertical, motors, "") + "bounds: {lower: -1, upper: 1}\n")
+  EXPECT_NE(low.warnings[0].find("u = (1.962) V"), std::string::npos) << low.warnings[0];
+  EXPECT_TRUE(build(dh_link("", vertical, motors, "") + "bounds: {lower: -1.5, upper: 3}\n")
                   .warnings.empty());
+  // Given currents: the holding one is at rest, another accelerates the arm.
+  const auto with_current = [&](const std::string& i) {
+    return build(replaced(dh_link("", vertical, motors, "") + low_bounds, "start: {q: [0]}",
+                          "start: {q: [0], i: [" + i + "]}"));
+  };
+  EXPECT_EQ(with_current("0.981").warnings.size(), 1u);
+  EXPECT_TRUE(with_current("0.5").warnings.empty());
+  EXPECT_TRUE(with_current("free").warnings.empty());
   // The same at the target, where it may leave no solution.
   const std::string down =
       replaced(dh_link(", effort: 4", vertical, "rotor_inertia: true", ""),

@@ -59,7 +59,10 @@ struct BvpSolution {
   std::vector<BvpIterationLog> log;
   /// With CollocationOptions::keep_linearisation, on success: the last pass's factorised Newton
   /// matrix (at the last iterate that was factorised, a few Newton steps before y) when that pass
-  /// factorised one; empty otherwise. reset() it to free the memory.
+  /// factorised one with the block LU; empty otherwise (also when the coarsened mesh missed the
+  /// tolerance and the solution from before coarsening is returned, and for boundary conditions
+  /// that couple both ends). It belongs to the problem this solution solved. Copies share it:
+  /// the memory goes with the last copy's reset(); not for concurrent solution_derivative calls.
   std::shared_ptr<const detail::Linearisation> linearisation;
 
   /// The C1 cubic solution as a Trajectory (states and rates; no controls).
@@ -81,8 +84,9 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
 /// How a collocation solution moves with a scalar lambda the problem depends on: the linearised
 /// collocation equations J (dy, dp) = -dF/dlambda on the solution's mesh (one Jacobian and one
 /// factorisation; or none with the solution's kept linearisation, whose J is the last Newton
-/// matrix, exact to the distance of its iterate from the solution), dF/dlambda from df/dlambda
-/// and dbc/dlambda. The Euler predictor of a continuation in lambda.
+/// matrix, exact to the distance of its iterate from the solution: pass the problem the solution
+/// solved), dF/dlambda from df/dlambda and dbc/dlambda. The Euler predictor of a continuation in
+/// lambda.
 struct SolutionDerivative {
   Status status = Status::numerical_failure;  ///< success, or the Jacobian is singular
   Eigen::MatrixXd dy;                         ///< state_dim x nodes

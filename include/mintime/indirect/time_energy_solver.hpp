@@ -45,9 +45,9 @@ struct ContinuationOptions {
   /// solution: eps and the costates scaled together until H = 0 (see solve_time_energy). False
   /// follows eps_start -> eps_end literally (as a paper's continuation does).
   bool scaled_start = true;
-  /// Where the start is not scaled (a fuel term, or scaled_start false) and the free-time BVP
-  /// from the fixed-time start fails: reach it through H(T) = (1 - s) H0 instead, s = 0 -> 1
-  /// (H0 the start's constant H), then continue in eps from there.
+  /// Where the start is not scaled (a fuel term, scaled_start false, or no T short enough to
+  /// scale) and the free-time BVP from the fixed-time start fails: reach it through
+  /// H(T) = (1 - s) H0 instead, s = 0 -> 1 (H0 the start's constant H), then continue in eps.
   bool hamiltonian_homotopy = true;
   int initial_nodes = 41;
   /// The path that starts the fixed-time problem: states x and rates dx/dt at s = t / T in [0, 1]
