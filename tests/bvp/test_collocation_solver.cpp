@@ -297,6 +297,27 @@ TEST(CollocationSolver, NodesAtSwitchingsReplaceRepeatedHalving) {
             << nearest << "\n";
 }
 
+// Before the first Newton solve, a node goes where the guess crosses the kink y = 1 (at t = 0.5 for
+// the guess 0.5 + t, inside the interval [0, 1] of a 3-node mesh): the first pass already has it.
+TEST(CollocationSolver, FirstPassHasANodeAtEachSwitchingOfTheGuess) {
+  const auto mesh = uniform_mesh(0.0, 2.0, 3);
+  Mat guess(1, 3);
+  for (int i = 0; i < 3; ++i) guess(0, i) = 0.5 + mesh[i];
+  CollocationOptions options;
+  options.tolerance = 1e-8;
+  const BvpSolution with = solve_bvp(saturating_growth(true), mesh, guess, Vec(0), options);
+  options.nodes_at_switchings = false;
+  const BvpSolution without = solve_bvp(saturating_growth(true), mesh, guess, Vec(0), options);
+  ASSERT_EQ(with.status, Status::success) << with.message;
+  ASSERT_EQ(without.status, Status::success) << without.message;
+  EXPECT_EQ(without.log.front().nodes, 3);
+  EXPECT_GE(with.log.front().nodes, 4);
+  EXPECT_LT(saturating_growth_error(with), 1e-7);
+  // Nothing to do without switching functions.
+  const BvpSolution plain = solve_bvp(saturating_growth(false), mesh, guess, Vec(0), {});
+  EXPECT_EQ(plain.log.front().nodes, 3);
+}
+
 // y'' + lambda exp(y) = 0: Bratu with a parameter.
 BvpProblem bratu(double lambda) {
   BvpProblem P = testing::bratu_problem();
