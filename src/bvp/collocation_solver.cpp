@@ -491,59 +491,6 @@ class SwitchingRoots {
   std::vector<double> roots;
 };
 
-/// A new mesh and the guess on it, node by node: the old nodes with their values, new ones with the
-/// C1 cubic's value on their interval.
-class MeshBuilder {
- public:
-  MeshBuilder(const Eigen::MatrixXd& y, const Eigen::MatrixXd& f) : y_(y), f_(f) {}
-  void old_node(double t, Eigen::Index i) {
-    mesh_.push_back(t);
-    columns_.push_back(y_.col(i));
-  }
-  void new_node(const HermiteSegment& seg, Eigen::Index i, double t) {
-    mesh_.push_back(t);
-    columns_.push_back(seg.value(t, y_.col(i), f_.col(i), y_.col(i + 1), f_.col(i + 1)));
-  }
-  std::size_t size() const { return mesh_.size(); }
-  void finish(std::vector<double>& mesh, Eigen::MatrixXd& y) {
-    mesh = std::move(mesh_);
-    y.resize(y_.rows(), static_cast<Eigen::Index>(columns_.size()));
-    for (std::size_t i = 0; i < columns_.size(); ++i)
-      y.col(static_cast<Eigen::Index>(i)) = columns_[i];
-  }
-
- private:
-  const Eigen::MatrixXd &y_, &f_;
-  std::vector<double> mesh_;
-  std::vector<Eigen::VectorXd> columns_;
-};
-
-/// Before the first Newton solve: a node at each sign change of a switching function inside an
-/// interval of the guess, as refine() places them. A new problem of a continuation (a smaller eps)
-/// moves its kinks and narrows the stretches where a control is between its bounds and a fuel
-/// term's dead zone; with no node inside such a stretch du*/dsigma is 0 at every node there, the
-/// costates stop steering the states, and Newton's matrix turns singular. Nothing when the nodes
-/// would exceed max_nodes.
-void insert_switching_nodes(const BvpProblem& problem, const Eigen::VectorXd& p, int max_nodes,
-                            std::vector<double>& mesh, Eigen::MatrixXd& y) {
-  Eigen::MatrixXd f(y.rows(), y.cols());
-  for (Eigen::Index i = 0; i < y.cols(); ++i) problem.rhs(mesh[i], y.col(i), p, f.col(i));
-  if (!f.allFinite()) return;
-  SwitchingRoots switching(problem, p);
-  switching.at_nodes(mesh, y);
-  MeshBuilder builder(y, f);
-  for (std::size_t i = 0; i + 1 < mesh.size(); ++i) {
-    const auto k = static_cast<Eigen::Index>(i);
-    builder.old_node(mesh[i], k);
-    const HermiteSegment seg{mesh[i], mesh[i + 1]};
-    if (below_rounding(seg)) continue;
-    for (double x : switching.inside(seg, static_cast<int>(i), y, f)) builder.new_node(seg, k, x);
-  }
-  builder.old_node(mesh.back(), y.cols() - 1);
-  if (builder.size() == mesh.size() || static_cast<int>(builder.size()) > max_nodes) return;
-  builder.finish(mesh, y);
-}
-
 /// Nodes to insert: one midpoint where the residual exceeds the tolerance, two (thirds) where it
 /// exceeds 100 tolerances (bvp4c's rule). Near the end (`predictive`: Newton converged and every
 /// residual below 100 tolerances) an interval is instead split into as many parts as the
@@ -556,27 +503,33 @@ void refine(const BvpProblem& problem, const std::vector<double>& mesh, const Ei
             Eigen::MatrixXd& new_y) {
   SwitchingRoots switching(problem, p);
   if (switching.enabled()) switching.at_nodes(mesh, y);
-  MeshBuilder builder(y, f);
+  new_mesh.clear();
+  std::vector<Eigen::VectorXd> columns;
+  const auto insert = [&](const HermiteSegment& seg, std::size_t i, double x) {
+    new_mesh.push_back(x);
+    columns.push_back(seg.value(x, y.col(i), f.col(i), y.col(i + 1), f.col(i + 1)));
+  };
   for (std::size_t i = 0; i + 1 < mesh.size(); ++i) {
-    const auto k = static_cast<Eigen::Index>(i);
-    builder.old_node(mesh[i], k);
+    new_mesh.push_back(mesh[i]);
+    columns.push_back(y.col(i));
     if (!(rms[i] > tolerance)) continue;
     const HermiteSegment seg{mesh[i], mesh[i + 1]};
     if (below_rounding(seg)) continue;
     if (switching.enabled()) {
       const std::vector<double>& kinks = switching.inside(seg, static_cast<int>(i), y, f);
-      for (double x : kinks) builder.new_node(seg, k, x);
+      for (double x : kinks) insert(seg, i, x);
       if (!kinks.empty()) continue;
     }
     int extra = rms[i] >= 100.0 * tolerance ? 2 : 1;
     if (predictive)
       extra =
           std::clamp(static_cast<int>(std::ceil(std::cbrt(2.0 * rms[i] / tolerance))), 2, 4) - 1;
-    for (int e = 1; e <= extra; ++e)
-      builder.new_node(seg, k, mesh[i] + seg.length() * e / (extra + 1));
+    for (int e = 1; e <= extra; ++e) insert(seg, i, mesh[i] + seg.length() * e / (extra + 1));
   }
-  builder.old_node(mesh.back(), y.cols() - 1);
-  builder.finish(new_mesh, new_y);
+  new_mesh.push_back(mesh.back());
+  columns.push_back(y.col(y.cols() - 1));
+  new_y.resize(y.rows(), static_cast<Eigen::Index>(columns.size()));
+  for (std::size_t i = 0; i < columns.size(); ++i) new_y.col(i) = columns[i];
 }
 
 /// Removes every node shared by two intervals that are both below tolerance / 1000, if that removes
@@ -636,8 +589,6 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
   int best_pass = 0;
   bool previous_converged = true;
   double previous_rms = 0.0;
-  if (options.nodes_at_switchings && problem.switching_dim > 0)
-    insert_switching_nodes(problem, p, options.max_nodes, mesh, y);
   for (int pass = 0; pass < options.max_mesh_iterations; ++pass) {
     c.remesh();
     matrix.remesh();

@@ -273,19 +273,12 @@ double saturating_growth_error(const BvpSolution& s) {
   return worst;
 }
 
-/// The guess 0.5 + t for saturating_growth: it crosses the kink y = 1 at t = 0.5.
-Mat growth_guess(const std::vector<double>& mesh) {
-  Mat guess(1, static_cast<Eigen::Index>(mesh.size()));
-  for (std::size_t i = 0; i < mesh.size(); ++i)
-    guess(0, static_cast<Eigen::Index>(i)) = 0.5 + mesh[i];
-  return guess;
-}
-
 // A node at the sign change of the switching function restores the smooth-case accuracy on both
 // sides of the kink; without it the kink's interval is halved pass after pass.
 TEST(CollocationSolver, NodesAtSwitchingsReplaceRepeatedHalving) {
   const auto mesh = uniform_mesh(0.0, 2.0, 5);
-  const Mat guess = growth_guess(mesh);
+  Mat guess(1, 5);
+  for (int i = 0; i < 5; ++i) guess(0, i) = 0.5 + mesh[i];
   CollocationOptions options;
   options.tolerance = 1e-8;
   const BvpSolution plain = solve_bvp(saturating_growth(false), mesh, guess, Vec(0), options);
@@ -302,26 +295,6 @@ TEST(CollocationSolver, NodesAtSwitchingsReplaceRepeatedHalving) {
   std::cout << "nodes " << plain.mesh.size() << " -> " << kinks.mesh.size() << ", passes "
             << plain.log.size() << " -> " << kinks.log.size() << ", nearest node to the kink "
             << nearest << "\n";
-}
-
-// Before the first Newton solve, a node goes where the guess crosses the kink y = 1 (at t = 0.5,
-// inside the interval [0, 1] of a 3-node mesh): the first pass already has it.
-TEST(CollocationSolver, FirstPassHasANodeAtEachSwitchingOfTheGuess) {
-  const auto mesh = uniform_mesh(0.0, 2.0, 3);
-  const Mat guess = growth_guess(mesh);
-  CollocationOptions options;
-  options.tolerance = 1e-8;
-  const BvpSolution with = solve_bvp(saturating_growth(true), mesh, guess, Vec(0), options);
-  options.nodes_at_switchings = false;
-  const BvpSolution without = solve_bvp(saturating_growth(true), mesh, guess, Vec(0), options);
-  ASSERT_EQ(with.status, Status::success) << with.message;
-  ASSERT_EQ(without.status, Status::success) << without.message;
-  EXPECT_EQ(without.log.front().nodes, 3);
-  EXPECT_GE(with.log.front().nodes, 4);
-  EXPECT_LT(saturating_growth_error(with), 1e-7);
-  // Nothing to do without switching functions.
-  const BvpSolution plain = solve_bvp(saturating_growth(false), mesh, guess, Vec(0), {});
-  EXPECT_EQ(plain.log.front().nodes, 3);
 }
 
 // y'' + lambda exp(y) = 0: Bratu with a parameter.

@@ -79,7 +79,6 @@ TEST(PedroArmIndirect, LogEpsDerivativeEqualsDifferencesOfSolves) {
   bvp::CollocationOptions one_pass;  // Newton converges tightly; the refinement is not taken
   one_pass.max_mesh_iterations = 1;
   one_pass.coarsen = false;
-  one_pass.nodes_at_switchings = false;  // on the same mesh
   one_pass.tolerance = 1e-10;
   const double delta = 1e-4;
   const auto at = [&](double log_step) {

@@ -1,8 +1,6 @@
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
-#include <iostream>
 
 #include "mintime/core/error.hpp"
 #include "mintime/indirect/solution_checks.hpp"
@@ -343,19 +341,6 @@ TEST(TimeEnergySolver, TimeFuelIsBangOffBang) {
   }
   EXPECT_NEAR(fuel, 2.0 * t1, 5e-3);
   testing::expect_checks_pass(dynamics, problem, s, {.minimum_condition = 1e-9});
-  // Each smaller eps narrows the stretches between the dead zone and full thrust; a node at each
-  // kink of the predicted guess keeps Newton's matrix regular there: fewer failed steps.
-  const auto failures = [](const IndirectSolution& solution) {
-    return std::count_if(solution.log.begin(), solution.log.end(),
-                         [](const ContinuationStep& step) { return !step.accepted; });
-  };
-  ContinuationOptions without = time_fuel_options();
-  without.collocation.nodes_at_switchings = false;
-  const IndirectSolution plain = solve_time_energy(dynamics, problem, without);
-  ASSERT_EQ(plain.status, Status::success) << plain.message;
-  EXPECT_LT(failures(s), failures(plain));
-  std::cout << "failed steps: " << failures(s) << " with nodes at the kinks, " << failures(plain)
-            << " without\n";
   problem.fuel_weights[0] = -1.0;
   EXPECT_THROW(solve_time_energy(dynamics, problem), InvalidArgument);
 }

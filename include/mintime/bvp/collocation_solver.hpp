@@ -28,10 +28,6 @@ struct CollocationOptions {
   /// (BvpSolution::linearisation), so that solution_derivative reuses it instead of building and
   /// factorising a new Jacobian. It holds O(m n^2) memory until the solution drops it.
   bool keep_linearisation = false;
-  /// Before the first Newton solve, a node at each sign change of problem.switching inside an
-  /// interval of the guess (where a continuation's new problem moved its kinks): without a node
-  /// between two close kinks Newton's matrix can be singular there.
-  bool nodes_at_switchings = true;
 };
 
 /// One pass over a mesh: Newton on the collocation equations, then the residual check.
