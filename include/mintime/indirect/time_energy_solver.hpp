@@ -23,7 +23,7 @@ struct ContinuationStep {
 
 /// How a continuation step guesses the next solution from the last one.
 enum class Predictor {
-  tangent,  ///< Euler step along d(solution)/d(log eps) (one extra Jacobian per accepted step)
+  tangent,  ///< Euler step along d(solution)/d(log eps) (from the step's kept Newton matrix)
   secant,   ///< linear extrapolation in log eps through the last two solutions
 };
 
