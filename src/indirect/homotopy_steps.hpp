@@ -1,9 +1,11 @@
 #pragma once
 
-// The steps of a homotopy in s from 0 to 1 between two problems, each step a BVP started from the
-// last solutions: the continuation in the weights and the one in H(T) from a fixed-time start.
+// Continuations in a parameter, each step a BVP started from the last solutions: the secant guess
+// (also the eps continuation's secant predictor, in log eps), and the steps of a homotopy in s
+// from 0 to 1 between two problems (the weights; H(T) from a fixed-time start).
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <utility>
 
@@ -37,23 +39,44 @@ class HomotopySteps {
   bool last_succeeded_ = false;
 };
 
-/// Linear extrapolation in s through the last two solutions, on the current one's mesh; the
-/// current one itself where that leaves T <= 0 or values that are not finite, or where the earlier
-/// one has no rates for its cubic (a start that came from elsewhere).
-inline bvp::BvpSolution secant_guess(
-    const std::optional<std::pair<double, bvp::BvpSolution>>& previous, double s_now,
-    const bvp::BvpSolution& now, double s_next) {
+/// Linear extrapolation in a parameter s through two solutions (`before` at s_before, `now` at
+/// s_now) to s_next, on now's mesh; `now` itself where that leaves T <= 0 or values that are not
+/// finite, where the two s coincide, or where `before` has no rates for its cubic (a start that
+/// came from elsewhere).
+inline bvp::BvpSolution secant_guess(double s_before, const bvp::BvpSolution& before, double s_now,
+                                     const bvp::BvpSolution& now, double s_next) {
   bvp::BvpSolution guess = now;
-  if (!previous || !(s_now > previous->first) ||
-      previous->second.yp.cols() != previous->second.y.cols())
-    return guess;
-  const double r = (s_next - s_now) / (s_now - previous->first);
-  const Trajectory before = previous->second.trajectory();
+  if (!(std::abs(s_now - s_before) > 0.0) || before.yp.cols() != before.y.cols()) return guess;
+  const double r = (s_next - s_now) / (s_now - s_before);
+  const Trajectory cubic = before.trajectory();
   for (std::size_t i = 0; i < now.mesh.size(); ++i)
-    guess.y.col(i) = now.y.col(i) + r * (now.y.col(i) - before.state(now.mesh[i]));
-  guess.p = now.p + r * (now.p - previous->second.p);
+    guess.y.col(i) = now.y.col(i) + r * (now.y.col(i) - cubic.state(now.mesh[i]));
+  guess.p = now.p + r * (now.p - before.p);
   if (!(guess.p[0] > 0.0) || !guess.y.allFinite()) return now;
   return guess;
+}
+
+/// Follows a homotopy from `now`, the solution at s = 0, towards s = 1 in HomotopySteps:
+/// attempt(next, guess) solves the problem at s = next from the guess (the secant in s through the
+/// last two solutions) and returns its solution, or nothing when the step is refused. At most
+/// max_steps attempts; `now` ends as the last accepted solution. Returns the s it reached.
+template <class Attempt>
+double follow_homotopy(bvp::BvpSolution& now, int max_steps, Attempt&& attempt) {
+  std::optional<std::pair<double, bvp::BvpSolution>> previous;
+  HomotopySteps steps;
+  for (int k = 0; k < max_steps && !steps.done(); ++k) {
+    const double s = steps.s(), next = steps.next();
+    std::optional<bvp::BvpSolution> solved = attempt(
+        next, previous ? secant_guess(previous->first, previous->second, s, now, next) : now);
+    if (solved) {
+      previous.emplace(s, std::move(now));
+      now = std::move(*solved);
+      steps.accept();
+    } else if (!steps.reject()) {
+      break;
+    }
+  }
+  return steps.s();
 }
 
 }  // namespace mintime::indirect::detail

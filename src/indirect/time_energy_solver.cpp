@@ -251,25 +251,6 @@ void fill_from_bvp(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergyP
   }
 }
 
-/// Linear extrapolation in log eps through the last two solutions, on the current one's mesh:
-/// costates change by orders of magnitude along the continuation, so the previous solution alone
-/// is often outside Newton's region of convergence for the next eps.
-void secant_predictor(const std::pair<double, bvp::BvpSolution>& previous, double eps_now,
-                      const bvp::BvpSolution& now, double eps_next, Eigen::MatrixXd& y,
-                      Eigen::VectorXd& p) {
-  const double span = std::log(eps_now / previous.first);
-  if (!(std::abs(span) > 0.0)) return;
-  const double r = std::log(eps_next / eps_now) / span;
-  const Trajectory before = previous.second.trajectory();
-  for (std::size_t i = 0; i < now.mesh.size(); ++i)
-    y.col(i) = now.y.col(i) + r * (now.y.col(i) - before.state(now.mesh[i]));
-  p = now.p + r * (now.p - previous.second.p);
-  if (!(p[0] > 0.0) || !y.allFinite()) {  // extrapolated too far: fall back to the plain guess
-    y = now.y;
-    p = now.p;
-  }
-}
-
 /// Costates lam whose minimiser of H is the control u that best fits x' = a(x) + B(x) u to the
 /// rate `rate` of a guessed path (least squares, clamped into the box): the min-norm solution of
 /// sigma = B' lam = -eps W u. With zero costates the guess would mean u = 0, which under gravity
@@ -400,7 +381,12 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
         }
       }
     } else if (previous) {
-      secant_predictor(*previous, out.eps, out.bvp, eps, y_guess, p_guess);
+      // The secant in log eps: the costates change by orders of magnitude along the continuation,
+      // so the previous solution alone is often outside Newton's region of convergence.
+      const bvp::BvpSolution guess = detail::secant_guess(
+          std::log(previous->first), previous->second, std::log(out.eps), out.bvp, std::log(eps));
+      y_guess = guess.y;
+      p_guess = guess.p;
     }
     // An accepted step's last Newton matrix gives the next tangent without a new Jacobian.
     bvp::CollocationOptions collocation = collocation_at(options, !before_end(eps));
@@ -435,15 +421,15 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
         // the same solution on a finer mesh. It is re-solved at the final tolerance at its own
         // eps (it nearly solves that BVP already), and the steps start over from it.
         polished = true;
-        const bvp::BvpSolution fine =
+        bvp::BvpSolution fine =
             bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, out.eps), out.bvp.mesh,
                            out.bvp.y, out.bvp.p, options.collocation);
         ContinuationStep resolved = step_of(out.eps, fine);
         resolved.message = "at the final tolerance: " + resolved.message;
         options.record(out.log, resolved);
         if (!resolved.accepted) break;
-        out.bvp = fine;
-        out.final_time = fine.p[0];
+        out.bvp = std::move(fine);
+        out.final_time = out.bvp.p[0];
         tangent.reset();
         factor = options.first_factor;
       }
@@ -573,6 +559,16 @@ struct FreeTimeStart {
   bool scaled = false;  ///< an exact free-time solution; else a fixed-time one (H = H0 != 0)
 };
 
+/// H at the last node of a PMP solution y (2 nx rows) at eps; constant along a fixed-time one.
+double end_hamiltonian(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergyProblem& problem,
+                       double eps, const Eigen::MatrixXd& y) {
+  const int nx = dynamics.state_dim();
+  PmpPoint end(dynamics, problem, eps);
+  const Eigen::VectorXd x1 = y.col(y.cols() - 1).head(nx), lam1 = y.col(y.cols() - 1).tail(nx);
+  end.evaluate(x1, lam1);
+  return ocp::hamiltonian(end.cost, end.law.u, lam1, end.f);
+}
+
 /// The fixed-time solution s (T, solved at eps_start) scaled into an exact free-time solution.
 /// H is constant along it, H = c + h0 (c the time weight). Scaling eps and the costates by one
 /// factor k leaves u = clamp(-sigma / eps) and the costate equations unchanged and turns H into
@@ -585,11 +581,8 @@ FreeTimeStart scaled_start(ocp::DifferentiableDynamics& dynamics,
                            const ContinuationOptions& options, double T,
                            const bvp::BvpSolution& s) {
   const int nx = dynamics.state_dim();
-  PmpPoint end(dynamics, problem, options.eps_start);
-  const Eigen::VectorXd x1 = s.y.col(s.y.cols() - 1).head(nx);
-  const Eigen::VectorXd lam1 = s.y.col(s.y.cols() - 1).tail(nx);
-  end.evaluate(x1, lam1);
-  const double h0 = ocp::hamiltonian(end.cost, end.law.u, lam1, end.f) - problem.time_weight;
+  const double h0 =
+      end_hamiltonian(dynamics, problem, options.eps_start, s.y) - problem.time_weight;
   const double k = -problem.time_weight / h0;
   FreeTimeStart start{0.0, T, s.mesh, s.y};
   if (h0 < 0.0 && k < 1e6) {
@@ -612,42 +605,30 @@ std::optional<IndirectSolution> hamiltonian_homotopy(ocp::DifferentiableDynamics
                                                      const ContinuationOptions& options,
                                                      const FreeTimeStart& start,
                                                      std::vector<ContinuationStep>& log) {
-  const int nx = dynamics.state_dim();
-  PmpPoint end(dynamics, problem, start.eps);
-  const Eigen::VectorXd x1 = start.y.col(start.y.cols() - 1).head(nx);
-  const Eigen::VectorXd lam1 = start.y.col(start.y.cols() - 1).tail(nx);
-  end.evaluate(x1, lam1);
-  const double h0 = ocp::hamiltonian(end.cost, end.law.u, lam1, end.f);
+  const double h0 = end_hamiltonian(dynamics, problem, start.eps, start.y);
   if (!std::isfinite(h0)) return std::nullopt;
   bvp::BvpSolution now;
   now.mesh = start.mesh;
   now.y = start.y;
   now.p = Eigen::VectorXd::Constant(1, start.T);
-  std::optional<std::pair<double, bvp::BvpSolution>> previous;
-  detail::HomotopySteps steps;
-  for (int attempt = 0; attempt < options.max_steps && !steps.done(); ++attempt) {
-    const double s = steps.s(), next = steps.next();
-    const bvp::BvpSolution guess = detail::secant_guess(previous, s, now, next);
-    const bvp::BvpProblem P =
-        pmp_boundary_value_problem(dynamics, problem, start.eps, 0.0, (1.0 - next) * h0);
-    bvp::BvpSolution solved =
-        bvp::solve_bvp(P, guess.mesh, guess.y, guess.p,
-                       collocation_at(options, next >= 1.0 && start.eps == options.eps_end));
-    ContinuationStep entry = step_of(start.eps, solved);
-    std::ostringstream label;
-    label.precision(4);
-    label << "H(T) = " << (1.0 - next) * h0 << " (s = " << next << "): ";
-    entry.message = label.str() + entry.message;
-    options.record(log, std::move(entry));
-    if (log.back().accepted) {
-      previous.emplace(s, std::move(now));
-      now = std::move(solved);
-      steps.accept();
-    } else if (!steps.reject()) {
-      return std::nullopt;
-    }
-  }
-  if (!steps.done()) return std::nullopt;
+  const double reached = detail::follow_homotopy(
+      now, options.max_steps,
+      [&](double next, const bvp::BvpSolution& guess) -> std::optional<bvp::BvpSolution> {
+        const bvp::BvpProblem P =
+            pmp_boundary_value_problem(dynamics, problem, start.eps, 0.0, (1.0 - next) * h0);
+        bvp::BvpSolution solved =
+            bvp::solve_bvp(P, guess.mesh, guess.y, guess.p,
+                           collocation_at(options, next >= 1.0 && start.eps == options.eps_end));
+        ContinuationStep entry = step_of(start.eps, solved);
+        std::ostringstream label;
+        label.precision(4);
+        label << "H(T) = " << (1.0 - next) * h0 << " (s = " << next << "): ";
+        entry.message = label.str() + entry.message;
+        options.record(log, std::move(entry));
+        if (!log.back().accepted) return std::nullopt;
+        return solved;
+      });
+  if (reached < 1.0) return std::nullopt;
   IndirectSolution out;
   out.bvp = std::move(now);
   out.eps = start.eps;

@@ -39,35 +39,29 @@ IndirectSolution continue_in_weights(ocp::DifferentiableDynamics& dynamics,
   if (options.max_steps < 1) throw InvalidArgument("ContinuationOptions.max_steps: expected >= 1");
   const Eigen::ArrayXd log_from = from_weights.array().log(),
                        log_to = problem.weight_vector(nu).array().log();
-  detail::HomotopySteps steps;
   IndirectSolution out = from;
-  std::optional<std::pair<double, bvp::BvpSolution>> previous;
-  for (int attempt = 0; attempt < options.max_steps && !steps.done(); ++attempt) {
-    const double s = steps.s(), next = steps.next();
-    ocp::TimeEnergyProblem at = problem;  // at s = 1 the problem's own weights, not a rounding
-    if (next < 1.0) at.weights = ((1.0 - next) * log_from + next * log_to).exp().matrix();
-    bvp::CollocationOptions collocation = options.collocation;
-    if (next < 1.0)
-      collocation.tolerance = std::max(collocation.tolerance, options.intermediate_tolerance);
-    IndirectSolution attempt_solution = solve_from_guess(
-        dynamics, at, out.eps, detail::secant_guess(previous, s, out.bvp, next), collocation);
-    ContinuationStep entry = attempt_solution.log.back();
-    std::ostringstream label;
-    label.precision(4);
-    label << "weights s = " << next << ": ";
-    entry.message = label.str() + entry.message;
-    options.record(out.log, std::move(entry));
-    if (attempt_solution.status == Status::success) {
-      previous.emplace(s, std::move(out.bvp));
-      std::vector<ContinuationStep> log = std::move(out.log);
-      out = std::move(attempt_solution);
-      out.log = std::move(log);
-      steps.accept();
-    } else if (!steps.reject()) {
-      break;
-    }
-  }
-  const double s = steps.s();
+  bvp::BvpSolution now = from.bvp;
+  const double s = detail::follow_homotopy(
+      now, options.max_steps,
+      [&](double next, const bvp::BvpSolution& guess) -> std::optional<bvp::BvpSolution> {
+        ocp::TimeEnergyProblem at = problem;  // at s = 1 the problem's own weights, not a rounding
+        if (next < 1.0) at.weights = ((1.0 - next) * log_from + next * log_to).exp().matrix();
+        bvp::CollocationOptions collocation = options.collocation;
+        if (next < 1.0)
+          collocation.tolerance = std::max(collocation.tolerance, options.intermediate_tolerance);
+        IndirectSolution attempt = solve_from_guess(dynamics, at, out.eps, guess, collocation);
+        ContinuationStep entry = attempt.log.back();
+        std::ostringstream label;
+        label.precision(4);
+        label << "weights s = " << next << ": ";
+        entry.message = label.str() + entry.message;
+        options.record(out.log, std::move(entry));
+        if (attempt.status != Status::success) return std::nullopt;
+        std::vector<ContinuationStep> log = std::move(out.log);
+        out = std::move(attempt);
+        out.log = std::move(log);
+        return out.bvp;
+      });
   std::ostringstream message;
   message.precision(4);
   if (s >= 1.0) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "indirect/homotopy_steps.hpp"
 #include "mintime/core/error.hpp"
 #include "mintime/indirect/solution_checks.hpp"
 #include "mintime/indirect/time_energy_solver.hpp"
@@ -62,6 +63,34 @@ TEST(TimeEnergySolver, DoubleIntegratorApproachesTheMinimumTime) {
     const Eigen::Vector2d f(s.states(1, i), s.controls(0, i));
     EXPECT_NEAR(ocp::hamiltonian(cost, s.controls.col(i), s.costates.col(i), f), 0.0, 1e-6);
   }
+}
+
+// The secant guess through two constant solutions on different meshes: linear in s (the weight and
+// H(T) homotopies) and in log eps (the eps continuation's secant predictor, eps falling), with
+// the later solution itself where the line leaves T > 0, the two s coincide, or the earlier one
+// has no rates for its cubic.
+TEST(SecantGuess, ExtrapolatesLinearlyOrKeepsTheLatestSolution) {
+  bvp::BvpSolution before, now;
+  before.mesh = {0.0, 1.0};
+  before.y = Eigen::MatrixXd::Ones(2, 2);
+  before.yp = Eigen::MatrixXd::Zero(2, 2);
+  before.p = Eigen::VectorXd::Constant(1, 1.0);
+  now.mesh = {0.0, 0.5, 1.0};
+  now.y = Eigen::MatrixXd::Constant(2, 3, 2.0);
+  now.yp = Eigen::MatrixXd::Zero(2, 3);
+  now.p = Eigen::VectorXd::Constant(1, 2.0);
+  const bvp::BvpSolution ahead = detail::secant_guess(0.0, before, 1.0, now, 3.0);
+  EXPECT_EQ(ahead.mesh, now.mesh);
+  EXPECT_TRUE(ahead.y.isApproxToConstant(4.0));
+  EXPECT_DOUBLE_EQ(ahead.p[0], 4.0);
+  const bvp::BvpSolution falling =
+      detail::secant_guess(std::log(1.0), before, std::log(0.5), now, std::log(0.25));
+  EXPECT_TRUE(falling.y.isApproxToConstant(3.0));
+  EXPECT_DOUBLE_EQ(falling.p[0], 3.0);
+  EXPECT_EQ(detail::secant_guess(0.0, before, 1.0, now, -2.0).p[0], 2.0);  // T would be -1
+  EXPECT_EQ(detail::secant_guess(1.0, before, 1.0, now, 3.0).p[0], 2.0);
+  before.yp.resize(2, 0);
+  EXPECT_EQ(detail::secant_guess(0.0, before, 1.0, now, 3.0).p[0], 2.0);
 }
 
 // Every solution checks itself: the computed control, integrated forward, reaches the target;
