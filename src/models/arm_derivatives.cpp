@@ -6,6 +6,7 @@
 
 #include "jerk_residual_derivatives.hpp"
 #include "mintime/models/inverse_dynamics_derivatives.hpp"
+#include "planar_two_link.hpp"
 
 namespace mintime::models {
 
@@ -16,6 +17,8 @@ struct ArmDerivatives::Impl {
   InverseDynamicsAdjoints<double> adjoints;
   Eigen::VectorXd g_q, g_dq, g_ddq;  // its gradient
   std::optional<detail::JerkResidualDerivatives> jerk;
+  std::optional<detail::PlanarTwoLink> planar;         // the closed form, where it applies
+  detail::PlanarTwoLink::Configuration configuration;  // at data.q, after evaluate()
   Eigen::MatrixXd Dq, Ddq;  // d ID / d q, d ID / d dq (Dq: dR_nl/dm in the jerk form)
   Eigen::VectorXd gain;     // B
   Eigen::MatrixXd A;        // da/dz, n x (nx + nu)
@@ -25,8 +28,11 @@ struct ArmDerivatives::Impl {
   Eigen::VectorXd residual_gradient;  // d(mu' R_nl)/dm, jerk form
   Eigen::MatrixXd W, WA;              // Hessian of mu' R_nl over (m, a); its (m, a) block times A
 
-  explicit Impl(ArmDynamics m) : model(std::move(m)), data(model), gain(model.input_gain()) {
-    if (model.form() == ArmStateForm::voltage_jerk) jerk.emplace(model);
+  Impl(ArmDynamics m, Kernel kernel) : model(std::move(m)), data(model), gain(model.input_gain()) {
+    if (model.form() == ArmStateForm::voltage_jerk)
+      jerk.emplace(model);
+    else if (kernel == Kernel::automatic)
+      planar = detail::PlanarTwoLink::identify(model.chain());
   }
 
   int n() const { return model.dof(); }
@@ -50,9 +56,85 @@ struct ArmDerivatives::Impl {
   /// Index in z = (x, u) of the variable that enters R linearly for joint j.
   int linear_index(int j) const { return model.linear_in_current() ? 2 * n() + j : nx() + j; }
 
+  /// data.cholesky <- chol(M_eff(q)) by the closed form; false when not positive definite.
+  bool factor_planar_mass(const Eigen::Vector2d& q) {
+    configuration = planar->at(q);
+    data.M = planar->mass_matrix(configuration);
+    for (int j = 0; j < 2; ++j) data.M(j, j) += model.joint_rotor_inertia(j);
+    return data.cholesky.compute(data.M);
+  }
+
+  /// M_eff(q) factorised in data, with no bias forces.
+  const SmallCholesky<double>& factor_effective_mass(const Eigen::VectorXd& q) {
+    if (!planar) return model.factor_effective_mass(data, q);
+    factor_planar_mass(q);
+    return data.cholesky;
+  }
+
+  /// f at (x, u) into out, with data.q, data.dq set and M_eff factorised in data.
+  void evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& out) {
+    if (!planar) {
+      model.dynamics(data, x, u, out);
+      return;
+    }
+    check::size("ArmDerivatives x", nx(), x.size());
+    check::size("ArmDerivatives u", nu(), u.size());
+    out.resize(nx());
+    data.q = x.head(2);
+    data.dq = x.segment(2, 2);
+    out.head(2) = data.dq;
+    model.drive_torques(x, u, data.tau, out);
+    if (!factor_planar_mass(data.q)) {
+      out.segment(2, 2).setConstant(std::numeric_limits<double>::quiet_NaN());
+      return;
+    }
+    data.rhs = data.tau - planar->inverse_dynamics(configuration, data.dq, Eigen::Vector2d::Zero());
+    data.cholesky.solve_in_place(data.rhs);
+    out.segment(2, 2) = data.rhs;
+  }
+
+  /// Dq = dID/dq and Ddq = dID/d dq at (data.q, data.dq, a), after evaluate().
+  void inverse_dynamics_tangent() {
+    if (planar) {
+      Eigen::Matrix2d dq_part, ddq_part;
+      planar->tangent(configuration, data.dq, a, dq_part, ddq_part);
+      Dq = dq_part;
+      Ddq = ddq_part;
+      return;
+    }
+    // The tangent recursion, on the joint transforms and Newton-Euler values at ddq = 0 that
+    // dynamics() left in data, moved to ddq = a.
+    detail::add_acceleration_terms(model.chain(), data.chain, a);
+    detail::inverse_dynamics_tangent_pass(model.chain(), data.chain, tangents, data.dq, Dq, Ddq,
+                                          true);
+  }
+
+  /// g_q, g_dq = d(mu' ID)/dq, d(mu' ID)/d dq at (data.q, data.dq, a), after evaluate().
+  void inverse_dynamics_gradient() {
+    if (planar) {
+      Eigen::Matrix2d dq_part, ddq_part;
+      planar->tangent(configuration, data.dq, a, dq_part, ddq_part);
+      g_q = dq_part.transpose() * Eigen::Vector2d(mu);
+      g_dq = ddq_part.transpose() * Eigen::Vector2d(mu);
+      return;
+    }
+    detail::add_acceleration_terms(model.chain(), data.chain, a);
+    detail::inverse_dynamics_gradient_pass(model.chain(), data.chain, adjoints, data.dq, mu, g_q,
+                                           g_dq, g_ddq, true);
+  }
+
+  /// W = the Hessian of mu' ID over (q, dq, a), after inverse_dynamics_tangent().
+  void inverse_dynamics_hessian_at_tangent() {
+    if (planar) {
+      planar->hessian(configuration, data.dq, a, mu, W);
+      return;
+    }
+    models::inverse_dynamics_hessian(model.chain(), data.chain, tangents, adjoints, data.dq, mu, W);
+  }
+
   /// f at (x, u), and A = da/dz (leaves M_eff factorised in data).
   void implicit_jacobian(const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
-    model.dynamics(data, x, u, f);
+    evaluate(x, u, f);
     const int n = this->n(), nm = this->nm(), nz = nx() + nu();
     a = f.segment(a_row(), n);
     A.setZero(n, nz);
@@ -60,12 +142,8 @@ struct ArmDerivatives::Impl {
       jerk->jacobian(x.head(nm), a, Dq);
       A.leftCols(nm) = -Dq;
     } else {
-      // R_nl = ID(q, dq, a) + J a (+ N Kt N Ke / R dq for L = 0): the tangent recursion, on the
-      // joint transforms and Newton-Euler values at ddq = 0 that dynamics() left in data (and
-      // data.dq = dq), moved to ddq = a.
-      detail::add_acceleration_terms(model.chain(), data.chain, a);
-      detail::inverse_dynamics_tangent_pass(model.chain(), data.chain, tangents, data.dq, Dq, Ddq,
-                                            true);
+      // R_nl = ID(q, dq, a) + J a (+ N Kt N Ke / R dq for L = 0).
+      inverse_dynamics_tangent();
       A.leftCols(n) = -Dq;
       A.middleCols(n, n) = -Ddq;
       if (model.form() == ArmStateForm::voltage_static) {
@@ -90,14 +168,17 @@ struct ArmDerivatives::Impl {
   }
 };
 
-ArmDerivatives::ArmDerivatives(ArmDynamics model)
-    : impl_(std::make_unique<Impl>(std::move(model))) {}
+ArmDerivatives::ArmDerivatives(ArmDynamics model, Kernel kernel)
+    : impl_(std::make_unique<Impl>(std::move(model), kernel)) {}
 ArmDerivatives::~ArmDerivatives() = default;
 ArmDerivatives::ArmDerivatives(ArmDerivatives&&) noexcept = default;
 ArmDerivatives& ArmDerivatives::operator=(ArmDerivatives&&) noexcept = default;
 
 const ArmDynamics& ArmDerivatives::model() const {
   return impl_->model;
+}
+bool ArmDerivatives::closed_form() const {
+  return impl_->planar.has_value();
 }
 int ArmDerivatives::state_dim() const {
   return impl_->nx();
@@ -107,7 +188,7 @@ int ArmDerivatives::control_dim() const {
 }
 
 void ArmDerivatives::value(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f) {
-  impl_->model.dynamics(impl_->data, x, u, f);
+  impl_->evaluate(x, u, f);
 }
 
 void ArmDerivatives::jacobians(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
@@ -142,7 +223,7 @@ void ArmDerivatives::value_and_adjoint(const Eigen::VectorXd& x, const Eigen::Ve
   check::size("ArmDerivatives u", m.nu(), u.size());
   check::size("ArmDerivatives lam", m.nx(), lam.size());
   const int n = m.n(), nx = m.nx();
-  m.model.dynamics(m.data, x, u, f);  // factorises M_eff
+  m.evaluate(x, u, f);  // factorises M_eff
   const auto& factor = m.model.effective_mass_factor(m.data);
   if (!factor.ok()) {
     adjoint.setConstant(nx, std::numeric_limits<double>::quiet_NaN());
@@ -161,11 +242,8 @@ void ArmDerivatives::value_and_adjoint(const Eigen::VectorXd& x, const Eigen::Ve
   m.a = f.segment(n, n);
   m.mu = lam.segment(n, n);
   factor.solve_in_place(m.mu);
-  // d(mu' R_nl)/dz over the rows of a: R_nl = ID(q, dq, a) + J a (+ the static form's back-emf),
-  // on dynamics()'s kinematics and Newton-Euler values at ddq = 0, moved to ddq = a.
-  detail::add_acceleration_terms(m.model.chain(), m.data.chain, m.a);
-  detail::inverse_dynamics_gradient_pass(m.model.chain(), m.data.chain, m.adjoints, m.data.dq, m.mu,
-                                         m.g_q, m.g_dq, m.g_ddq, true);
+  // d(mu' R_nl)/dz over the rows of a: R_nl = ID(q, dq, a) + J a (+ the static form's back-emf).
+  m.inverse_dynamics_gradient();
   adjoint.setZero(nx);
   adjoint.head(n) = -m.g_q;
   adjoint.segment(n, n) = lam.head(n) - m.g_dq;  // dq/dt = dq contributes lam_q
@@ -193,7 +271,7 @@ void ArmDerivatives::input_matrix(const Eigen::VectorXd& x, Eigen::MatrixXd& fu)
   }
   // B = M_eff(q)^-1 diag(gain) depends on q alone: no bias forces, so no Newton-Euler pass.
   m.data.q = x.head(n);
-  const auto& factor = m.model.factor_effective_mass(m.data, m.data.q);
+  const auto& factor = m.factor_effective_mass(m.data.q);
   if (!factor.ok()) {
     fu.setConstant(std::numeric_limits<double>::quiet_NaN());
     return;
@@ -236,8 +314,7 @@ void ArmDerivatives::second_order(const Eigen::VectorXd& x, const Eigen::VectorX
     m.jerk->hessian(m.mu, m.W);  // at the point of jacobians()' residual Jacobian
   } else {
     // R_nl = ID + terms linear in (dq, a); jacobians() left the tangents of ID at (q, dq, a).
-    inverse_dynamics_hessian(m.model.chain(), m.data.chain, m.tangents, m.adjoints, m.data.dq, m.mu,
-                             m.W);
+    m.inverse_dynamics_hessian_at_tangent();
   }
   // hessian = -P' W P with P = dw/dz = [E; A], E = [I 0] picking m out of z. R_nl is linear in a,
   // so W's a-a block is zero and P' W P = E' W_mm E + E' W_ma A + (E' W_ma A)'; W is symmetric

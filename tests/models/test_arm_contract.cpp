@@ -152,7 +152,52 @@ TEST_P(ArmContract, AdjointEqualsTheTransposedJacobianTimesLam) {
   }
 }
 
+// The closed form of planar two-link arms against the spatial recursions (two exact methods):
+// every output of every call, several states, wherever the closed form is in use.
+class ClosedFormContract : public ::testing::TestWithParam<testing::NamedArm> {};
+
+TEST_P(ClosedFormContract, ClosedFormEqualsTheRecursions) {
+  const ArmDynamics& model = GetParam().model;
+  ArmDerivatives closed(model), recursive(model, ArmDerivatives::Kernel::recursive);
+  ASSERT_TRUE(closed.closed_form());
+  EXPECT_FALSE(recursive.closed_form());
+  std::mt19937 rng(kSeed + 4);
+  const int nx = model.state_dim(), nu = model.control_dim();
+  const auto close = [](const auto& a, const auto& b) {
+    return (a - b).norm() <= 1e-11 * (1.0 + b.norm());
+  };
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::VectorXd x = random_state(model, rng), u = testing::random_vector(nu, 5.0, rng);
+    const Eigen::VectorXd lam = testing::random_vector(nx, 1.0, rng);
+    Eigen::VectorXd f1, f2, a1, a2, g1, g2;
+    Eigen::MatrixXd fx1, fu1, fx2, fu2, H1, H2, B1, B2;
+    closed.value(x, u, f1);
+    recursive.value(x, u, f2);
+    EXPECT_TRUE(close(f1, f2)) << "value, trial " << trial;
+    closed.value_and_adjoint(x, u, lam, f1, a1);
+    recursive.value_and_adjoint(x, u, lam, f2, a2);
+    EXPECT_TRUE(close(f1, f2) && close(a1, a2)) << "value_and_adjoint, trial " << trial;
+    closed.second_order(x, u, lam, f1, fx1, fu1, g1, H1);
+    recursive.second_order(x, u, lam, f2, fx2, fu2, g2, H2);
+    EXPECT_TRUE(close(fx1, fx2) && close(fu1, fu2)) << "jacobians, trial " << trial;
+    EXPECT_TRUE(close(g1, g2) && close(H1, H2)) << "hessian, trial " << trial;
+    closed.input_matrix(x, B1);
+    recursive.input_matrix(x, B2);
+    EXPECT_TRUE(close(B1, B2)) << "input_matrix, trial " << trial;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllArms, ArmContract, ::testing::ValuesIn(testing::all_arms()),
+                         [](const auto& info) { return info.param.name; });
+
+std::vector<testing::NamedArm> closed_form_arms() {
+  std::vector<testing::NamedArm> out;
+  for (auto& arm : testing::all_arms())
+    if (ArmDerivatives(arm.model).closed_form()) out.push_back(std::move(arm));
+  return out;
+}
+INSTANTIATE_TEST_SUITE_P(PlanarTwoLinkArms, ClosedFormContract,
+                         ::testing::ValuesIn(closed_form_arms()),
                          [](const auto& info) { return info.param.name; });
 
 /// Integrates an ArmDynamics under a given voltage history; returns the final state.
@@ -270,6 +315,29 @@ TEST(ArmForms, PowerBalanceOfTheMotorModel) {
       EXPECT_GT(std::abs(y[8]), 1e-4 * y[6]);  // the paper's Ke != Kt does show
     }
   }
+}
+
+// Which arms the closed form claims: two parallel, equally directed revolute axes, outside the
+// jerk form; whatever the frames, offsets and gravity.
+TEST(PlanarTwoLinkClosedForm, AppliesExactlyToPlanarTwoLinkArms) {
+  const auto pedro = pedro_two_link_arm();
+  const auto claims = [&](const SerialChain& chain, ArmStateForm form) {
+    return ArmDerivatives(
+               ArmDynamics(chain,
+                           form == ArmStateForm::torque ? std::vector<DcMotor>{} : pedro.motors,
+                           form))
+        .closed_form();
+  };
+  EXPECT_TRUE(claims(pedro.chain, ArmStateForm::voltage_current));
+  EXPECT_TRUE(claims(pedro.chain, ArmStateForm::voltage_static));
+  EXPECT_TRUE(claims(pedro.chain, ArmStateForm::torque));
+  EXPECT_FALSE(claims(pedro.chain, ArmStateForm::voltage_jerk));
+  EXPECT_TRUE(claims(from_urdf_string(testing::pedro_arm_urdf()), ArmStateForm::torque));
+  EXPECT_TRUE(claims(testing::tilted_planar_two_link(), ArmStateForm::torque));
+  EXPECT_FALSE(claims(testing::tilted_planar_two_link(true), ArmStateForm::torque));
+  EXPECT_FALSE(claims(testing::tilted_planar_two_link(false, true), ArmStateForm::torque));
+  EXPECT_FALSE(claims(scara_like(), ArmStateForm::torque));
+  EXPECT_FALSE(claims(puma600_three_joints(), ArmStateForm::torque));
 }
 
 }  // namespace

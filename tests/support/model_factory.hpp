@@ -2,6 +2,7 @@
 
 // Every model the contract tests run on: one list, the same checks for each.
 
+#include <Eigen/Geometry>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -25,6 +26,38 @@ struct NamedArm {
 /// Paper 001's arm as URDF (link frames at the joints, unlike the DH model's distal frames).
 std::string pedro_arm_urdf();
 
+/// A planar two-link arm in awkward frames: the plane tilted against gravity, joint frames turned
+/// about and shifted along the axes, centres of mass off the links' lines, full inertia tensors.
+/// With `flip_second_axis` the second axis points the other way (no longer the closed form's
+/// arm), with `tilt_second_axis` it is not parallel to the first (not planar at all).
+inline models::SerialChain tilted_planar_two_link(bool flip_second_axis = false,
+                                                  bool tilt_second_axis = false) {
+  using models::BodySpec;
+  using models::JointSpec;
+  const Eigen::Matrix3d base = (Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitX()) *
+                                Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitY()))
+                                   .toRotationMatrix();
+  JointSpec shoulder{
+      "shoulder", models::JointType::revolute, base, {0.1, -0.2, 0.3}, Eigen::Vector3d::UnitZ()};
+  JointSpec elbow{"elbow",
+                  models::JointType::revolute,
+                  Eigen::AngleAxisd(0.9, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
+                  {0.45, 0.12, -0.07},
+                  Eigen::Vector3d::UnitZ()};
+  if (flip_second_axis) elbow.axis = -Eigen::Vector3d::UnitZ();
+  if (tilt_second_axis) elbow.axis = Eigen::Vector3d(0.0, 0.6, 0.8);
+  const auto body = [](double mass, Eigen::Vector3d com, Eigen::Matrix3d inertia) {
+    return models::RigidBodyInertia{mass, com, inertia};
+  };
+  Eigen::Matrix3d I1, I2;
+  I1 << 0.09, 0.01, -0.02, 0.01, 0.08, 0.015, -0.02, 0.015, 0.05;
+  I2 << 0.04, -0.005, 0.01, -0.005, 0.05, 0.002, 0.01, 0.002, 0.03;
+  return models::make_serial_chain({shoulder, elbow},
+                                   {BodySpec{"upper", body(7.0, {0.2, 0.04, 0.05}, I1)},
+                                    BodySpec{"fore", body(3.5, {0.18, -0.03, -0.1}, I2)}},
+                                   {0.5, -1.2, -9.6});
+}
+
 inline std::vector<NamedChain> all_chains() {
   using models::PedroArmOptions;
   PedroArmOptions point_masses;
@@ -37,7 +70,9 @@ inline std::vector<NamedChain> all_chains() {
           {"ur5_like", models::ur5_like()},
           {"panda_like", models::panda_like()},
           {"scara_like", models::scara_like()},
-          {"pedro_urdf", models::from_urdf_string(pedro_arm_urdf())}};
+          {"pedro_urdf", models::from_urdf_string(pedro_arm_urdf())},
+          {"tilted_planar_two_link", tilted_planar_two_link()},
+          {"flipped_two_link", tilted_planar_two_link(true)}};
 }
 
 inline std::vector<NamedArm> all_arms() {
@@ -55,6 +90,10 @@ inline std::vector<NamedArm> all_arms() {
     arms.push_back({std::string("pedro_") + name + "_no_rotor",
                     models::ArmDynamics(pedro.chain, pedro.motors, form, false)});
   }
+  for (auto [name, form] :
+       {std::pair{"current", F::voltage_current}, std::pair{"static", F::voltage_static}})
+    arms.push_back({std::string("tilted_planar_") + name,
+                    models::ArmDynamics(tilted_planar_two_link(), pedro.motors, form, true)});
   auto puma_motors = std::vector<models::DcMotor>(3, pedro.motors[0]);
   arms.push_back({"puma600_jerk", models::ArmDynamics(models::puma600_three_joints(2.25),
                                                       puma_motors, F::voltage_jerk, true)});

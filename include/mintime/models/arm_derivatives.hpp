@@ -18,12 +18,21 @@ namespace mintime::models {
 /// them against finite differences and against differentiating f directly.
 class ArmDerivatives {
  public:
-  explicit ArmDerivatives(ArmDynamics model);
+  /// What computes inverse dynamics and its derivatives inside these identities.
+  enum class Kernel {
+    automatic,  ///< closed form for a planar two-link arm (not in the jerk form), else recursive
+    recursive,  ///< the spatial recursions, for every chain
+  };
+  explicit ArmDerivatives(ArmDynamics model, Kernel kernel = Kernel::automatic);
   ~ArmDerivatives();
   ArmDerivatives(ArmDerivatives&&) noexcept;
   ArmDerivatives& operator=(ArmDerivatives&&) noexcept;
 
   const ArmDynamics& model() const;
+  /// True when the closed form of a planar two-link arm is in use: the chain has two revolute
+  /// joints with parallel axes and the closed form reproduces its recursions
+  /// (docs/derivations/planar_two_link.md).
+  bool closed_form() const;
   int state_dim() const;
   int control_dim() const;
 

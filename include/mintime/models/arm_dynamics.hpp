@@ -108,47 +108,57 @@ class ArmDynamicsTpl {
     data.q = x.head(n);
     data.dq = x.segment(n, n);
     dx.head(n) = data.dq;
-    switch (form_) {
-      case ArmStateForm::torque:
-        data.tau = u;
-        break;
-      case ArmStateForm::voltage_static:
-        for (int j = 0; j < n; ++j) {
-          const DcMotor& m = motors_[j];
-          data.tau[j] = S(m.joint_torque_per_amp() / m.resistance) *
-                        (u[j] - S(m.joint_back_emf()) * data.dq[j]);
-        }
-        break;
-      case ArmStateForm::voltage_current:
-        for (int j = 0; j < n; ++j) {
-          const DcMotor& m = motors_[j];
-          const S current = x[2 * n + j];
-          data.tau[j] = S(m.joint_torque_per_amp()) * current;
-          dx[2 * n + j] = (u[j] - S(m.resistance) * current - S(m.joint_back_emf()) * data.dq[j]) /
-                          S(m.inductance);
-        }
-        break;
-      case ArmStateForm::voltage_jerk: {
-        data.ddq = x.tail(n);
-        dx.segment(n, n) = data.ddq;
-        inverse_dynamics_rate(chain_, data.chain, data.q, data.dq, data.ddq);
-        for (int j = 0; j < n; ++j) {
-          const DcMotor& m = motors_[j];
-          const S tau = data.chain.tau[j] + S(joint_rotor_inertia(j)) * data.ddq[j];
-          const S current = tau / S(m.joint_torque_per_amp());
-          const S di = (u[j] - S(m.resistance) * current - S(m.joint_back_emf()) * data.dq[j]) /
-                       S(m.inductance);
-          data.rhs[j] = S(m.joint_torque_per_amp()) * di - data.chain.tau_rate[j];
-        }
-        solve_effective(data);
-        dx.tail(n) = data.rhs;
-        return;
+    if (form_ == ArmStateForm::voltage_jerk) {
+      data.ddq = x.tail(n);
+      dx.segment(n, n) = data.ddq;
+      inverse_dynamics_rate(chain_, data.chain, data.q, data.dq, data.ddq);
+      for (int j = 0; j < n; ++j) {
+        const DcMotor& m = motors_[j];
+        const S tau = data.chain.tau[j] + S(joint_rotor_inertia(j)) * data.ddq[j];
+        const S current = tau / S(m.joint_torque_per_amp());
+        const S di = (u[j] - S(m.resistance) * current - S(m.joint_back_emf()) * data.dq[j]) /
+                     S(m.inductance);
+        data.rhs[j] = S(m.joint_torque_per_amp()) * di - data.chain.tau_rate[j];
       }
+      solve_effective(data);
+      dx.tail(n) = data.rhs;
+      return;
     }
+    drive_torques(x, u, data.tau, dx);
     // M_eff ddq = tau - C dq - g
     data.rhs = data.tau - inverse_dynamics(chain_, data.chain, data.q, data.dq, data.zero);
     solve_effective(data);
     dx.segment(n, n) = data.rhs;
+  }
+
+  /// The joint torques the drives exert at (x, u) in the torque, current and static forms; in the
+  /// current form also di/dt, into dx's last n rows (dx has its size).
+  void drive_torques(const VectorX& x, const VectorX& u, VectorX& tau, VectorX& dx) const {
+    const int n = dof();
+    switch (form_) {
+      case ArmStateForm::torque:
+        tau = u;
+        return;
+      case ArmStateForm::voltage_static:
+        for (int j = 0; j < n; ++j) {
+          const DcMotor& m = motors_[j];
+          tau[j] = S(m.joint_torque_per_amp() / m.resistance) *
+                   (u[j] - S(m.joint_back_emf()) * x[n + j]);
+        }
+        return;
+      case ArmStateForm::voltage_current:
+        for (int j = 0; j < n; ++j) {
+          const DcMotor& m = motors_[j];
+          const S current = x[2 * n + j];
+          tau[j] = S(m.joint_torque_per_amp()) * current;
+          dx[2 * n + j] = (u[j] - S(m.resistance) * current - S(m.joint_back_emf()) * x[n + j]) /
+                          S(m.inductance);
+        }
+        return;
+      case ArmStateForm::voltage_jerk:
+        break;
+    }
+    throw InvalidArgument("ArmDynamics::drive_torques: the jerk form has no torque balance");
   }
 
   /// The implicit block of f: the highest derivative a (ddq, or dddq in the jerk form) solves
