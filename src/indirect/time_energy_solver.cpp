@@ -55,7 +55,6 @@ class PmpPoint {
   Eigen::MatrixXd H;  ///< Hessian of lam' f over (x, u)
   // Buffers of the BVP callbacks, reused from point to point.
   Eigen::VectorXd x, lam;
-  Eigen::MatrixXd du_dx, du_dlam;
 };
 
 }  // namespace
@@ -90,21 +89,30 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
     point->x = y.head(nx);
     point->lam = y.tail(nx);
     point->evaluate(point->x, point->lam, true);
-    const Eigen::MatrixXd& H = point->H;
-    const auto Hxx = H.topLeftCorner(nx, nx), Hxu = H.topRightCorner(nx, nu);
-    const auto Hux = H.bottomLeftCorner(nu, nx);
-    const auto D = point->law.du_dsigma.asDiagonal();
-    point->du_dx.noalias() = D * Hux;  // sigma = fu' lam depends on x
-    point->du_dlam.noalias() = D * point->fu.transpose();
+    // With u = u*(sigma), sigma = fu' lam and du/dsigma = D diagonal:
+    //   d(T f)/dx = T (fx + fu D Hux),      d(T f)/dlam = T fu D fu',
+    //   d(-T fx' lam)/dx = -T (Hxx + Hxu D Hux),  d(-T fx' lam)/dlam = -T (fx' + Hxu D fu')
+    // (H the Hessian of lam' f over (x, u), Hxu = Hux'). Written as loops over the few controls:
+    // Eigen's run-time-sized products cost more in dispatch than in arithmetic at these sizes.
+    const Eigen::MatrixXd &H = point->H, &fx = point->fx, &fu = point->fu;
+    const Eigen::VectorXd& D = point->law.du_dsigma;
     const double T = final_time(p);
-    J.topLeftCorner(nx, nx) = point->fx;
-    J.topLeftCorner(nx, nx).noalias() += point->fu * point->du_dx;
-    J.topRightCorner(nx, nx).noalias() = point->fu * point->du_dlam;
-    J.bottomLeftCorner(nx, nx) = -Hxx;
-    J.bottomLeftCorner(nx, nx).noalias() -= Hxu * point->du_dx;
-    J.bottomRightCorner(nx, nx) = -point->fx.transpose();
-    J.bottomRightCorner(nx, nx).noalias() -= Hxu * point->du_dlam;
-    J *= T;
+    for (int c = 0; c < nx; ++c) {
+      for (int r = 0; r < nx; ++r) {
+        double xx = 0.0, xl = 0.0, lx = 0.0, ll = 0.0;
+        for (int j = 0; j < nu; ++j) {
+          const double a = D[j] * H(nx + j, c), b = D[j] * fu(c, j);
+          xx += fu(r, j) * a;
+          xl += fu(r, j) * b;
+          lx += H(r, nx + j) * a;
+          ll += H(r, nx + j) * b;
+        }
+        J(r, c) = T * (fx(r, c) + xx);
+        J(r, nx + c) = T * xl;
+        J(nx + r, c) = T * (-H(r, c) - lx);
+        J(nx + r, nx + c) = T * (-fx(c, r) - ll);
+      }
+    }
     if (free_time) {
       Jp.col(0).head(nx) = point->f;
       Jp.col(0).tail(nx) = -point->adjoint;
