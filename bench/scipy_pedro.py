@@ -3,6 +3,9 @@
 
 Usage: python3 bench/scipy_pedro.py MINTIME_BINARY [TOLERANCE] [MAX_NODES] [FACTOR] [INTERMEDIATE]
 
+Each solver runs REPEATS times (environment variable, default 3) and the medians are compared:
+one run of either varies by 20-40 % on a shared machine.
+
 With FACTOR (e.g. 0.8) scipy follows the geometric schedule eps_(k+1) = FACTOR eps_k from 10 to
 0.002 instead of mintime's accepted steps (- keeps mintime's). INTERMEDIATE sets the tolerance of
 the steps before eps_end for both (default: mintime's default, 1e-2; 0: every step at TOLERANCE).
@@ -168,25 +171,38 @@ def main(argv):
     max_nodes = int(argv[3]) if len(argv) > 3 else 5000
     factor = float(argv[4]) if len(argv) > 4 and argv[4] != "-" else None
     intermediate = f", intermediate_tolerance: {argv[5]}" if len(argv) > 5 else ""
-    with tempfile.TemporaryDirectory() as directory:
-        summary, schedule, ours = run_mintime(binary, tolerance, max_nodes, intermediate,
-                                              directory)
+    repeats = int(os.environ.get("REPEATS", "3"))
+    solve_times, walls = [], []
+    for _ in range(repeats):
+        with tempfile.TemporaryDirectory() as directory:
+            summary, schedule, wall = run_mintime(binary, tolerance, max_nodes, intermediate,
+                                                  directory)
+        solve_times.append(summary["solve_seconds"])
+        walls.append(wall)
+    ours = float(np.median(solve_times))
     print(f"tolerance {tolerance:g}, eps schedule {', '.join(f'{e:.4g}' for e in schedule)}")
     print(f"mintime: T* = {summary['final_time']:.6f} s on {summary['nodes']} nodes, "
-          f"solve {summary['solve_seconds']:.3f} s, wall {ours:.3f} s")
+          f"solve {ours:.4f} s (median of {repeats}: "
+          f"{', '.join(f'{t:.4f}' for t in solve_times)}), wall {np.median(walls):.3f} s")
     if factor is not None:
         steps = int(np.ceil(np.log(schedule[-1] / schedule[0]) / np.log(factor)))
         schedule = list(np.geomspace(schedule[0], schedule[-1], steps + 1))
         print(f"scipy schedule: {len(schedule)} geometric steps")
     intermediate = summary["problem"]["solver"].get("intermediate_tolerance", 0.0)
     print(f"intermediate tolerance {intermediate:g}")
-    T, eps, theirs, message = run_scipy(schedule, tolerance, intermediate, max_nodes)
-    if T is None:
-        print(f"scipy solve_bvp failed at eps = {eps:g} after {theirs:.1f} s: {message}")
-        return 1
-    print(f"scipy:   T* = {T:.6f} s ({message}), wall {theirs:.3f} s; {CALLS['rhs']} calls of "
+    scipy_times = []
+    for _ in range(repeats):
+        CALLS["rhs"] = CALLS["points"] = 0
+        T, eps, theirs, message = run_scipy(schedule, tolerance, intermediate, max_nodes)
+        if T is None:
+            print(f"scipy solve_bvp failed at eps = {eps:g} after {theirs:.1f} s: {message}")
+            return 1
+        scipy_times.append(theirs)
+    theirs = float(np.median(scipy_times))
+    print(f"scipy:   T* = {T:.6f} s ({message}), {theirs:.3f} s (median of {repeats}: "
+          f"{', '.join(f'{t:.3f}' for t in scipy_times)}); {CALLS['rhs']} calls of "
           f"the rhs over {CALLS['points']} points, {1e6 * theirs / CALLS['points']:.2f} us a point")
-    print(f"ratio scipy / mintime (solve time): {theirs / summary['solve_seconds']:.0f}x; "
+    print(f"ratio scipy / mintime (solve time): {theirs / ours:.0f}x; "
           f"|T difference| {abs(T - summary['final_time']):.2e} s")
     return 0
 
