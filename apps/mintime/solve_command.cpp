@@ -49,6 +49,12 @@ void print_checks(const solve::SolveOutcome& o, const io::ProblemChecks& limit) 
   line("final-state error   ", o.checks.final_state_error, limit.final_state_error);
   line("max |H|             ", o.checks.max_abs_hamiltonian, limit.hamiltonian);
   line("min-condition error ", o.checks.max_minimum_condition_violation, limit.minimum_condition);
+  const indirect::CostIntegrals& c = o.checks.cost;
+  std::cout << "cost J = " << format("%.6g", c.objective) << " (time "
+            << format("%.6g", c.time_term) << ", energy eps/2 int u'Wu dt "
+            << format("%.6g", c.objective - c.time_term - c.fuel);
+  if (c.fuel > 0.0) std::cout << ", fuel " << format("%.6g", c.fuel);
+  std::cout << ")\n";
 }
 
 int run(const SolveArguments& args) {

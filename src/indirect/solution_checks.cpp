@@ -74,6 +74,16 @@ SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
     const Eigen::VectorXd y = e.trajectory.state(points[k]);
     const Eigen::VectorXd x = y.head(nx), lam = y.tail(nx);
     const ocp::ControlLaw law = e.control_at(x, lam);
+    // Simpson's weights in physical time: h / 6 at each node of an interval, 4 h / 6 at its
+    // midpoint (the even points are the nodes).
+    const std::size_t i = k / 2;
+    const double weight =
+        T / 6.0 *
+        (k % 2 ? 4.0 * (s.bvp.mesh[i + 1] - s.bvp.mesh[i])
+               : (i > 0 ? s.bvp.mesh[i] - s.bvp.mesh[i - 1] : 0.0) +
+                     (i + 1 < s.bvp.mesh.size() ? s.bvp.mesh[i + 1] - s.bvp.mesh[i] : 0.0));
+    checks.cost.energy += weight * law.u.dot(e.cost.W.cwiseProduct(law.u));
+    checks.cost.fuel += weight * e.cost.fuel.dot(law.u.cwiseAbs());
     dynamics.value(x, law.u, e.f);
     const double H = ocp::hamiltonian(e.cost, law.u, lam, e.f);
     if (k == 0 && s.fixed_time) {
@@ -83,6 +93,9 @@ SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
     checks.max_abs_hamiltonian =
         std::max(checks.max_abs_hamiltonian, std::abs(H - reference) / scale);
   }
+  checks.cost.time_term = problem.time_weight * T;
+  checks.cost.objective =
+      checks.cost.time_term + 0.5 * s.eps * checks.cost.energy + checks.cost.fuel;
   for (Eigen::Index i = 0; i < s.controls.cols(); ++i) {
     for (int j = 0; j < nu; ++j) {
       // The subgradient of L_j(u) + sigma u at u must hold 0 (and point outwards at a bound):

@@ -188,8 +188,14 @@ std::string summary_json(const io::ProblemFile& f, const BuiltProblem& built,
                    {"max_minimum_condition_violation", num(c.max_minimum_condition_violation)},
                    {"max_minimum_condition_violation_limit", l.minimum_condition},
                    {"seconds", outcome.check_seconds}};
+    j["cost"] = {{"objective", num(c.cost.objective)},
+                 {"time_term", num(c.cost.time_term)},
+                 {"energy_integral", num(c.cost.energy)},
+                 {"energy_term", num(0.5 * s.eps * c.cost.energy)},
+                 {"fuel_term", num(c.cost.fuel)}};
   } else {
     j["checks"] = nullptr;
+    j["cost"] = nullptr;
   }
   Json log = Json::array();
   for (const auto& step : s.log)

@@ -14,7 +14,7 @@ import sys
 RESULTS = ("trajectory.csv", "continuation.csv", "states.png", "controls.png", "costates.png",
            "switching.png", "continuation.png")
 KEYS = {"success", "status", "message", "problem_file", "trivial", "final_time", "eps_requested",
-        "eps_reached", "nodes", "checks", "continuation", "problem"}
+        "eps_reached", "nodes", "checks", "cost", "continuation", "problem"}
 
 
 def load(json_path, out_dir):
@@ -25,6 +25,29 @@ def load(json_path, out_dir):
     missing = KEYS - set(summary)
     assert not missing, f"summary lacks {sorted(missing)}"
     return summary
+
+
+def check_cost(summary, values, nx, nu):
+    """The summary's cost adds up, and its energy integral agrees with the trapezoidal rule over
+    the written trajectory (to 2 %: the rule is second order, the kinks of saturation sit on
+    nodes)."""
+    cost, spec = summary["cost"], summary["problem"]["cost"]
+    if spec.get("type") in ("time_energy", "time_fuel"):
+        c = spec.get("time_weight", 1.0)
+        assert math.isclose(cost["time_term"], c * summary["final_time"], rel_tol=1e-12), cost
+    total = cost["time_term"] + cost["energy_term"] + cost["fuel_term"]
+    assert math.isclose(cost["objective"], total, rel_tol=1e-12), cost
+    eps = summary["eps_reached"]
+    assert math.isclose(cost["energy_term"], 0.5 * eps * cost["energy_integral"], rel_tol=1e-12)
+    weights = spec.get("weights")
+    if spec.get("type") not in ("time_energy", "energy") or weights is None:
+        return
+    first = 1 + 2 * nx
+    rate = [sum(w * row[first + j] ** 2 for j, w in enumerate(weights)) for row in values]
+    energy = sum(0.5 * (b[0] - a[0]) * (ra + rb)
+                 for a, b, ra, rb in zip(values, values[1:], rate, rate[1:]))
+    assert math.isclose(cost["energy_integral"], energy, rel_tol=2e-2), (cost, energy)
+    print(f"cost J = {cost['objective']:.6g}, energy integral {energy:.6g} by the trapezoidal rule")
 
 
 def success(summary, out_dir, min_figures):
@@ -51,6 +74,7 @@ def success(summary, out_dir, min_figures):
         assert all(lo - 1e-12 <= row[column] <= hi + 1e-12 for row in values), controls[k]
     accepted = [s for s in summary["continuation"] if s["accepted"]]
     assert accepted and accepted[-1]["eps"] == summary["eps_reached"]
+    check_cost(summary, values, len(names), len(controls))
     pngs = [n for n in os.listdir(out_dir) if n.endswith(".png")]
     assert len(pngs) >= min_figures, f"only {len(pngs)} figures"
     for name in pngs:

@@ -148,7 +148,14 @@ TEST(TimeEnergySolver, UnconstrainedEnergyTimeClosedForm) {
   ASSERT_EQ(s.status, Status::success) << s.message;
   // Rest-to-rest minimum energy for fixed T costs 12 d^2 / T^3; J(T) = T + 6 / T^3 is stationary at
   // T^4 = 18.
-  EXPECT_NEAR(s.final_time, std::pow(18.0, 0.25), 1e-6);
+  const double T = std::pow(18.0, 0.25);
+  EXPECT_NEAR(s.final_time, T, 1e-6);
+  // There the energy term 6 / T^3 is T / 3 and J = 4 T / 3.
+  const CostIntegrals cost = check_solution(dynamics, problem, s).cost;
+  EXPECT_NEAR(cost.energy, 12.0 / (T * T * T), 1e-6);
+  EXPECT_NEAR(cost.time_term, T, 1e-6);
+  EXPECT_EQ(cost.fuel, 0.0);
+  EXPECT_NEAR(cost.objective, 4.0 * T / 3.0, 1e-6);
 }
 
 // Continuing an earlier solution reaches the same optimum as one continuation all the way.
@@ -312,6 +319,7 @@ TEST(TimeEnergySolver, MinimumEnergyInAFixedTimeClosedForm) {
   const SolutionChecks checks = check_solution(dynamics, unbounded_unit_move(), s);
   EXPECT_LT(checks.final_state_error, 1e-6);
   EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);  // H constant (not zero) along it
+  EXPECT_NEAR(checks.cost.energy, 12.0 / (T * T * T), 1e-9);
 }
 
 // With |u| <= 1 the unit move needs T >= 2 s: at 2.2 s the energy optimum saturates at both ends
@@ -370,6 +378,11 @@ TEST(TimeEnergySolver, TimeFuelIsBangOffBang) {
   }
   EXPECT_NEAR(fuel, 2.0 * t1, 5e-3);
   testing::expect_checks_pass(dynamics, problem, s, {.minimum_condition = 1e-9});
+  // J = T + int |u| dt (+ the smoothing's small energy term): t1 + 1 / t1 + 2 t1 in the limit.
+  const CostIntegrals cost = check_solution(dynamics, problem, s).cost;
+  EXPECT_NEAR(cost.fuel, 2.0 * t1, 5e-3);
+  EXPECT_NEAR(cost.objective, 3.0 * t1 + 1.0 / t1, 1e-2);
+  EXPECT_LT(cost.objective - cost.time_term - cost.fuel, 1e-2);
   problem.fuel_weights[0] = -1.0;
   EXPECT_THROW(solve_time_energy(dynamics, problem), InvalidArgument);
 }

@@ -5,6 +5,15 @@
 namespace mintime::indirect {
 
 /// Independent checks of an indirect solution, for users as well as tests.
+/// The objective along a solution, J = c T + (eps / 2) int u'Wu dt + int sum_j F_j |u_j| dt, and
+/// its parts (Simpson's rule over the mesh intervals, with u* at the nodes and midpoints).
+struct CostIntegrals {
+  double time_term = 0.0;  ///< c T
+  double energy = 0.0;     ///< int u'Wu dt
+  double fuel = 0.0;       ///< int sum_j F_j |u_j| dt
+  double objective = 0.0;  ///< J at the solution's eps
+};
+
 struct SolutionChecks {
   /// max_i |x_i(T) - xf_i| after integrating x' = f(x, u(t)) from x0 with the computed control
   /// (u(t) from the dense solution's states and costates) by the adaptive integrator at 1e-12.
@@ -16,6 +25,8 @@ struct SolutionChecks {
   /// L_j(u) + sigma_j u must contain 0 where u is strictly inside the bounds (|eps W u + sigma +
   /// F sign u|, and |sigma| <= F at u = 0), and point outwards where u is on a bound.
   double max_minimum_condition_violation;
+  /// What the solution costs (not a check: to compare extremals, or a feasible motion).
+  CostIntegrals cost;
 };
 
 SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
