@@ -160,8 +160,18 @@ ArmDynamics current_form_arm(int dof) {
   return ArmDynamics(chain, std::vector<DcMotor>(dof, motor), ArmStateForm::voltage_current, true);
 }
 
+/// ArmDerivatives of current_form_arm(range(0)); range(1) = 1 keeps the spatial recursions where
+/// the closed form of a planar two-link arm would apply (the label says which ran).
+ArmDerivatives current_form_derivatives(benchmark::State& state) {
+  ArmDerivatives out(
+      current_form_arm(static_cast<int>(state.range(0))),
+      state.range(1) ? ArmDerivatives::Kernel::recursive : ArmDerivatives::Kernel::automatic);
+  state.SetLabel(out.closed_form() ? "closed form" : "recursions");
+  return out;
+}
+
 void BM_CurrentFormJacobians(benchmark::State& state) {
-  ArmDerivatives derivatives(current_form_arm(static_cast<int>(state.range(0))));
+  ArmDerivatives derivatives = current_form_derivatives(state);
   const int nx = derivatives.state_dim(), nu = derivatives.control_dim();
   const Eigen::VectorXd x = random_vector(nx, 6), u = random_vector(nu, 7);
   Eigen::VectorXd f;
@@ -172,10 +182,14 @@ void BM_CurrentFormJacobians(benchmark::State& state) {
     benchmark::DoNotOptimize(fu.data());
   }
 }
-BENCHMARK(BM_CurrentFormJacobians)->Arg(2)->Arg(6)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CurrentFormJacobians)
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Args({6, 0})
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_CurrentFormValueAndAdjoint(benchmark::State& state) {
-  ArmDerivatives derivatives(current_form_arm(static_cast<int>(state.range(0))));
+  ArmDerivatives derivatives = current_form_derivatives(state);
   const int nx = derivatives.state_dim(), nu = derivatives.control_dim();
   const Eigen::VectorXd x = random_vector(nx, 6), u = random_vector(nu, 7),
                         lam = random_vector(nx, 8);
@@ -186,10 +200,14 @@ void BM_CurrentFormValueAndAdjoint(benchmark::State& state) {
     benchmark::DoNotOptimize(adjoint.data());
   }
 }
-BENCHMARK(BM_CurrentFormValueAndAdjoint)->Arg(2)->Arg(6)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CurrentFormValueAndAdjoint)
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Args({6, 0})
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_CurrentFormSecondOrder(benchmark::State& state) {
-  ArmDerivatives derivatives(current_form_arm(static_cast<int>(state.range(0))));
+  ArmDerivatives derivatives = current_form_derivatives(state);
   const int nx = derivatives.state_dim(), nu = derivatives.control_dim();
   const Eigen::VectorXd x = random_vector(nx, 6), u = random_vector(nu, 7),
                         lam = random_vector(nx, 8);
@@ -201,6 +219,10 @@ void BM_CurrentFormSecondOrder(benchmark::State& state) {
     benchmark::DoNotOptimize(H.data());
   }
 }
-BENCHMARK(BM_CurrentFormSecondOrder)->Arg(2)->Arg(6)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CurrentFormSecondOrder)
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Args({6, 0})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
