@@ -302,12 +302,15 @@ void build_arm(const io::ProblemFile& f, BuiltProblem& out) {
   mark_free_components(out.problem);
   out.problem.control_lower = lower;
   out.problem.control_upper = upper;
+  bool closed_form = false;
   try {
     models::ArmDynamics dynamics(arm.chain, arm.motors, form, f.model.rotor_inertia);
     out.options.guess_path =
         models::quintic_arm_path(dynamics, out.problem.initial_state, out.problem.final_state);
-    out.dynamics = std::make_unique<ocp::DynamicsAdapter<models::ArmDerivatives>>(
-        models::ArmDerivatives(std::move(dynamics)));
+    models::ArmDerivatives derivatives(std::move(dynamics));
+    closed_form = derivatives.closed_form();
+    out.dynamics =
+        std::make_unique<ocp::DynamicsAdapter<models::ArmDerivatives>>(std::move(derivatives));
   } catch (const InvalidArgument& e) {
     f.fail("model", std::string("expected a model that builds, got: ") + e.what());
   }
@@ -334,7 +337,8 @@ void build_arm(const io::ProblemFile& f, BuiltProblem& out) {
   out.description = arm.description + ", " + out.state_form + " form" +
                     (arm.motors.empty() ? ""
                                         : (f.model.rotor_inertia ? ", rotor inertia N^2 I_m in M"
-                                                                 : ", rotor inertia neglected"));
+                                                                 : ", rotor inertia neglected")) +
+                    (closed_form ? ", planar two-link dynamics in closed form" : "");
 }
 
 void build_linear(const io::ProblemFile& f, BuiltProblem& out) {

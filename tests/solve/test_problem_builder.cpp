@@ -124,6 +124,16 @@ TEST(ProblemBuilder, StateFormsAndTheirStates) {
   EXPECT_EQ(statics.controls[1].unit, "V");
   const BuiltProblem torque = build(with_form("torque"));
   EXPECT_EQ(torque.dynamics->state_dim(), 4);
+  // The description says where the closed form of a planar two-link arm runs: not in the jerk
+  // form, nor for a three-joint arm.
+  const std::string closed = "planar two-link dynamics in closed form";
+  EXPECT_NE(torque.description.find(closed), std::string::npos) << torque.description;
+  EXPECT_NE(statics.description.find(closed), std::string::npos) << statics.description;
+  EXPECT_EQ(jerk.description.find(closed), std::string::npos) << jerk.description;
+  const std::string puma =
+      "model: {preset: puma600_three_joints, state_form: torque}\nstart: {q: [0, 0, 0]}\n"
+      "target: {q: [1, 2, 0]}\n";
+  EXPECT_EQ(build(puma).description.find(closed), std::string::npos);
   EXPECT_EQ(torque.controls[1].unit, "N m");
   EXPECT_EQ(torque.problem.control_upper, Eigen::Vector2d(5, 5));
   // The preset's chain has no torque limits: in the torque form the file must give bounds.
