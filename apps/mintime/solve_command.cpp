@@ -52,7 +52,7 @@ void print_checks(const solve::SolveOutcome& o, const io::ProblemChecks& limit) 
   const indirect::CostIntegrals& c = o.checks.cost;
   std::cout << "cost J = " << format("%.6g", c.objective) << " (time "
             << format("%.6g", c.time_term) << ", energy eps/2 int u'Wu dt "
-            << format("%.6g", c.objective - c.time_term - c.fuel);
+            << format("%.6g", c.energy_term);
   if (c.fuel > 0.0) std::cout << ", fuel " << format("%.6g", c.fuel);
   std::cout << ")\n";
 }

@@ -93,9 +93,9 @@ SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
     checks.max_abs_hamiltonian =
         std::max(checks.max_abs_hamiltonian, std::abs(H - reference) / scale);
   }
-  checks.cost.time_term = problem.time_weight * T;
-  checks.cost.objective =
-      checks.cost.time_term + 0.5 * s.eps * checks.cost.energy + checks.cost.fuel;
+  checks.cost.time_term = s.fixed_time ? 0.0 : problem.time_weight * T;
+  checks.cost.energy_term = 0.5 * s.eps * checks.cost.energy;
+  checks.cost.objective = checks.cost.time_term + checks.cost.energy_term + checks.cost.fuel;
   for (Eigen::Index i = 0; i < s.controls.cols(); ++i) {
     for (int j = 0; j < nu; ++j) {
       // The subgradient of L_j(u) + sigma u at u must hold 0 (and point outwards at a bound):

@@ -21,7 +21,7 @@ namespace mintime::models::detail {
 class PlanarTwoLink {
  public:
   /// The closed form of `chain`, or nullopt when the chain is not such an arm. The eight
-  /// constants are read off the recursions (M and g at three configurations), then the closed
+  /// constants are read off the recursions (M at two configurations, g at three), then the closed
   /// form is compared with the recursions at several states: a chain it does not reproduce to
   /// rounding is also nullopt, never an approximation.
   static std::optional<PlanarTwoLink> identify(const SerialChain& chain);

@@ -191,7 +191,7 @@ std::string summary_json(const io::ProblemFile& f, const BuiltProblem& built,
     j["cost"] = {{"objective", num(c.cost.objective)},
                  {"time_term", num(c.cost.time_term)},
                  {"energy_integral", num(c.cost.energy)},
-                 {"energy_term", num(0.5 * s.eps * c.cost.energy)},
+                 {"energy_term", num(c.cost.energy_term)},
                  {"fuel_term", num(c.cost.fuel)}};
   } else {
     j["checks"] = nullptr;

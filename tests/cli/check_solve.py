@@ -27,7 +27,7 @@ def load(json_path, out_dir):
     return summary
 
 
-def check_cost(summary, values, nx, nu):
+def check_cost(summary, values, nx):
     """The summary's cost adds up, and its energy integral agrees with the trapezoidal rule over
     the written trajectory (to 2 %: the rule is second order, the kinks of saturation sit on
     nodes)."""
@@ -35,6 +35,8 @@ def check_cost(summary, values, nx, nu):
     if spec.get("type") in ("time_energy", "time_fuel"):
         c = spec.get("time_weight", 1.0)
         assert math.isclose(cost["time_term"], c * summary["final_time"], rel_tol=1e-12), cost
+    else:  # fixed final time: T is given, J has no time term
+        assert cost["time_term"] == 0, cost
     total = cost["time_term"] + cost["energy_term"] + cost["fuel_term"]
     assert math.isclose(cost["objective"], total, rel_tol=1e-12), cost
     eps = summary["eps_reached"]
@@ -74,7 +76,7 @@ def success(summary, out_dir, min_figures):
         assert all(lo - 1e-12 <= row[column] <= hi + 1e-12 for row in values), controls[k]
     accepted = [s for s in summary["continuation"] if s["accepted"]]
     assert accepted and accepted[-1]["eps"] == summary["eps_reached"]
-    check_cost(summary, values, len(names), len(controls))
+    check_cost(summary, values, len(names))
     pngs = [n for n in os.listdir(out_dir) if n.endswith(".png")]
     assert len(pngs) >= min_figures, f"only {len(pngs)} figures"
     for name in pngs:

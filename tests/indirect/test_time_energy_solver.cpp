@@ -320,6 +320,8 @@ TEST(TimeEnergySolver, MinimumEnergyInAFixedTimeClosedForm) {
   EXPECT_LT(checks.final_state_error, 1e-6);
   EXPECT_LT(checks.max_abs_hamiltonian, 1e-6);  // H constant (not zero) along it
   EXPECT_NEAR(checks.cost.energy, 12.0 / (T * T * T), 1e-9);
+  EXPECT_EQ(checks.cost.time_term, 0.0);  // T is given: J = (eps / 2) int u'Wu dt, eps = 1
+  EXPECT_NEAR(checks.cost.objective, 0.5 * s.eps * 12.0 / (T * T * T), 1e-9);
 }
 
 // With |u| <= 1 the unit move needs T >= 2 s: at 2.2 s the energy optimum saturates at both ends
@@ -382,7 +384,9 @@ TEST(TimeEnergySolver, TimeFuelIsBangOffBang) {
   const CostIntegrals cost = check_solution(dynamics, problem, s).cost;
   EXPECT_NEAR(cost.fuel, 2.0 * t1, 5e-3);
   EXPECT_NEAR(cost.objective, 3.0 * t1 + 1.0 / t1, 1e-2);
-  EXPECT_LT(cost.objective - cost.time_term - cost.fuel, 1e-2);
+  EXPECT_GT(cost.energy_term, 0.0);
+  EXPECT_LT(cost.energy_term, 1e-2);
+  EXPECT_NEAR(cost.objective, cost.time_term + cost.energy_term + cost.fuel, 1e-12);
   problem.fuel_weights[0] = -1.0;
   EXPECT_THROW(solve_time_energy(dynamics, problem), InvalidArgument);
 }

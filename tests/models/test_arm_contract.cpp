@@ -169,18 +169,28 @@ TEST_P(ClosedFormContract, ClosedFormEqualsTheRecursions) {
   for (int trial = 0; trial < 5; ++trial) {
     const Eigen::VectorXd x = random_state(model, rng), u = testing::random_vector(nu, 5.0, rng);
     const Eigen::VectorXd lam = testing::random_vector(nx, 1.0, rng);
-    Eigen::VectorXd f1, f2, a1, a2, g1, g2;
-    Eigen::MatrixXd fx1, fu1, fx2, fu2, H1, H2, B1, B2;
+    const Eigen::VectorXd elsewhere = random_state(model, rng);
+    Eigen::VectorXd f1, f2, a1, a2, g1, g2, scratch;
+    Eigen::MatrixXd fx1, fu1, fx2, fu2, H1, H2, B1, B2, scratch_matrix;
+    // Each call after one at another state: nothing may carry over from the call before.
+    const auto visit_elsewhere = [&] {
+      closed.value(elsewhere, u, scratch);
+      closed.input_matrix(elsewhere, scratch_matrix);
+    };
+    visit_elsewhere();
     closed.value(x, u, f1);
     recursive.value(x, u, f2);
     EXPECT_TRUE(close(f1, f2)) << "value, trial " << trial;
+    visit_elsewhere();
     closed.value_and_adjoint(x, u, lam, f1, a1);
     recursive.value_and_adjoint(x, u, lam, f2, a2);
     EXPECT_TRUE(close(f1, f2) && close(a1, a2)) << "value_and_adjoint, trial " << trial;
+    visit_elsewhere();
     closed.second_order(x, u, lam, f1, fx1, fu1, g1, H1);
     recursive.second_order(x, u, lam, f2, fx2, fu2, g2, H2);
     EXPECT_TRUE(close(fx1, fx2) && close(fu1, fu2)) << "jacobians, trial " << trial;
     EXPECT_TRUE(close(g1, g2) && close(H1, H2)) << "hessian, trial " << trial;
+    visit_elsewhere();
     closed.input_matrix(x, B1);
     recursive.input_matrix(x, B2);
     EXPECT_TRUE(close(B1, B2)) << "input_matrix, trial " << trial;
@@ -335,7 +345,10 @@ TEST(PlanarTwoLinkClosedForm, AppliesExactlyToPlanarTwoLinkArms) {
   EXPECT_TRUE(claims(from_urdf_string(testing::pedro_arm_urdf()), ArmStateForm::torque));
   EXPECT_TRUE(claims(testing::tilted_planar_two_link(), ArmStateForm::torque));
   EXPECT_FALSE(claims(testing::tilted_planar_two_link(true), ArmStateForm::torque));
-  EXPECT_FALSE(claims(testing::tilted_planar_two_link(false, true), ArmStateForm::torque));
+  EXPECT_FALSE(claims(testing::tilted_planar_two_link(false, 0.6435), ArmStateForm::torque));
+  // Off parallel by 1e-7 rad the axes pass as parallel (to 1e-12 in their dot product), and the
+  // comparison with the recursions turns the closed form down.
+  EXPECT_FALSE(claims(testing::tilted_planar_two_link(false, 1e-7), ArmStateForm::torque));
   EXPECT_FALSE(claims(scara_like(), ArmStateForm::torque));
   EXPECT_FALSE(claims(puma600_three_joints(), ArmStateForm::torque));
 }

@@ -3,6 +3,7 @@
 // Every model the contract tests run on: one list, the same checks for each.
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -29,9 +30,9 @@ std::string pedro_arm_urdf();
 /// A planar two-link arm in awkward frames: the plane tilted against gravity, joint frames turned
 /// about and shifted along the axes, centres of mass off the links' lines, full inertia tensors.
 /// With `flip_second_axis` the second axis points the other way (no longer the closed form's
-/// arm), with `tilt_second_axis` it is not parallel to the first (not planar at all).
+/// arm), with `tilt_second_axis` > 0 it leans by that angle [rad] out of parallel (not planar).
 inline models::SerialChain tilted_planar_two_link(bool flip_second_axis = false,
-                                                  bool tilt_second_axis = false) {
+                                                  double tilt_second_axis = 0.0) {
   using models::BodySpec;
   using models::JointSpec;
   const Eigen::Matrix3d base = (Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitX()) *
@@ -45,7 +46,8 @@ inline models::SerialChain tilted_planar_two_link(bool flip_second_axis = false,
                   {0.45, 0.12, -0.07},
                   Eigen::Vector3d::UnitZ()};
   if (flip_second_axis) elbow.axis = -Eigen::Vector3d::UnitZ();
-  if (tilt_second_axis) elbow.axis = Eigen::Vector3d(0.0, 0.6, 0.8);
+  if (tilt_second_axis > 0.0)
+    elbow.axis = Eigen::Vector3d(0.0, std::sin(tilt_second_axis), std::cos(tilt_second_axis));
   const auto body = [](double mass, Eigen::Vector3d com, Eigen::Matrix3d inertia) {
     return models::RigidBodyInertia{mass, com, inertia};
   };

@@ -6,12 +6,14 @@ namespace mintime::indirect {
 
 /// Independent checks of an indirect solution, for users as well as tests.
 /// The objective along a solution, J = c T + (eps / 2) int u'Wu dt + int sum_j F_j |u_j| dt, and
-/// its parts (Simpson's rule over the mesh intervals, with u* at the nodes and midpoints).
+/// its parts (Simpson's rule over the mesh intervals, with u* at the nodes and midpoints). For a
+/// fixed final time (minimum energy) T is given, not minimised: no time term.
 struct CostIntegrals {
-  double time_term = 0.0;  ///< c T
-  double energy = 0.0;     ///< int u'Wu dt
-  double fuel = 0.0;       ///< int sum_j F_j |u_j| dt
-  double objective = 0.0;  ///< J at the solution's eps
+  double time_term = 0.0;    ///< c T, 0 for a fixed final time
+  double energy = 0.0;       ///< int u'Wu dt
+  double energy_term = 0.0;  ///< (eps / 2) int u'Wu dt
+  double fuel = 0.0;         ///< int sum_j F_j |u_j| dt
+  double objective = 0.0;    ///< J at the solution's eps
 };
 
 struct SolutionChecks {

@@ -30,7 +30,7 @@ class ArmDerivatives {
 
   const ArmDynamics& model() const;
   /// True when the closed form of a planar two-link arm is in use: the chain has two revolute
-  /// joints with parallel axes and the closed form reproduces its recursions
+  /// joints with parallel axes pointing the same way and the closed form reproduces its recursions
   /// (docs/derivations/planar_two_link.md).
   bool closed_form() const;
   int state_dim() const;
