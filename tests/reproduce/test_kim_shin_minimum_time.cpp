@@ -34,7 +34,7 @@ TEST(KimShinMinimumTime, TableTwoMovesSolveAndBoundTheControllersSettlingTimes) 
     ASSERT_EQ(t.status, Status::success) << "case " << names[c] << ": " << t.message;
     EXPECT_LT(t.final_state_error, 1e-6) << names[c];
     EXPECT_LT(t.max_abs_hamiltonian, 1e-6) << names[c];
-    EXPECT_GT(t.saturated_share, 0.5) << names[c];  // close to bang-bang at eps = 1e-4
+    EXPECT_GT(t.saturated_share, 0.5) << names[c];  // close to bang-bang at eps = 2e-4
     double settling = 0.0;
     for (const auto& record : r.records)
       if (record.quantity == std::string("Table 2, case ") + names[c] + ": settling time")

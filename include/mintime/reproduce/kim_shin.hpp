@@ -31,6 +31,9 @@ struct KimShinSettings {
 /// The minimum time of a rest-to-rest move of the PUMA 600's first three joints under the torque
 /// bounds (300, 400, 200) N m, gravity included: Pontryagin's conditions for the time-energy cost
 /// 1 + (eps/2) sum (u_j / U_j)^2 continued from eps = 1 to eps_end, started without guesses.
+/// The default eps_end keeps the collocation tolerance 1e-6 clear of double precision's limit:
+/// at 1e-4, where eps W ~ 1e-9, whether case I meets it depends on the rounding of the Newton
+/// matrix (one summation order or a row scaling of the block LU decides it).
 struct PumaMinimumTime {
   Status status = Status::not_converged;
   std::string message;
@@ -42,7 +45,7 @@ struct PumaMinimumTime {
   double saturated_share = 0.0;  ///< share of the time with every torque within 1 % of its bound
 };
 PumaMinimumTime puma_minimum_time(const Eigen::VectorXd& q0, const Eigen::VectorXd& qf,
-                                  double payload = 0.0, double eps_end = 1e-4);
+                                  double payload = 0.0, double eps_end = 2e-4);
 
 /// Tables 2, 3 and 4 of paper 002 beside ours, the joint responses (Fig. 6) and the switching
 /// curves of the three cases (Figs 1-3).
