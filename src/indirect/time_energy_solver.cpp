@@ -238,6 +238,9 @@ void validate_continuation(const ContinuationOptions& options) {
     throw InvalidArgument("ContinuationOptions.initial_nodes: expected >= 3");
   if (options.final_time_search < 0 || options.final_time_search > 100)
     throw InvalidArgument("ContinuationOptions.final_time_search: expected 0 ... 100");
+  if (!(options.step_mesh_growth >= 1.0) || options.step_mesh_slack < 0)
+    throw InvalidArgument(
+        "ContinuationOptions: expected step_mesh_growth >= 1 and step_mesh_slack >= 0");
 }
 
 /// Physical time, states, costates, controls and switching functions of out.bvp at out.eps.
@@ -399,8 +402,20 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
     // An accepted step's last Newton matrix gives the next tangent without a new Jacobian.
     bvp::CollocationOptions collocation = collocation_at(options, !before_end(eps));
     collocation.keep_linearisation = options.predictor == Predictor::tangent;
+    // A step whose mesh outgrows its budget is failing; refinement would spend the whole node
+    // cap on it before the step is shortened anyway.
+    const double budget = options.step_mesh_growth * static_cast<double>(out.bvp.mesh.size()) +
+                          options.step_mesh_slack;
+    const bool budgeted = budget < collocation.max_nodes;
+    if (budgeted) collocation.max_nodes = std::max(static_cast<int>(budget), 2);
     bvp::BvpSolution s = bvp::solve_bvp(P, out.bvp.mesh, y_guess, p_guess, collocation);
     ContinuationStep attempt = step_of(eps, s);
+    if (s.status == Status::mesh_limit && budgeted) {
+      std::ostringstream why;
+      why << " (the step's budget: " << options.step_mesh_growth << " times its starting mesh of "
+          << out.bvp.mesh.size() << " nodes plus " << options.step_mesh_slack << ")";
+      attempt.message += why.str();
+    }
     if (attempt.accepted && options.max_time_rise >= 0.0 && !problem.has_fuel() &&
         (rising ? s.p[0] < out.final_time * (1.0 - options.max_time_rise)
                 : s.p[0] > out.final_time * (1.0 + options.max_time_rise))) {

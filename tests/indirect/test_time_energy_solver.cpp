@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "indirect/homotopy_steps.hpp"
@@ -421,6 +422,26 @@ TEST(TimeEnergySolver, UnscaledStartReachesFreeTimeThroughTheHamiltonian) {
   EXPECT_LE(at_start.bvp.max_rms_residual, options.collocation.tolerance);
   EXPECT_EQ(at_start.eps, options.eps_start);
   testing::expect_checks_pass(dynamics, problem, at_start);
+}
+
+// A step's mesh may grow to step_mesh_growth times the mesh it starts from plus step_mesh_slack:
+// with no growth allowed the saturating steps of the unit move, which need new nodes, fail and
+// say why; with the default budget the same continuation reaches eps_end.
+TEST(TimeEnergySolver, AStepsMeshStaysWithinItsBudget) {
+  DoubleIntegrator dynamics;
+  ContinuationOptions options = from_eps_one(1e-3);
+  options.balanced_weights_start = false;
+  ASSERT_EQ(solve_time_energy(dynamics, unit_move(), options).status, Status::success);
+  options.step_mesh_growth = 1.0;
+  options.step_mesh_slack = 0;
+  const IndirectSolution s = solve_time_energy(dynamics, unit_move(), options);
+  EXPECT_NE(s.status, Status::success);
+  const bool named = std::any_of(s.log.begin(), s.log.end(), [](const ContinuationStep& step) {
+    return step.message.find("the step's budget: 1 times its starting mesh") != std::string::npos;
+  });
+  EXPECT_TRUE(named) << s.message;
+  options.step_mesh_growth = 0.5;
+  EXPECT_THROW(solve_time_energy(dynamics, unit_move(), options), InvalidArgument);
 }
 
 }  // namespace

@@ -67,6 +67,13 @@ struct ContinuationOptions {
   /// this share of the last T has jumped to another, worse extremal, and is retried shorter.
   /// Negative: no such test. Not applied with a fuel term, where T may rise as eps falls.
   double max_time_rise = 1e-4;
+  /// A continuation step's node budget: step_mesh_growth times the mesh it starts from plus
+  /// step_mesh_slack (within collocation.max_nodes). A step whose refinement outgrows it is
+  /// failing (a fold, or a layer the next eps does not have) and is retried shorter instead of
+  /// spending the node cap first. From the intermediate tolerance to the final one a mesh grows
+  /// up to about ten times. Not applied to the re-solve of a stalled step at the final tolerance.
+  double step_mesh_growth = 16.0;
+  int step_mesh_slack = 200;
   /// When the continuation with the problem's weights W fails: solve again with input-balanced
   /// weights (input_balanced_weights, the controls' cost scaled by their effect on the rates),
   /// then continue in the weights to W at eps_end (continue_in_weights). Skipped where the
