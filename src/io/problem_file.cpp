@@ -602,11 +602,12 @@ void cost_section(Parser& p, const Entry& e) {
 
 void solver_section(Parser& p, const Entry& e) {
   ProblemSolver& s = p.out().solver;
-  const Map m(p, e,
-              {"tolerance", "intermediate_tolerance", "bc_tolerance", "max_nodes", "initial_nodes",
-               "max_newton_iterations", "max_mesh_iterations", "final_time_guess",
-               "final_time_search", "max_steps", "eps_factor", "min_eps_factor", "max_eps_factor",
-               "max_time_rise", "balanced_start", "hamiltonian_homotopy"});
+  const Map m(
+      p, e,
+      {"tolerance", "intermediate_tolerance", "bc_tolerance", "max_nodes", "initial_nodes",
+       "max_newton_iterations", "max_mesh_iterations", "final_time_guess", "final_time_search",
+       "max_steps", "eps_factor", "min_eps_factor", "max_eps_factor", "max_time_rise",
+       "step_mesh_growth", "step_mesh_slack", "balanced_start", "hamiltonian_homotopy"});
   if (m.has("tolerance"))
     s.tolerance = in_range(p, m.get("tolerance"), 1e-13, 0.1,
                            "a relative residual: below 1e-13 rounding errors prevent it, above "
@@ -640,6 +641,13 @@ void solver_section(Parser& p, const Entry& e) {
     s.max_time_rise = any_number(p, m.get("max_time_rise"));
     if (!(s.max_time_rise >= 0.0)) p.fail(m.get("max_time_rise"), "a share >= 0");
   }
+  if (m.has("step_mesh_growth")) {
+    s.step_mesh_growth = any_number(p, m.get("step_mesh_growth"));
+    if (!(s.step_mesh_growth >= 1.0 && std::isfinite(s.step_mesh_growth)))
+      p.fail(m.get("step_mesh_growth"), "a finite factor >= 1");
+  }
+  if (m.has("step_mesh_slack"))
+    s.step_mesh_slack = integer(p, m.get("step_mesh_slack"), 0, 10000000);
   if (m.has("balanced_start")) s.balanced_start = boolean(p, m.get("balanced_start"));
   if (m.has("hamiltonian_homotopy"))
     s.hamiltonian_homotopy = boolean(p, m.get("hamiltonian_homotopy"));

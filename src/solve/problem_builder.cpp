@@ -403,6 +403,8 @@ BuiltProblem build_problem(const io::ProblemFile& f) {
   o.final_time_guess = f.solver.final_time_guess;
   o.final_time_search = f.solver.final_time_search;
   o.max_time_rise = f.solver.max_time_rise;
+  o.step_mesh_growth = f.solver.step_mesh_growth;
+  o.step_mesh_slack = f.solver.step_mesh_slack;
   o.balanced_weights_start = f.solver.balanced_start;
   o.hamiltonian_homotopy = f.solver.hamiltonian_homotopy;
   o.initial_nodes = f.solver.initial_nodes;

@@ -150,6 +150,8 @@ Json problem_json(const io::ProblemFile& f, const BuiltProblem& built) {
                  {"min_eps_factor", o.min_factor},
                  {"max_eps_factor", o.max_factor},
                  {"max_time_rise", o.max_time_rise},
+                 {"step_mesh_growth", o.step_mesh_growth},
+                 {"step_mesh_slack", o.step_mesh_slack},
                  {"balanced_start", o.balanced_weights_start},
                  {"hamiltonian_homotopy", o.hamiltonian_homotopy}};
   j["checks"] = {{"final_state_error", c.final_state_error},

@@ -218,6 +218,8 @@ TEST(ProblemFile, NanInfinityAndRanges) {
   expect_error(di_with(7, "solver: {final_time_search: -1}"), 7, "solver.final_time_search");
   expect_error(di_with(7, "solver: {final_time_search: 1.5}"), 7, "solver.final_time_search");
   expect_error(di_with(7, "solver: {max_time_rise: -0.1}"), 7, "solver.max_time_rise", ">= 0");
+  expect_error(di_with(7, "solver: {step_mesh_growth: 0.5}"), 7, "solver.step_mesh_growth", ">= 1");
+  expect_error(di_with(7, "solver: {step_mesh_slack: -1}"), 7, "solver.step_mesh_slack");
   expect_error(di_with(7, "solver: {max_time_rise: .nan}"), 7, "solver.max_time_rise");
   expect_error(di_with(7, "solver: {balanced_start: 1}"), 7, "solver.balanced_start");
   expect_error(di_with(7, "solver: {hamiltonian_homotopy: yes please}"), 7,

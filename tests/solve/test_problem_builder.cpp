@@ -82,7 +82,7 @@ cost: {eps_start: 3, eps_end: 0.1, weights: 2}
 solver: {tolerance: 1e-8, bc_tolerance: 1e-10, max_nodes: 700, initial_nodes: 21,
          final_time_guess: 1.7, max_steps: 9, max_newton_iterations: 7, max_mesh_iterations: 5,
          eps_factor: 0.4, min_eps_factor: 0.1, max_eps_factor: 0.9, final_time_search: 2,
-         max_time_rise: 0.01, balanced_start: false,
+         max_time_rise: 0.01, balanced_start: false, step_mesh_growth: 4, step_mesh_slack: 50,
          hamiltonian_homotopy: false}
 checks: {hamiltonian: 1e-5}
 )");
@@ -105,6 +105,8 @@ checks: {hamiltonian: 1e-5}
   EXPECT_EQ(o.max_factor, 0.9);
   EXPECT_EQ(o.final_time_search, 2);
   EXPECT_EQ(o.max_time_rise, 0.01);
+  EXPECT_EQ(o.step_mesh_growth, 4.0);
+  EXPECT_EQ(o.step_mesh_slack, 50);
   EXPECT_FALSE(o.balanced_weights_start);
   EXPECT_FALSE(o.hamiltonian_homotopy);
   EXPECT_EQ(b.check_limits.hamiltonian, 1e-5);

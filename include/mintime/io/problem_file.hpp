@@ -95,6 +95,8 @@ struct ProblemSolver {
   double min_eps_factor = 0.05;
   double max_eps_factor = 0.98;
   double max_time_rise = 1e-4;       ///< share of T a continuation step may rise by, >= 0
+  double step_mesh_growth = 16.0;    ///< a step's node budget: this times its first mesh, >= 1,
+  int step_mesh_slack = 200;         ///< plus this many nodes
   bool balanced_start = true;        ///< retry with input-balanced weights when the solve fails
   bool hamiltonian_homotopy = true;  ///< unscaled start: reach free time through H(T) = (1-s) H0
 };
