@@ -70,6 +70,9 @@ SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
   // Free final time: H = 0 all along, on the scale of its constant term 1. Fixed: H constant,
   // measured from its value at t = 0 relative to that value (when above 1).
   double reference = 0.0, scale = 1.0;
+  const auto interval = [&](std::size_t i) {  // length of interval i in s; 0 past the last node
+    return i + 1 < s.bvp.mesh.size() ? s.bvp.mesh[i + 1] - s.bvp.mesh[i] : 0.0;
+  };
   for (std::size_t k = 0; k < points.size(); ++k) {
     const Eigen::VectorXd y = e.trajectory.state(points[k]);
     const Eigen::VectorXd x = y.head(nx), lam = y.tail(nx);
@@ -78,10 +81,7 @@ SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
     // midpoint (the even points are the nodes).
     const std::size_t i = k / 2;
     const double weight =
-        T / 6.0 *
-        (k % 2 ? 4.0 * (s.bvp.mesh[i + 1] - s.bvp.mesh[i])
-               : (i > 0 ? s.bvp.mesh[i] - s.bvp.mesh[i - 1] : 0.0) +
-                     (i + 1 < s.bvp.mesh.size() ? s.bvp.mesh[i + 1] - s.bvp.mesh[i] : 0.0));
+        T / 6.0 * (k % 2 ? 4.0 * interval(i) : (i > 0 ? interval(i - 1) : 0.0) + interval(i));
     checks.cost.energy += weight * law.u.dot(e.cost.W.cwiseProduct(law.u));
     checks.cost.fuel += weight * e.cost.fuel.dot(law.u.cwiseAbs());
     dynamics.value(x, law.u, e.f);

@@ -54,7 +54,7 @@ class PmpPoint {
   Eigen::VectorXd gradient;
   Eigen::MatrixXd H;  ///< Hessian of lam' f over (x, u)
   // Buffers of the BVP callbacks, reused from point to point.
-  Eigen::VectorXd x, lam;
+  Eigen::VectorXd x, lam, du_dx_column, du_dlam_column;
 };
 
 }  // namespace
@@ -97,15 +97,21 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
     const Eigen::MatrixXd &H = point->H, &fx = point->fx, &fu = point->fu;
     const Eigen::VectorXd& D = point->law.du_dsigma;
     const double T = final_time(p);
+    Eigen::VectorXd &a = point->du_dx_column, &b = point->du_dlam_column;
+    a.resize(nu);
+    b.resize(nu);
     for (int c = 0; c < nx; ++c) {
+      for (int j = 0; j < nu; ++j) {
+        a[j] = D[j] * H(nx + j, c);  // column c of du/dx = D Hux
+        b[j] = D[j] * fu(c, j);      // column c of du/dlam = D fu'
+      }
       for (int r = 0; r < nx; ++r) {
         double xx = 0.0, xl = 0.0, lx = 0.0, ll = 0.0;
         for (int j = 0; j < nu; ++j) {
-          const double a = D[j] * H(nx + j, c), b = D[j] * fu(c, j);
-          xx += fu(r, j) * a;
-          xl += fu(r, j) * b;
-          lx += H(r, nx + j) * a;
-          ll += H(r, nx + j) * b;
+          xx += fu(r, j) * a[j];
+          xl += fu(r, j) * b[j];
+          lx += H(r, nx + j) * a[j];
+          ll += H(r, nx + j) * b[j];
         }
         J(r, c) = T * (fx(r, c) + xx);
         J(r, nx + c) = T * xl;
