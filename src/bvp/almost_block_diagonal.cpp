@@ -14,15 +14,19 @@ void subtract_multiple(double* __restrict row, const double* __restrict pivot, d
 
 }  // namespace
 
-AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(const CollocationBlocks& b) {
-  n_ = b.n;
-  k_ = b.k;
-  m_ = b.m;
-  const int n = n_, k = k_, rows_bc = n + k, width = 2 * n + k;
+AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, int m,
+                                                                const Eigen::MatrixXd& Ba,
+                                                                const Eigen::MatrixXd& Bb,
+                                                                const Eigen::MatrixXd& Bp,
+                                                                const IntervalRows& interval_rows) {
+  n_ = n;
+  k_ = k;
+  m_ = m;
+  const int rows_bc = n + k, width = 2 * n + k;
   left_rows_.clear();
   right_rows_.clear();
   for (int r = 0; r < rows_bc; ++r) {
-    const bool on_start = b.Ba.row(r).any(), on_end = b.Bb.row(r).any() || b.Bp.row(r).any();
+    const bool on_start = Ba.row(r).any(), on_end = Bb.row(r).any() || Bp.row(r).any();
     if (on_start && on_end) return Outcome::not_separated;
     (on_start ? left_rows_ : right_rows_).push_back(r);
   }
@@ -34,17 +38,16 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(const Collocatio
   // Carry rows: columns [y_j | p]; they start as the left boundary rows.
   Eigen::MatrixXd carry(left_, n + k);
   for (int i = 0; i < left_; ++i) {
-    carry.row(i).head(n) = b.Ba.row(left_rows_[i]);
-    carry.row(i).tail(k) = b.Bp.row(left_rows_[i]);
+    carry.row(i).head(n) = Ba.row(left_rows_[i]);
+    carry.row(i).tail(k) = Bp.row(left_rows_[i]);
   }
   for (int j = 0; j + 1 < m_; ++j) {
     RowMajorMatrix& W = window_[j];
-    W.setZero(window_rows, width);
+    W.resize(window_rows, width);
     W.topLeftCorner(left_, n) = carry.leftCols(n);
+    W.block(0, n, left_, n).setZero();
     W.topRightCorner(left_, k) = carry.rightCols(k);
-    W.block(left_, 0, n, n) = b.A[j];
-    W.block(left_, n, n, n) = b.B[j];
-    W.block(left_, 2 * n, n, k) = b.C[j];
+    interval_rows(j, W.bottomRows(n));
     std::vector<int>& perm = permutation_[j];
     perm.resize(window_rows);
     for (int r = 0; r < window_rows; ++r) perm[r] = r;
@@ -76,8 +79,8 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(const Collocatio
   last_.resize(n + k, n + k);
   last_.topRows(left_) = carry;
   for (int i = 0; i < static_cast<int>(right_rows_.size()); ++i) {
-    last_.row(left_ + i).head(n) = b.Bb.row(right_rows_[i]);
-    last_.row(left_ + i).tail(k) = b.Bp.row(right_rows_[i]);
+    last_.row(left_ + i).head(n) = Bb.row(right_rows_[i]);
+    last_.row(left_ + i).tail(k) = Bp.row(right_rows_[i]);
   }
   last_lu_.compute(last_);
   const double rcond = last_lu_.rcond();

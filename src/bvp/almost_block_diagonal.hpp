@@ -13,16 +13,17 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <functional>
 #include <vector>
 
 namespace mintime::bvp::detail {
 
-/// The blocks of one Newton matrix (n states, k parameters, m nodes).
-struct CollocationBlocks {
-  int n = 0, k = 0, m = 0;
-  std::vector<Eigen::MatrixXd> A, B, C;  ///< per interval: n x n, n x n, n x k
-  Eigen::MatrixXd Ba, Bb, Bp;            ///< boundary rows: (n + k) x n, (n + k) x n, (n + k) x k
-};
+using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// Writes interval j's rows of the Newton matrix, [A_j | B_j | C_j] (n x (2n + k): the columns of
+/// y_j, y_{j+1} and p), into `rows`. Called for j = 0, 1, ..., m - 2 in that order, so that a
+/// caller can keep only the Jacobians of two neighbouring nodes.
+using IntervalRows = std::function<void(int j, Eigen::Ref<RowMajorMatrix> rows)>;
 
 class AlmostBlockDiagonalLu {
  public:
@@ -31,7 +32,11 @@ class AlmostBlockDiagonalLu {
     not_separated,  ///< a boundary row couples y_0 with y_{m-1} or p: use a general sparse LU
     singular,       ///< a zero pivot, or the last block's reciprocal condition below 1e-15
   };
-  Outcome factorize(const CollocationBlocks& blocks);
+  /// n states, k parameters, m nodes; the boundary rows' blocks Ba, Bb ((n + k) x n) and Bp
+  /// ((n + k) x k); the interval rows streamed in by `interval_rows`, straight into the
+  /// elimination windows (no copy of the whole matrix is held).
+  Outcome factorize(int n, int k, int m, const Eigen::MatrixXd& Ba, const Eigen::MatrixXd& Bb,
+                    const Eigen::MatrixXd& Bp, const IntervalRows& interval_rows);
   /// Solves J x = rhs, rhs in the collocation's row order (intervals, then boundary rows).
   void solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) const;
 
@@ -41,7 +46,6 @@ class AlmostBlockDiagonalLu {
   // Per stage j: the window (left_ + n rows) after elimination, columns [y_j | y_{j+1} | p],
   // multipliers below the diagonal of the y_j block, and the row permutation applied.
   // Row-major: elimination works on rows.
-  using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   std::vector<RowMajorMatrix> window_;
   std::vector<std::vector<int>> permutation_;
   Eigen::MatrixXd last_;  // final (n + k) square system in (y_{m-1}, p)

@@ -39,9 +39,8 @@ namespace detail {
 class Linearisation {
  public:
   std::vector<double> mesh;
-  Eigen::MatrixXd y_mid;              // the midpoints' y at the solution
-  std::vector<Eigen::MatrixXd> Jmid;  // rhs Jacobians at the midpoints, where J was factorised
-  AlmostBlockDiagonalLu lu;           // J (not for concurrent solves: it has scratch space)
+  Eigen::MatrixXd y_mid;     // the midpoints' y at the solution
+  AlmostBlockDiagonalLu lu;  // J (not for concurrent solves: it has scratch space)
 };
 
 }  // namespace detail
@@ -50,11 +49,10 @@ namespace {
 
 /// d F / d lambda of the collocation equations for a scalar lambda the rhs and boundary
 /// conditions depend on: g = df/dlambda at fixed (y, p) enters each interval directly and through
-/// y_mid (whose rhs Jacobians are Jmid).
-void collocation_parameter_derivative(const std::vector<double>& t, const Eigen::MatrixXd& y,
-                                      const Eigen::VectorXd& p, const Eigen::MatrixXd& y_mid,
-                                      const std::vector<Eigen::MatrixXd>& Jmid,
-                                      const RhsDerivative& g,
+/// y_mid (with the rhs Jacobian there).
+void collocation_parameter_derivative(const BvpProblem& P, const std::vector<double>& t,
+                                      const Eigen::MatrixXd& y, const Eigen::VectorXd& p,
+                                      const Eigen::MatrixXd& y_mid, const RhsDerivative& g,
                                       const BoundaryDerivative& bc_derivative,
                                       Eigen::VectorXd& dF) {
   const int n = static_cast<int>(y.rows()), m = static_cast<int>(t.size());
@@ -63,10 +61,14 @@ void collocation_parameter_derivative(const std::vector<double>& t, const Eigen:
   Eigen::MatrixXd G(n, m);
   for (int i = 0; i < m; ++i) g(t[i], y.col(i), p, G.col(i));
   Eigen::VectorXd g_mid(n);
+  Eigen::MatrixXd Jm(n, n), Jpm(n, k);
   for (int i = 0; i + 1 < m; ++i) {
     const double h = t[i + 1] - t[i];
+    Jm.setZero();
+    Jpm.setZero();
+    P.rhs_jacobian(t[i] + 0.5 * h, y_mid.col(i), p, Jm, Jpm);
     g(t[i] + 0.5 * h, y_mid.col(i), p, g_mid);
-    g_mid.noalias() += Jmid[i] * (-h / 8.0 * (G.col(i + 1) - G.col(i)));
+    g_mid.noalias() += Jm * (-h / 8.0 * (G.col(i + 1) - G.col(i)));
     dF.segment(i * n, n) = -h / 6.0 * (G.col(i) + 4.0 * g_mid + G.col(i + 1));
   }
   Eigen::VectorXd bc(n + k);
@@ -91,6 +93,9 @@ class Collocation {
   void remesh() { m = static_cast<int>(t.size()); }
 
   int unknowns() const { return n * m + k; }
+  int state_dim() const { return n; }
+  int parameter_dim() const { return k; }
+  int nodes() const { return m; }
 
   void unpack(const Eigen::VectorXd& z, Eigen::MatrixXd& y, Eigen::VectorXd& p) const {
     y = Eigen::Map<const Eigen::MatrixXd>(z.data(), n, m);
@@ -120,92 +125,93 @@ class Collocation {
     P.boundary(y.col(0), y.col(m - 1), p, F.tail(n + k));
   }
 
-  /// The blocks of the Jacobian of residuals() at the same point (call residuals() first). With
-  /// y_mid = (y_i + y_{i+1}) / 2 - h / 8 (f_{i+1} - f_i) and F_i = y_{i+1} - y_i - h / 6 (f_i +
-  /// 4 f_mid + f_{i+1}), written out so that each interval costs two n x n products and no
-  /// temporaries.
-  const detail::CollocationBlocks& jacobian(const Eigen::MatrixXd& y, const Eigen::VectorXd& p) {
-    blocks.n = n;
-    blocks.k = k;
-    blocks.m = m;
-    J.resize(m);
-    Jp.resize(m);
+  /// Starts the Jacobian of residuals() at the same point (call residuals() first): the boundary
+  /// rows' blocks, then interval_rows() for each interval in order.
+  void begin_jacobian(const Eigen::MatrixXd& y, const Eigen::VectorXd& p) {
     // Callbacks may write only the non-zeros: hand them zeroed buffers.
-    for (int i = 0; i < m; ++i) {
-      J[i].setZero(n, n);
-      Jp[i].setZero(n, k);
-      P.rhs_jacobian(t[i], y.col(i), p, J[i], Jp[i]);
+    Ba.setZero(n + k, n);
+    Bb.setZero(n + k, n);
+    Bp.setZero(n + k, k);
+    P.boundary_jacobian(y.col(0), y.col(m - 1), p, Ba, Bb, Bp);
+    left_node = -2;
+  }
+  const Eigen::MatrixXd& boundary_ya() const { return Ba; }
+  const Eigen::MatrixXd& boundary_yb() const { return Bb; }
+  const Eigen::MatrixXd& boundary_p() const { return Bp; }
+
+  /// Interval j's rows [A | B | C] of the Jacobian (j = 0, 1, ... in order after begin_jacobian:
+  /// only the two nodes' rhs Jacobians are kept, so memory does not grow with the mesh). With
+  /// y_mid = (y_j + y_{j+1}) / 2 - h / 8 (f_{j+1} - f_j) and F_j = y_{j+1} - y_j - h / 6 (f_j +
+  /// 4 f_mid + f_{j+1}), written out so that each interval costs two n x n products.
+  void interval_rows(int j, const Eigen::MatrixXd& y, const Eigen::VectorXd& p,
+                     Eigen::Ref<detail::RowMajorMatrix> rows) {
+    if (left_node + 1 == j) {
+      J_left.swap(J_right);
+      Jp_left.swap(Jp_right);
+    } else {
+      node_jacobian(j, y, p, J_left, Jp_left);
     }
-    blocks.A.resize(m - 1);
-    blocks.B.resize(m - 1);
-    blocks.C.resize(m - 1);
-    Jmid.resize(m - 1);
-    Jpm.resize(n, k);
-    product.resize(n, n);
-    for (int i = 0; i + 1 < m; ++i) {
-      const double h = t[i + 1] - t[i], h2 = h * h / 12.0;
-      Eigen::MatrixXd& Jm = Jmid[i];
-      Jm.setZero(n, n);
-      Jpm.setZero();
-      P.rhs_jacobian(t[i] + 0.5 * h, y_mid.col(i), p, Jm, Jpm);
-      Eigen::MatrixXd &A = blocks.A[i], &B = blocks.B[i], &C = blocks.C[i];
-      // A = -I - h/6 J_i - h/3 Jm - h^2/12 Jm J_i
-      product.noalias() = Jm * J[i];
-      A = (-h / 6.0) * J[i] - (h / 3.0) * Jm - h2 * product;
-      A.diagonal().array() -= 1.0;
-      // B = I - h/6 J_{i+1} - h/3 Jm + h^2/12 Jm J_{i+1}
-      product.noalias() = Jm * J[i + 1];
-      B = (-h / 6.0) * J[i + 1] - (h / 3.0) * Jm + h2 * product;
-      B.diagonal().array() += 1.0;
-      // C = -h/6 (Jp_i + 4 Jpm + Jp_{i+1}) + h^2/12 Jm (Jp_{i+1} - Jp_i)
-      C = (-h / 6.0) * (Jp[i] + 4.0 * Jpm + Jp[i + 1]);
-      C.noalias() += h2 * Jm.lazyProduct(Jp[i + 1] - Jp[i]);
-    }
-    blocks.Ba.setZero(n + k, n);
-    blocks.Bb.setZero(n + k, n);
-    blocks.Bp.setZero(n + k, k);
-    P.boundary_jacobian(y.col(0), y.col(m - 1), p, blocks.Ba, blocks.Bb, blocks.Bp);
-    return blocks;
+    node_jacobian(j + 1, y, p, J_right, Jp_right);
+    left_node = j;
+    const double h = t[j + 1] - t[j], h2 = h * h / 12.0;
+    Jm.setZero(n, n);
+    Jpm.setZero(n, k);
+    P.rhs_jacobian(t[j] + 0.5 * h, y_mid.col(j), p, Jm, Jpm);
+    // A = -I - h/6 J_j - h/3 Jm - h^2/12 Jm J_j
+    product.noalias() = Jm * J_left;
+    auto A = rows.leftCols(n);
+    A = (-h / 6.0) * J_left - (h / 3.0) * Jm - h2 * product;
+    A.diagonal().array() -= 1.0;
+    // B = I - h/6 J_{j+1} - h/3 Jm + h^2/12 Jm J_{j+1}
+    product.noalias() = Jm * J_right;
+    auto B = rows.middleCols(n, n);
+    B = (-h / 6.0) * J_right - (h / 3.0) * Jm + h2 * product;
+    B.diagonal().array() += 1.0;
+    // C = -h/6 (Jp_j + 4 Jpm + Jp_{j+1}) + h^2/12 Jm (Jp_{j+1} - Jp_j)
+    auto C = rows.rightCols(k);
+    C = (-h / 6.0) * (Jp_left + 4.0 * Jpm + Jp_right);
+    C.noalias() += h2 * Jm.lazyProduct(Jp_right - Jp_left);
   }
 
-  /// d F / d lambda at the point of the last residuals() and jacobian() calls.
+  /// d F / d lambda at the point of the last residuals() call.
   void parameter_derivative(const Eigen::MatrixXd& y, const Eigen::VectorXd& p,
                             const RhsDerivative& g, const BoundaryDerivative& bc_derivative,
                             Eigen::VectorXd& dF) const {
-    collocation_parameter_derivative(t, y, p, y_mid, Jmid, g, bc_derivative, dF);
+    collocation_parameter_derivative(P, t, y, p, y_mid, g, bc_derivative, dF);
   }
 
-  /// The midpoints' values and Jacobians with a factorisation of the Newton matrix they belong to,
-  /// moved out: the solve is over.
+  /// The midpoints' values with a factorisation of the Newton matrix they belong to, moved out:
+  /// the solve is over.
   std::shared_ptr<const detail::Linearisation> release(detail::AlmostBlockDiagonalLu lu) {
     auto out = std::make_shared<detail::Linearisation>();
     out->mesh = t;
     out->y_mid = std::move(y_mid);
-    out->Jmid = std::move(Jmid);
     out->lu = std::move(lu);
     return out;
   }
 
-  /// jacobian()'s blocks as one sparse matrix. Every entry of every block is stored, zero or not,
-  /// so the pattern is the same on every call for this mesh and the sparse LU's symbolic analysis
-  /// is done once per mesh.
-  const Sparse& sparse_jacobian() {
+  /// The Jacobian of residuals() at the same point as one sparse matrix (call begin_jacobian()
+  /// first). Every entry of every block is stored, zero or not, so the pattern is the same on
+  /// every call for this mesh and the sparse LU's symbolic analysis is done once per mesh.
+  const Sparse& sparse_jacobian(const Eigen::MatrixXd& y, const Eigen::VectorXd& p) {
     entries.clear();
     entries.reserve(
         static_cast<std::size_t>((m - 1) * (2 * n * n + n * k) + (n + k) * (2 * n + k)));
-    const auto add = [&](int row, int col, const Eigen::MatrixXd& block) {
+    const auto add = [&](int row, int col, const auto& block) {
       for (int c = 0; c < block.cols(); ++c)
         for (int r = 0; r < block.rows(); ++r) entries.emplace_back(row + r, col + c, block(r, c));
     };
+    detail::RowMajorMatrix rows(n, 2 * n + k);
     for (int i = 0; i + 1 < m; ++i) {
-      add(i * n, i * n, blocks.A[i]);
-      add(i * n, (i + 1) * n, blocks.B[i]);
-      if (k > 0) add(i * n, n * m, blocks.C[i]);
+      interval_rows(i, y, p, rows);
+      add(i * n, i * n, rows.leftCols(n));
+      add(i * n, (i + 1) * n, rows.middleCols(n, n));
+      if (k > 0) add(i * n, n * m, rows.rightCols(k));
     }
     const int bc_row = (m - 1) * n;
-    add(bc_row, 0, blocks.Ba);
-    add(bc_row, (m - 1) * n, blocks.Bb);
-    if (k > 0) add(bc_row, n * m, blocks.Bp);
+    add(bc_row, 0, Ba);
+    add(bc_row, (m - 1) * n, Bb);
+    if (k > 0) add(bc_row, n * m, Bp);
     A.resize(unknowns(), unknowns());
     A.setFromTriplets(entries.begin(), entries.end());
     return A;
@@ -255,16 +261,23 @@ class Collocation {
   const Eigen::MatrixXd& node_rates() const { return f; }
 
  private:
+  void node_jacobian(int i, const Eigen::MatrixXd& y, const Eigen::VectorXd& p, Eigen::MatrixXd& J,
+                     Eigen::MatrixXd& Jp) const {
+    J.setZero(n, n);
+    Jp.setZero(n, k);
+    P.rhs_jacobian(t[i], y.col(i), p, J, Jp);
+  }
+
   const BvpProblem& P;
   const std::vector<double>& t;
   int n, k, m;
   Eigen::MatrixXd f, y_mid, f_mid;
   std::vector<Eigen::Triplet<double>> entries;
-  std::vector<Eigen::MatrixXd> J, Jp;          // rhs Jacobians at the nodes
-  std::vector<Eigen::MatrixXd> Jmid;           // rhs Jacobians at the midpoints
-  Eigen::MatrixXd Jpm, product;                // scratch
+  // interval_rows()'s rhs Jacobians at nodes left_node and left_node + 1, and at the midpoint
+  Eigen::MatrixXd J_left, Jp_left, J_right, Jp_right, Jm, Jpm, product;
+  int left_node = -2;
+  Eigen::MatrixXd Ba, Bb, Bp;                  // the boundary rows
   Eigen::VectorXd point_y, point_dy, point_f;  // the cubic and f at one quadrature point
-  detail::CollocationBlocks blocks;
   Sparse A;
 };
 
@@ -279,11 +292,15 @@ class NewtonMatrix {
   /// the same matrix, the same verdict (it happens on iterates far from any solution).
   bool factorize(Collocation& c, const Eigen::MatrixXd& y, const Eigen::VectorXd& p) {
     using Outcome = detail::AlmostBlockDiagonalLu::Outcome;
-    const Outcome outcome = blocks_lu_.factorize(c.jacobian(y, p));
+    c.begin_jacobian(y, p);
+    const Outcome outcome = blocks_lu_.factorize(
+        c.state_dim(), c.parameter_dim(), c.nodes(), c.boundary_ya(), c.boundary_yb(),
+        c.boundary_p(),
+        [&](int j, Eigen::Ref<detail::RowMajorMatrix> rows) { c.interval_rows(j, y, p, rows); });
     if (outcome == Outcome::singular) return false;
     structured_ = outcome == Outcome::factorised;
     if (structured_) return true;
-    const Sparse& J = c.sparse_jacobian();
+    const Sparse& J = c.sparse_jacobian(y, p);
     if (!analysed_) {
       sparse_lu_.analyzePattern(J);
       analysed_ = true;
@@ -728,14 +745,13 @@ SolutionDerivative solution_derivative(const BvpProblem& problem, const BvpSolut
   Eigen::VectorXd F, dF, dz;
   const detail::Linearisation* kept = solution.linearisation.get();
   if (kept && kept->mesh == mesh && kept->y_mid.rows() == problem.state_dim) {
-    collocation_parameter_derivative(mesh, solution.y, solution.p, kept->y_mid, kept->Jmid,
+    collocation_parameter_derivative(problem, mesh, solution.y, solution.p, kept->y_mid,
                                      rhs_derivative, boundary_derivative, dF);
     kept->lu.solve(-dF, dz);
   } else {
     c.residuals(solution.y, solution.p, F);
     NewtonMatrix matrix;
     if (!matrix.factorize(c, solution.y, solution.p)) return out;
-    // After jacobian(), which left the midpoints' Jacobians.
     c.parameter_derivative(solution.y, solution.p, rhs_derivative, boundary_derivative, dF);
     matrix.solve(-dF, dz);
   }

@@ -14,7 +14,25 @@
 namespace mintime::bvp {
 namespace {
 
-using detail::CollocationBlocks;
+/// The blocks of one Newton matrix (n states, k parameters, m nodes).
+struct CollocationBlocks {
+  int n = 0, k = 0, m = 0;
+  std::vector<Eigen::MatrixXd> A, B, C;  // per interval: n x n, n x n, n x k
+  Eigen::MatrixXd Ba, Bb, Bp;            // boundary rows: (n + k) x n, (n + k) x n, (n + k) x k
+};
+
+/// Factorises b with the block LU, streaming its interval rows (and checking their order).
+detail::AlmostBlockDiagonalLu::Outcome factorize(detail::AlmostBlockDiagonalLu& lu,
+                                                 const CollocationBlocks& b) {
+  int expected = 0;
+  return lu.factorize(b.n, b.k, b.m, b.Ba, b.Bb, b.Bp,
+                      [&](int j, Eigen::Ref<detail::RowMajorMatrix> rows) {
+                        EXPECT_EQ(j, expected++);
+                        rows.leftCols(b.n) = b.A[j];
+                        rows.middleCols(b.n, b.n) = b.B[j];
+                        rows.rightCols(b.k) = b.C[j];
+                      });
+}
 
 Eigen::MatrixXd dense(const CollocationBlocks& b) {
   const int n = b.n, k = b.k, m = b.m;
@@ -68,7 +86,7 @@ TEST(AlmostBlockDiagonalLu, EqualsADenseLuOnRandomSeparatedSystems) {
       }
     }
     detail::AlmostBlockDiagonalLu lu;
-    ASSERT_EQ(lu.factorize(b), detail::AlmostBlockDiagonalLu::Outcome::factorised)
+    ASSERT_EQ(factorize(lu, b), detail::AlmostBlockDiagonalLu::Outcome::factorised)
         << "seed " << seed << " trial " << trial;
     const Eigen::MatrixXd J = dense(b);
     const Eigen::VectorXd rhs = random(n * m + k, 1);
@@ -94,10 +112,10 @@ TEST(AlmostBlockDiagonalLu, RefusesCoupledBoundaryRowsAndSingularMatrices) {
   b.Bp.resize(1, 0);
   detail::AlmostBlockDiagonalLu lu;
   using Outcome = detail::AlmostBlockDiagonalLu::Outcome;
-  EXPECT_EQ(lu.factorize(b), Outcome::not_separated);
+  EXPECT_EQ(factorize(lu, b), Outcome::not_separated);
   b.Bb.setZero();
   b.Ba.setZero();  // a zero boundary row: singular
-  EXPECT_EQ(lu.factorize(b), Outcome::singular);
+  EXPECT_EQ(factorize(lu, b), Outcome::singular);
 }
 
 // y' = y with y(0) + y(1) = 1 + e couples both ends: the solver falls back to the sparse LU and
