@@ -102,8 +102,11 @@ void AlmostBlockDiagonalLu::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x
     window.head(left_) = carry;
     window.tail(n) = rhs.segment(j * n, n);
     for (int r = 0; r < window_rows; ++r) permuted[r] = window[permutation_[j][r]];
-    for (int c = 0; c < n; ++c)
-      for (int r = c + 1; r < window_rows; ++r) permuted[r] -= W(r, c) * permuted[c];
+    // Row by row (the multipliers of a row are contiguous): x_r -= L(r, 0:r) x(0:r).
+    for (int r = 1; r < window_rows; ++r) {
+      const int used = std::min(r, n);
+      permuted[r] -= W.row(r).head(used).dot(permuted.head(used));
+    }
     x.segment(j * n, n) = permuted.head(n);
     carry = permuted.tail(left_);
   }

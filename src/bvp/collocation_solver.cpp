@@ -145,30 +145,38 @@ class Collocation {
   /// 4 f_mid + f_{j+1}), written out so that each interval costs two n x n products.
   void interval_rows(int j, const Eigen::MatrixXd& y, const Eigen::VectorXd& p,
                      Eigen::Ref<detail::RowMajorMatrix> rows) {
+    // J_nodes = [J_j | J_{j+1}], Jp_nodes = [Jp_j | Jp_{j+1}]; the state Jacobians row-major like
+    // the rows they enter, so that the sums below run along contiguous storage.
     if (left_node + 1 == j) {
-      J_left.swap(J_right);
-      Jp_left.swap(Jp_right);
+      J_nodes.leftCols(n) = J_nodes.rightCols(n);
+      Jp_nodes.leftCols(k) = Jp_nodes.rightCols(k);
     } else {
-      node_jacobian(j, y, p, J_left, Jp_left);
+      J_nodes.resize(n, 2 * n);
+      Jp_nodes.resize(n, 2 * k);
+      node_jacobian(j, y, p, Jp_nodes.leftCols(k));
+      J_nodes.leftCols(n) = J_scratch;
     }
-    node_jacobian(j + 1, y, p, J_right, Jp_right);
+    node_jacobian(j + 1, y, p, Jp_nodes.rightCols(k));
+    J_nodes.rightCols(n) = J_scratch;
     left_node = j;
     const double h = t[j + 1] - t[j], h2 = h * h / 12.0;
-    Jm.setZero(n, n);
+    J_scratch.setZero(n, n);
     Jpm.setZero(n, k);
-    P.rhs_jacobian(t[j] + 0.5 * h, y_mid.col(j), p, Jm, Jpm);
-    // A = -I - h/6 J_j - h/3 Jm - h^2/12 Jm J_j
-    product.noalias() = Jm * J_left;
-    auto A = rows.leftCols(n);
-    A = (-h / 6.0) * J_left - (h / 3.0) * Jm - h2 * product;
+    P.rhs_jacobian(t[j] + 0.5 * h, y_mid.col(j), p, J_scratch, Jpm);
+    Jm = J_scratch;
+    // [A | B] = h^2/12 Jm [J_j | J_{j+1}] in one product, then
+    // A = -I - h/6 J_j - h/3 Jm - h^2/12 Jm J_j and B = I - h/6 J_{j+1} - h/3 Jm + h^2/12 Jm
+    // J_{j+1}.
+    auto AB = rows.leftCols(2 * n);
+    AB.noalias() = h2 * (Jm * J_nodes);
+    auto A = rows.leftCols(n), B = rows.middleCols(n, n);
+    A = -A - (h / 6.0) * J_nodes.leftCols(n) - (h / 3.0) * Jm;
     A.diagonal().array() -= 1.0;
-    // B = I - h/6 J_{j+1} - h/3 Jm + h^2/12 Jm J_{j+1}
-    product.noalias() = Jm * J_right;
-    auto B = rows.middleCols(n, n);
-    B = (-h / 6.0) * J_right - (h / 3.0) * Jm + h2 * product;
+    B += (-h / 6.0) * J_nodes.rightCols(n) - (h / 3.0) * Jm;
     B.diagonal().array() += 1.0;
     // C = -h/6 (Jp_j + 4 Jpm + Jp_{j+1}) + h^2/12 Jm (Jp_{j+1} - Jp_j)
     auto C = rows.rightCols(k);
+    const auto Jp_left = Jp_nodes.leftCols(k), Jp_right = Jp_nodes.rightCols(k);
     C = (-h / 6.0) * (Jp_left + 4.0 * Jpm + Jp_right);
     C.noalias() += h2 * Jm.lazyProduct(Jp_right - Jp_left);
   }
@@ -261,11 +269,12 @@ class Collocation {
   const Eigen::MatrixXd& node_rates() const { return f; }
 
  private:
-  void node_jacobian(int i, const Eigen::MatrixXd& y, const Eigen::VectorXd& p, Eigen::MatrixXd& J,
-                     Eigen::MatrixXd& Jp) const {
-    J.setZero(n, n);
-    Jp.setZero(n, k);
-    P.rhs_jacobian(t[i], y.col(i), p, J, Jp);
+  /// The rhs Jacobians at node i: df/dy into J_scratch, df/dp into Jp.
+  void node_jacobian(int i, const Eigen::MatrixXd& y, const Eigen::VectorXd& p,
+                     Eigen::Ref<Eigen::MatrixXd> Jp) {
+    J_scratch.setZero(n, n);
+    Jp.setZero();
+    P.rhs_jacobian(t[i], y.col(i), p, J_scratch, Jp);
   }
 
   const BvpProblem& P;
@@ -274,7 +283,8 @@ class Collocation {
   Eigen::MatrixXd f, y_mid, f_mid;
   std::vector<Eigen::Triplet<double>> entries;
   // interval_rows()'s rhs Jacobians at nodes left_node and left_node + 1, and at the midpoint
-  Eigen::MatrixXd J_left, Jp_left, J_right, Jp_right, Jm, Jpm, product;
+  detail::RowMajorMatrix J_nodes, Jm;
+  Eigen::MatrixXd J_scratch, Jp_nodes, Jpm;
   int left_node = -2;
   Eigen::MatrixXd Ba, Bb, Bp;                  // the boundary rows
   Eigen::VectorXd point_y, point_dy, point_f;  // the cubic and f at one quadrature point
