@@ -90,11 +90,10 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, in
 void AlmostBlockDiagonalLu::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) const {
   const int n = n_, k = k_, m = m_, window_rows = left_ + n, bc_row = (m - 1) * n;
   x.resize(n * m + k);
-  Eigen::VectorXd &carry = carry_, &window = window_rhs_, &permuted = permuted_, &v = back_;
+  Eigen::VectorXd &carry = carry_, &window = window_rhs_, &permuted = permuted_;
   carry.resize(left_);
   window.resize(window_rows);
   permuted.resize(window_rows);
-  v.resize(n);
   for (int i = 0; i < left_; ++i) carry[i] = rhs[bc_row + left_rows_[i]];
   // Forward: the pivot rows' right-hand sides go into x's y_j slots until back substitution.
   for (int j = 0; j + 1 < m; ++j) {
@@ -119,13 +118,19 @@ void AlmostBlockDiagonalLu::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x
   end = last_lu_.solve(last);
   x.segment((m - 1) * n, n) = end.head(n);
   x.tail(k) = end.tail(k);
+  // Back: u = (y_j, y_{j+1}, p) in the window's column order; pivot row r gives y_j[r] from the
+  // contiguous rest of its row, u[r+1:], one dot product per row.
+  Eigen::VectorXd& u = back_;
+  u.resize(2 * n + k);
+  u.tail(k) = x.tail(k);
   for (int j = m - 2; j >= 0; --j) {
     const RowMajorMatrix& W = window_[j];
-    v = x.segment(j * n, n);
-    v.noalias() -= W.topRows(n).middleCols(n, n) * x.segment((j + 1) * n, n);
-    v.noalias() -= W.topRows(n).rightCols(k) * x.tail(k);
-    W.topLeftCorner(n, n).triangularView<Eigen::Upper>().solveInPlace(v);
-    x.segment(j * n, n) = v;
+    u.segment(n, n) = x.segment((j + 1) * n, n);
+    for (int r = n - 1; r >= 0; --r) {
+      const int rest = 2 * n + k - r - 1;
+      u[r] = (x[j * n + r] - W.row(r).tail(rest).dot(u.tail(rest))) / W(r, r);
+    }
+    x.segment(j * n, n) = u.head(n);
   }
 }
 
