@@ -12,6 +12,21 @@ void subtract_multiple(double* __restrict row, const double* __restrict pivot, d
   for (int i = 0; i < n; ++i) row[i] -= l * pivot[i];
 }
 
+/// Four rows at once, each pivot entry loaded once for all four: the update is bound by loads and
+/// stores, and this saves a third of them.
+void subtract_multiples(double* __restrict r0, double* __restrict r1, double* __restrict r2,
+                        double* __restrict r3, const double* __restrict pivot, const double* l,
+                        int n) {
+  const double l0 = l[0], l1 = l[1], l2 = l[2], l3 = l[3];
+  for (int i = 0; i < n; ++i) {
+    const double v = pivot[i];
+    r0[i] -= l0 * v;
+    r1[i] -= l1 * v;
+    r2[i] -= l2 * v;
+    r3[i] -= l3 * v;
+  }
+}
+
 }  // namespace
 
 AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, int m,
@@ -65,12 +80,25 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, in
       }
       const double diagonal = pivot_row[c];
       if (!(std::abs(diagonal) > 0.0)) return Outcome::singular;
-      for (int r = c + 1; r < window_rows; ++r) {
+      const int rest = width - c - 1;
+      int r = c + 1;
+      for (; r + 4 <= window_rows; r += 4) {
+        double l[4];
+        double* row[4];
+        for (int i = 0; i < 4; ++i) {
+          row[i] = data + (r + i) * width;
+          l[i] = row[i][c] / diagonal;
+          row[i][c] = l[i];
+        }
+        subtract_multiples(row[0] + c + 1, row[1] + c + 1, row[2] + c + 1, row[3] + c + 1,
+                           pivot_row + c + 1, l, rest);
+      }
+      for (; r < window_rows; ++r) {
         double* const row = data + r * width;
         const double l = row[c] / diagonal;
         row[c] = l;
         if (l == 0.0) continue;
-        subtract_multiple(row + c + 1, pivot_row + c + 1, l, width - c - 1);
+        subtract_multiple(row + c + 1, pivot_row + c + 1, l, rest);
       }
     }
     carry.leftCols(n) = W.bottomRows(left_).middleCols(n, n);
