@@ -54,7 +54,7 @@ class PmpPoint {
   Eigen::VectorXd gradient;
   Eigen::MatrixXd H;  ///< Hessian of lam' f over (x, u)
   // Buffers of the BVP callbacks, reused from point to point.
-  Eigen::VectorXd x, lam, du_dx_column, du_dlam_column;
+  Eigen::VectorXd x, lam;
 };
 
 }  // namespace
@@ -92,31 +92,37 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
     // With u = u*(sigma), sigma = fu' lam and du/dsigma = D diagonal:
     //   d(T f)/dx = T (fx + fu D Hux),      d(T f)/dlam = T fu D fu',
     //   d(-T fx' lam)/dx = -T (Hxx + Hxu D Hux),  d(-T fx' lam)/dlam = -T (fx' + Hxu D fu')
-    // (H the Hessian of lam' f over (x, u), Hxu = Hux'). Written as loops over the few controls:
-    // Eigen's run-time-sized products cost more in dispatch than in arithmetic at these sizes.
+    // (H the Hessian of lam' f over (x, u), Hxu = Hux'). Column by column: each of the four
+    // blocks' column c sums nu contiguous columns of fu and Hxu, over raw column pointers (Eigen's
+    // run-time-sized expressions cost more in set-up than in arithmetic at these sizes).
     const Eigen::MatrixXd &H = point->H, &fx = point->fx, &fu = point->fu;
     const Eigen::VectorXd& D = point->law.du_dsigma;
     const double T = final_time(p);
-    Eigen::VectorXd &a = point->du_dx_column, &b = point->du_dlam_column;
-    a.resize(nu);
-    b.resize(nu);
     for (int c = 0; c < nx; ++c) {
+      double* __restrict xx = &J(0, c);
+      double* __restrict lx = &J(nx, c);
+      double* __restrict xl = &J(0, nx + c);
+      double* __restrict ll = &J(nx, nx + c);
+      for (int r = 0; r < nx; ++r) xx[r] = xl[r] = lx[r] = ll[r] = 0.0;
       for (int j = 0; j < nu; ++j) {
-        a[j] = D[j] * H(nx + j, c);  // column c of du/dx = D Hux
-        b[j] = D[j] * fu(c, j);      // column c of du/dlam = D fu'
-      }
-      for (int r = 0; r < nx; ++r) {
-        double xx = 0.0, xl = 0.0, lx = 0.0, ll = 0.0;
-        for (int j = 0; j < nu; ++j) {
-          xx += fu(r, j) * a[j];
-          xl += fu(r, j) * b[j];
-          lx += H(r, nx + j) * a[j];
-          ll += H(r, nx + j) * b[j];
+        const double a = D[j] * H(nx + j, c);  // du_j/dx_c = (D Hux)(j, c)
+        const double b = D[j] * fu(c, j);      // du_j/dlam_c = (D fu')(j, c)
+        const double* __restrict fu_j = &fu(0, j);
+        const double* __restrict Hxu_j = &H(0, nx + j);
+        for (int r = 0; r < nx; ++r) {
+          xx[r] += fu_j[r] * a;
+          xl[r] += fu_j[r] * b;
+          lx[r] += Hxu_j[r] * a;
+          ll[r] += Hxu_j[r] * b;
         }
-        J(r, c) = T * (fx(r, c) + xx);
-        J(r, nx + c) = T * xl;
-        J(nx + r, c) = T * (-H(r, c) - lx);
-        J(nx + r, nx + c) = T * (-fx(c, r) - ll);
+      }
+      const double* __restrict fx_c = &fx(0, c);
+      const double* __restrict Hxx_c = &H(0, c);
+      for (int r = 0; r < nx; ++r) {
+        xx[r] = T * (fx_c[r] + xx[r]);
+        xl[r] = T * xl[r];
+        lx[r] = T * (-Hxx_c[r] - lx[r]);
+        ll[r] = T * (-fx(c, r) - ll[r]);
       }
     }
     if (free_time) {
