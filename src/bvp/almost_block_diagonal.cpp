@@ -48,8 +48,11 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, in
   left_ = static_cast<int>(left_rows_.size());
   if (left_ > n || m_ < 2) return Outcome::not_separated;
   const int window_rows = left_ + n;
-  window_.resize(m_ - 1);
-  permutation_.resize(m_ - 1);
+  pivot_rows_.resize(m_ - 1);
+  carry_multipliers_.resize(m_ - 1);
+  permutation_.resize(static_cast<std::size_t>(m_ - 1) * window_rows);
+  RowMajorMatrix& W = window_;
+  W.resize(window_rows, width);
   // Carry rows: columns [y_j | p]; they start as the left boundary rows.
   Eigen::MatrixXd carry(left_, n + k);
   for (int i = 0; i < left_; ++i) {
@@ -57,14 +60,11 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, in
     carry.row(i).tail(k) = Bp.row(left_rows_[i]);
   }
   for (int j = 0; j + 1 < m_; ++j) {
-    RowMajorMatrix& W = window_[j];
-    W.resize(window_rows, width);
     W.topLeftCorner(left_, n) = carry.leftCols(n);
     W.block(0, n, left_, n).setZero();
     W.topRightCorner(left_, k) = carry.rightCols(k);
     interval_rows(j, W.bottomRows(n));
-    std::vector<int>& perm = permutation_[j];
-    perm.resize(window_rows);
+    int* const perm = permutation_.data() + static_cast<std::size_t>(j) * window_rows;
     for (int r = 0; r < window_rows; ++r) perm[r] = r;
     // Plain loops over the rows' storage: the rows are short (2n + k), and Eigen's per-row
     // expressions cost more in set-up than in arithmetic there.
@@ -101,6 +101,8 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, in
         subtract_multiple(row + c + 1, pivot_row + c + 1, l, rest);
       }
     }
+    pivot_rows_[j] = W.topRows(n);
+    carry_multipliers_[j] = W.bottomLeftCorner(left_, n);
     carry.leftCols(n) = W.bottomRows(left_).middleCols(n, n);
     carry.rightCols(k) = W.bottomRows(left_).rightCols(k);
   }
@@ -125,15 +127,14 @@ void AlmostBlockDiagonalLu::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x
   for (int i = 0; i < left_; ++i) carry[i] = rhs[bc_row + left_rows_[i]];
   // Forward: the pivot rows' right-hand sides go into x's y_j slots until back substitution.
   for (int j = 0; j + 1 < m; ++j) {
-    const RowMajorMatrix& W = window_[j];
+    const RowMajorMatrix &U = pivot_rows_[j], &L = carry_multipliers_[j];
     window.head(left_) = carry;
     window.tail(n) = rhs.segment(j * n, n);
-    for (int r = 0; r < window_rows; ++r) permuted[r] = window[permutation_[j][r]];
+    const int* const perm = permutation_.data() + static_cast<std::size_t>(j) * window_rows;
+    for (int r = 0; r < window_rows; ++r) permuted[r] = window[perm[r]];
     // Row by row (the multipliers of a row are contiguous): x_r -= L(r, 0:r) x(0:r).
-    for (int r = 1; r < window_rows; ++r) {
-      const int used = std::min(r, n);
-      permuted[r] -= W.row(r).head(used).dot(permuted.head(used));
-    }
+    for (int r = 1; r < n; ++r) permuted[r] -= U.row(r).head(r).dot(permuted.head(r));
+    for (int r = 0; r < left_; ++r) permuted[n + r] -= L.row(r).dot(permuted.head(n));
     x.segment(j * n, n) = permuted.head(n);
     carry = permuted.tail(left_);
   }
@@ -152,7 +153,7 @@ void AlmostBlockDiagonalLu::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x
   u.resize(2 * n + k);
   u.tail(k) = x.tail(k);
   for (int j = m - 2; j >= 0; --j) {
-    const RowMajorMatrix& W = window_[j];
+    const RowMajorMatrix& W = pivot_rows_[j];
     u.segment(n, n) = x.segment((j + 1) * n, n);
     for (int r = n - 1; r >= 0; --r) {
       const int rest = 2 * n + k - r - 1;

@@ -43,12 +43,16 @@ class AlmostBlockDiagonalLu {
  private:
   int n_ = 0, k_ = 0, m_ = 0, left_ = 0;
   std::vector<int> left_rows_, right_rows_;  // boundary rows by kind
-  // Per stage j: the window (left_ + n rows) after elimination, columns [y_j | y_{j+1} | p],
-  // multipliers below the diagonal of the y_j block, and the row permutation applied.
-  // Row-major: elimination works on rows.
-  std::vector<RowMajorMatrix> window_;
-  std::vector<std::vector<int>> permutation_;
-  Eigen::MatrixXd last_;  // final (n + k) square system in (y_{m-1}, p)
+  // Stage j eliminates y_j in a window of left_ + n rows, columns [y_j | y_{j+1} | p] (row-major:
+  // elimination works on rows). Of the eliminated window the solve needs the n pivot rows (their
+  // multipliers below the diagonal and U) and the multipliers of the left_ rows carried on; the
+  // rest of those rows moves to the next window. Only those are kept: the factors' memory is what
+  // a first solve pays for page by page.
+  RowMajorMatrix window_;
+  std::vector<RowMajorMatrix> pivot_rows_;         // n x (2n + k) per stage
+  std::vector<RowMajorMatrix> carry_multipliers_;  // left_ x n per stage
+  std::vector<int> permutation_;                   // left_ + n per stage: the rows' order
+  Eigen::MatrixXd last_;                           // final (n + k) square system in (y_{m-1}, p)
   Eigen::PartialPivLU<Eigen::MatrixXd> last_lu_;
   // solve()'s scratch (a Newton iteration solves several times with one factorisation).
   mutable Eigen::VectorXd carry_, window_rhs_, permuted_, back_, last_rhs_, last_solution_;
