@@ -28,7 +28,10 @@ class PmpPoint {
   /// fu and sigma = fu' lam at (x, lam).
   void switching_at(const Eigen::VectorXd& x, const Eigen::VectorXd& lam) {
     dyn.input_matrix(x, fu);
-    sigma.noalias() = fu.transpose() * lam;
+    // Column by column: Eigen's run-time-sized gemv costs more in dispatch than in arithmetic
+    // for a few controls.
+    sigma.resize(nu);
+    for (int j = 0; j < nu; ++j) sigma[j] = fu.col(j).dot(lam);
   }
 
   /// u*, f, fu and adjoint = fx' lam at (x, lam); with second_order also fx and the Hessian of
