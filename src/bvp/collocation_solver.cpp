@@ -589,11 +589,32 @@ bool coarsen(std::vector<double>& mesh, Eigen::MatrixXd& y, const Eigen::VectorX
   return true;
 }
 
+/// s.max_rms_residual and s.rounding_intervals from s.rms_residuals on s.mesh.
+void measure(BvpSolution& s, double tolerance) {
+  s.rounding_intervals = 0;
+  if (!s.rms_residuals.allFinite()) {
+    s.max_rms_residual = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  s.max_rms_residual = 0.0;
+  for (Eigen::Index i = 0; i < s.rms_residuals.size(); ++i) {
+    const double r = s.rms_residuals[i];
+    if (!below_rounding(HermiteSegment{s.mesh[i], s.mesh[i + 1]}))
+      s.max_rms_residual = std::max(s.max_rms_residual, r);
+    else if (r > tolerance)
+      ++s.rounding_intervals;
+  }
+}
+
 std::string converged_message(const BvpSolution& s) {
   std::ostringstream message;
   message.precision(3);
   message << "converged: max RMS residual " << s.max_rms_residual << " on " << s.mesh.size()
           << " nodes";
+  if (s.rounding_intervals > 0)
+    message << " (" << s.rounding_intervals
+            << " intervals shorter than 1e-10 of their position left out: their residual is "
+               "rounding noise)";
   return message.str();
 }
 
@@ -630,8 +651,7 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
     s.p = p;
     s.bc_residual = F.tail(problem.state_dim + problem.parameter_dim).cwiseAbs().maxCoeff();
     s.rms_residuals = c.rms_residuals(y, p);
-    s.max_rms_residual = s.rms_residuals.allFinite() ? s.rms_residuals.maxCoeff()
-                                                     : std::numeric_limits<double>::quiet_NaN();
+    measure(s, options.tolerance);
     s.log.push_back({static_cast<int>(mesh.size()), newton_outcome.iterations,
                      newton_outcome.converged, s.max_rms_residual, s.bc_residual});
     const bool met =

@@ -57,6 +57,27 @@ TEST(CollocationSolver, LinearProblemWithKnownSolution) {
   EXPECT_FALSE(s.log.empty());
 }
 
+// An interval shorter than 1e-10 of its position (here 1e-12 at t = 1) has a residual estimate
+// made of rounding (the cubic's slope from two values that agree to 1e-12): it is left out of
+// the max residual and counted, instead of failing a solve that is accurate everywhere.
+TEST(CollocationSolver, IntervalsOfRoundingLengthAreLeftOutOfTheResidual) {
+  std::vector<double> mesh = uniform_mesh(0.0, std::numbers::pi / 2, 21);
+  mesh.insert(mesh.begin() + 11, mesh[10] + 1e-12);
+  const int m = static_cast<int>(mesh.size());
+  Mat guess(2, m);
+  for (int i = 0; i < m; ++i) guess.col(i) << std::sin(mesh[i]), std::cos(mesh[i]);
+  CollocationOptions options;
+  options.tolerance = 1e-9;
+  options.coarsen = false;
+  const BvpSolution s = solve_bvp(harmonic(), mesh, guess, Vec(0), options);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  EXPECT_EQ(s.rounding_intervals, 1);
+  EXPECT_NE(s.message.find("rounding noise"), std::string::npos) << s.message;
+  EXPECT_GT(s.rms_residuals.maxCoeff(), options.tolerance);  // the tiny interval's estimate
+  EXPECT_LE(s.max_rms_residual, options.tolerance);
+  EXPECT_LT(max_error_sin(s), 1e-9);
+}
+
 // Fourth order: on a fixed uniform mesh, halving h divides the error by about 16.
 TEST(CollocationSolver, FourthOrderUnderMeshHalving) {
   CollocationOptions fixed;

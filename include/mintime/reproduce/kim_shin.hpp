@@ -31,9 +31,10 @@ struct KimShinSettings {
 /// The minimum time of a rest-to-rest move of the PUMA 600's first three joints under the torque
 /// bounds (300, 400, 200) N m, gravity included: Pontryagin's conditions for the time-energy cost
 /// 1 + (eps/2) sum (u_j / U_j)^2 continued from eps = 1 to eps_end, started without guesses.
-/// The default eps_end keeps the collocation tolerance 1e-6 clear of double precision's limit:
-/// at 1e-4, where eps W ~ 1e-9, whether case I meets it depends on the rounding of the Newton
-/// matrix (one summation order or a row scaling of the block LU decides it).
+/// At the default eps_end the torques are within 1 % of their bounds most of the time and T*
+/// agrees to 6 digits with eps_end = 1e-4 and 3e-5, which solve too (slower): near a torque that
+/// meets its bound almost tangentially refinement then brackets the kink down to intervals of
+/// rounding length, which the residual test leaves out (docs/derivations/collocation.md).
 struct PumaMinimumTime {
   Status status = Status::not_converged;
   std::string message;
