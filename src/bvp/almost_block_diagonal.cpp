@@ -13,7 +13,7 @@ void subtract_multiple(double* __restrict row, const double* __restrict pivot, d
 }
 
 /// Four rows at once, each pivot entry loaded once for all four: the update is bound by loads and
-/// stores, and this saves a third of them.
+/// stores, and this saves a quarter of them (2.25 instead of 3 an update).
 void subtract_multiples(double* __restrict r0, double* __restrict r1, double* __restrict r2,
                         double* __restrict r3, const double* __restrict pivot, const double* l,
                         int n) {
@@ -113,8 +113,10 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, in
     last_.row(left_ + i).tail(k) = Bp.row(right_rows_[i]);
   }
   last_lu_.compute(last_);
+  // An exact zero pivot can come with a finite rcond estimate (dependent left boundary rows).
   const double rcond = last_lu_.rcond();
-  return std::isfinite(rcond) && rcond > 1e-15 ? Outcome::factorised : Outcome::singular;
+  const bool pivots = (last_lu_.matrixLU().diagonal().array() != 0.0).all();
+  return pivots && std::isfinite(rcond) && rcond > 1e-15 ? Outcome::factorised : Outcome::singular;
 }
 
 void AlmostBlockDiagonalLu::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) const {

@@ -139,10 +139,11 @@ class Collocation {
   const Eigen::MatrixXd& boundary_yb() const { return Bb; }
   const Eigen::MatrixXd& boundary_p() const { return Bp; }
 
-  /// Interval j's rows [A | B | C] of the Jacobian (j = 0, 1, ... in order after begin_jacobian:
-  /// only the two nodes' rhs Jacobians are kept, so memory does not grow with the mesh). With
+  /// Interval j's rows [A | B | C] of the Jacobian (j = 0, 1, ... in order after begin_jacobian,
+  /// which must start every new point: only the two nodes' rhs Jacobians are kept, so memory
+  /// does not grow with the mesh, and a call for j = left_node + 1 reuses node j's). With
   /// y_mid = (y_j + y_{j+1}) / 2 - h / 8 (f_{j+1} - f_j) and F_j = y_{j+1} - y_j - h / 6 (f_j +
-  /// 4 f_mid + f_{j+1}), written out so that each interval costs two n x n products.
+  /// 4 f_mid + f_{j+1}), written out so that each interval costs one n x 2n product.
   void interval_rows(int j, const Eigen::MatrixXd& y, const Eigen::VectorXd& p,
                      Eigen::Ref<detail::RowMajorMatrix> rows) {
     // J_nodes = [J_j | J_{j+1}], Jp_nodes = [Jp_j | Jp_{j+1}]; the state Jacobians row-major like
@@ -303,10 +304,18 @@ class NewtonMatrix {
   bool factorize(Collocation& c, const Eigen::MatrixXd& y, const Eigen::VectorXd& p) {
     using Outcome = detail::AlmostBlockDiagonalLu::Outcome;
     c.begin_jacobian(y, p);
+    // One pointer captured: the std::function keeps it inline, without a heap allocation.
+    const struct {
+      Collocation& c;
+      const Eigen::MatrixXd& y;
+      const Eigen::VectorXd& p;
+    } point{c, y, p};
+    const auto* at = &point;
     const Outcome outcome = blocks_lu_.factorize(
         c.state_dim(), c.parameter_dim(), c.nodes(), c.boundary_ya(), c.boundary_yb(),
-        c.boundary_p(),
-        [&](int j, Eigen::Ref<detail::RowMajorMatrix> rows) { c.interval_rows(j, y, p, rows); });
+        c.boundary_p(), [at](int j, Eigen::Ref<detail::RowMajorMatrix> rows) {
+          at->c.interval_rows(j, at->y, at->p, rows);
+        });
     if (outcome == Outcome::singular) return false;
     structured_ = outcome == Outcome::factorised;
     if (structured_) return true;

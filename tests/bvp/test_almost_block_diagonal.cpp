@@ -118,6 +118,35 @@ TEST(AlmostBlockDiagonalLu, RefusesCoupledBoundaryRowsAndSingularMatrices) {
   EXPECT_EQ(factorize(lu, b), Outcome::singular);
 }
 
+// Two identical left boundary rows: the matrix is singular, and the last block has an exact zero
+// pivot whatever the interval blocks (its rcond estimate alone can miss that).
+TEST(AlmostBlockDiagonalLu, DependentBoundaryRowsAreSingular) {
+  std::mt19937 rng(20261214);
+  std::normal_distribution<double> normal;
+  const auto random = [&](int r, int c) {
+    return Eigen::MatrixXd::NullaryExpr(r, c, [&] { return normal(rng); });
+  };
+  for (int trial = 0; trial < 20; ++trial) {
+    CollocationBlocks b;
+    b.n = 3;
+    b.k = 0;
+    b.m = 4;
+    for (int i = 0; i + 1 < b.m; ++i) {
+      b.A.push_back(-Eigen::MatrixXd::Identity(3, 3) + 0.5 * random(3, 3));
+      b.B.push_back(Eigen::MatrixXd::Identity(3, 3) + 0.5 * random(3, 3));
+      b.C.push_back(Eigen::MatrixXd(3, 0));
+    }
+    b.Ba.setZero(3, 3);
+    b.Bb.setZero(3, 3);
+    b.Bp.resize(3, 0);
+    b.Ba.row(0) = random(1, 3);
+    b.Ba.row(1) = b.Ba.row(0);
+    b.Bb.row(2) = random(1, 3);
+    detail::AlmostBlockDiagonalLu lu;
+    EXPECT_EQ(factorize(lu, b), detail::AlmostBlockDiagonalLu::Outcome::singular) << trial;
+  }
+}
+
 // y' = y with y(0) + y(1) = 1 + e couples both ends: the solver falls back to the sparse LU and
 // still finds y = exp(t).
 TEST(CollocationSolver, NonSeparatedBoundaryConditionsStillSolve) {

@@ -87,10 +87,10 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
 
 /// How a collocation solution moves with a scalar lambda the problem depends on: the linearised
 /// collocation equations J (dy, dp) = -dF/dlambda on the solution's mesh (one Jacobian and one
-/// factorisation; or none with the solution's kept linearisation, whose J is the last Newton
-/// matrix, exact to the distance of its iterate from the solution: pass the problem the solution
-/// solved), dF/dlambda from df/dlambda and dbc/dlambda. The Euler predictor of a continuation in
-/// lambda.
+/// factorisation; with the solution's kept linearisation no Newton matrix is built or factorised,
+/// only the midpoints' rhs Jacobians are evaluated again, and J is the last Newton matrix, exact to
+/// the distance of its iterate from the solution: pass the problem the solution solved),
+/// dF/dlambda from df/dlambda and dbc/dlambda. The Euler predictor of a continuation in lambda.
 struct SolutionDerivative {
   Status status = Status::numerical_failure;  ///< success, or the Jacobian is singular
   Eigen::MatrixXd dy;                         ///< state_dim x nodes
