@@ -97,7 +97,6 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, in
         double* const row = data + r * width;
         const double l = row[c] / diagonal;
         row[c] = l;
-        if (l == 0.0) continue;
         subtract_multiple(row + c + 1, pivot_row + c + 1, l, rest);
       }
     }

@@ -47,6 +47,15 @@ class Linearisation {
 
 namespace {
 
+/// P's rhs Jacobians df/dy and df/dp at (t, y, p) into J and Jp. Callbacks may write only the
+/// non-zeros: they get zeroed buffers.
+void rhs_jacobian_at(const BvpProblem& P, double t, ConstVectorRef y, ConstVectorRef p,
+                     Eigen::Ref<Eigen::MatrixXd> J, Eigen::Ref<Eigen::MatrixXd> Jp) {
+  J.setZero();
+  Jp.setZero();
+  P.rhs_jacobian(t, y, p, J, Jp);
+}
+
 /// d F / d lambda of the collocation equations for a scalar lambda the rhs and boundary
 /// conditions depend on: g = df/dlambda at fixed (y, p) enters each interval directly and through
 /// y_mid (with the rhs Jacobian there).
@@ -64,9 +73,7 @@ void collocation_parameter_derivative(const BvpProblem& P, const std::vector<dou
   Eigen::MatrixXd Jm(n, n), Jpm(n, k);
   for (int i = 0; i + 1 < m; ++i) {
     const double h = t[i + 1] - t[i];
-    Jm.setZero();
-    Jpm.setZero();
-    P.rhs_jacobian(t[i] + 0.5 * h, y_mid.col(i), p, Jm, Jpm);
+    rhs_jacobian_at(P, t[i] + 0.5 * h, y_mid.col(i), p, Jm, Jpm);
     g(t[i] + 0.5 * h, y_mid.col(i), p, g_mid);
     g_mid.noalias() += Jm * (-h / 8.0 * (G.col(i + 1) - G.col(i)));
     dF.segment(i * n, n) = -h / 6.0 * (G.col(i) + 4.0 * g_mid + G.col(i + 1));
@@ -126,44 +133,48 @@ class Collocation {
   }
 
   /// Starts the Jacobian of residuals() at the same point (call residuals() first): the boundary
-  /// rows' blocks, then interval_rows() for each interval in order.
+  /// rows' blocks, then interval_rows() for each interval in order, at this (y, p), which must
+  /// outlive those calls.
   void begin_jacobian(const Eigen::MatrixXd& y, const Eigen::VectorXd& p) {
+    at_y = &y;
+    at_p = &p;
     // Callbacks may write only the non-zeros: hand them zeroed buffers.
     Ba.setZero(n + k, n);
     Bb.setZero(n + k, n);
     Bp.setZero(n + k, k);
     P.boundary_jacobian(y.col(0), y.col(m - 1), p, Ba, Bb, Bp);
     left_node = -2;
+    J_scratch.resize(n, n);
+    J_nodes.resize(n, 2 * n);
+    Jp_nodes.resize(n, 2 * k);
+    Jpm.resize(n, k);
   }
   const Eigen::MatrixXd& boundary_ya() const { return Ba; }
   const Eigen::MatrixXd& boundary_yb() const { return Bb; }
   const Eigen::MatrixXd& boundary_p() const { return Bp; }
 
-  /// Interval j's rows [A | B | C] of the Jacobian (j = 0, 1, ... in order after begin_jacobian,
-  /// which must start every new point: only the two nodes' rhs Jacobians are kept, so memory
-  /// does not grow with the mesh, and a call for j = left_node + 1 reuses node j's). With
+  /// Interval j's rows [A | B | C] of the Jacobian at begin_jacobian()'s point (j = 0, 1, ... in
+  /// order: only the two nodes' rhs Jacobians are kept, so memory does not grow with the mesh,
+  /// and a call for j = left_node + 1 reuses node j's). With
   /// y_mid = (y_j + y_{j+1}) / 2 - h / 8 (f_{j+1} - f_j) and F_j = y_{j+1} - y_j - h / 6 (f_j +
   /// 4 f_mid + f_{j+1}), written out so that each interval costs one n x 2n product.
-  void interval_rows(int j, const Eigen::MatrixXd& y, const Eigen::VectorXd& p,
-                     Eigen::Ref<detail::RowMajorMatrix> rows) {
+  void interval_rows(int j, Eigen::Ref<detail::RowMajorMatrix> rows) {
+    const Eigen::MatrixXd& y = *at_y;
+    const Eigen::VectorXd& p = *at_p;
     // J_nodes = [J_j | J_{j+1}], Jp_nodes = [Jp_j | Jp_{j+1}]; the state Jacobians row-major like
     // the rows they enter, so that the sums below run along contiguous storage.
     if (left_node + 1 == j) {
       J_nodes.leftCols(n) = J_nodes.rightCols(n);
       Jp_nodes.leftCols(k) = Jp_nodes.rightCols(k);
     } else {
-      J_nodes.resize(n, 2 * n);
-      Jp_nodes.resize(n, 2 * k);
-      node_jacobian(j, y, p, Jp_nodes.leftCols(k));
+      rhs_jacobian_at(P, t[j], y.col(j), p, J_scratch, Jp_nodes.leftCols(k));
       J_nodes.leftCols(n) = J_scratch;
     }
-    node_jacobian(j + 1, y, p, Jp_nodes.rightCols(k));
+    rhs_jacobian_at(P, t[j + 1], y.col(j + 1), p, J_scratch, Jp_nodes.rightCols(k));
     J_nodes.rightCols(n) = J_scratch;
     left_node = j;
     const double h = t[j + 1] - t[j], h2 = h * h / 12.0;
-    J_scratch.setZero(n, n);
-    Jpm.setZero(n, k);
-    P.rhs_jacobian(t[j] + 0.5 * h, y_mid.col(j), p, J_scratch, Jpm);
+    rhs_jacobian_at(P, t[j] + 0.5 * h, y_mid.col(j), p, J_scratch, Jpm);
     Jm = J_scratch;
     // [A | B] = h^2/12 Jm [J_j | J_{j+1}] in one product, then
     // A = -I - h/6 J_j - h/3 Jm - h^2/12 Jm J_j and B = I - h/6 J_{j+1} - h/3 Jm + h^2/12 Jm
@@ -202,7 +213,7 @@ class Collocation {
   /// The Jacobian of residuals() at the same point as one sparse matrix (call begin_jacobian()
   /// first). Every entry of every block is stored, zero or not, so the pattern is the same on
   /// every call for this mesh and the sparse LU's symbolic analysis is done once per mesh.
-  const Sparse& sparse_jacobian(const Eigen::MatrixXd& y, const Eigen::VectorXd& p) {
+  const Sparse& sparse_jacobian() {
     entries.clear();
     entries.reserve(
         static_cast<std::size_t>((m - 1) * (2 * n * n + n * k) + (n + k) * (2 * n + k)));
@@ -212,7 +223,7 @@ class Collocation {
     };
     detail::RowMajorMatrix rows(n, 2 * n + k);
     for (int i = 0; i + 1 < m; ++i) {
-      interval_rows(i, y, p, rows);
+      interval_rows(i, rows);
       add(i * n, i * n, rows.leftCols(n));
       add(i * n, (i + 1) * n, rows.middleCols(n, n));
       if (k > 0) add(i * n, n * m, rows.rightCols(k));
@@ -270,14 +281,6 @@ class Collocation {
   const Eigen::MatrixXd& node_rates() const { return f; }
 
  private:
-  /// The rhs Jacobians at node i: df/dy into J_scratch, df/dp into Jp.
-  void node_jacobian(int i, const Eigen::MatrixXd& y, const Eigen::VectorXd& p,
-                     Eigen::Ref<Eigen::MatrixXd> Jp) {
-    J_scratch.setZero(n, n);
-    Jp.setZero();
-    P.rhs_jacobian(t[i], y.col(i), p, J_scratch, Jp);
-  }
-
   const BvpProblem& P;
   const std::vector<double>& t;
   int n, k, m;
@@ -287,6 +290,8 @@ class Collocation {
   detail::RowMajorMatrix J_nodes, Jm;
   Eigen::MatrixXd J_scratch, Jp_nodes, Jpm;
   int left_node = -2;
+  const Eigen::MatrixXd* at_y = nullptr;  // begin_jacobian()'s point
+  const Eigen::VectorXd* at_p = nullptr;
   Eigen::MatrixXd Ba, Bb, Bp;                  // the boundary rows
   Eigen::VectorXd point_y, point_dy, point_f;  // the cubic and f at one quadrature point
   Sparse A;
@@ -305,21 +310,14 @@ class NewtonMatrix {
     using Outcome = detail::AlmostBlockDiagonalLu::Outcome;
     c.begin_jacobian(y, p);
     // One pointer captured: the std::function keeps it inline, without a heap allocation.
-    const struct {
-      Collocation& c;
-      const Eigen::MatrixXd& y;
-      const Eigen::VectorXd& p;
-    } point{c, y, p};
-    const auto* at = &point;
     const Outcome outcome = blocks_lu_.factorize(
         c.state_dim(), c.parameter_dim(), c.nodes(), c.boundary_ya(), c.boundary_yb(),
-        c.boundary_p(), [at](int j, Eigen::Ref<detail::RowMajorMatrix> rows) {
-          at->c.interval_rows(j, at->y, at->p, rows);
-        });
+        c.boundary_p(),
+        [&c](int j, Eigen::Ref<detail::RowMajorMatrix> rows) { c.interval_rows(j, rows); });
     if (outcome == Outcome::singular) return false;
     structured_ = outcome == Outcome::factorised;
     if (structured_) return true;
-    const Sparse& J = c.sparse_jacobian(y, p);
+    const Sparse& J = c.sparse_jacobian();
     if (!analysed_) {
       sparse_lu_.analyzePattern(J);
       analysed_ = true;
@@ -734,10 +732,8 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
            new_y);
     if (new_mesh.size() == mesh.size()) {
       s.status = Status::not_converged;
-      s.message =
-          "the tolerance cannot be met in double precision: every interval that misses it "
-          "is already shorter than 1e-10 of its position (max RMS residual " +
-          std::to_string(s.max_rms_residual) + ")";
+      s.message = "refinement found no interval to split (max RMS residual " +
+                  std::to_string(s.max_rms_residual) + ")";
       return s;
     }
     // bvp4c refines until the node cap; a residual that has not halved in several passes is held

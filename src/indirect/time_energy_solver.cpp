@@ -422,7 +422,7 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
     const double budget = options.step_mesh_growth * static_cast<double>(out.bvp.mesh.size()) +
                           options.step_mesh_slack;
     const bool budgeted = budget < collocation.max_nodes;
-    if (budgeted) collocation.max_nodes = std::max(static_cast<int>(budget), 2);
+    if (budgeted) collocation.max_nodes = static_cast<int>(budget);
     bvp::BvpSolution s = bvp::solve_bvp(P, out.bvp.mesh, y_guess, p_guess, collocation);
     ContinuationStep attempt = step_of(eps, s);
     if (s.status == Status::mesh_limit && budgeted) {
