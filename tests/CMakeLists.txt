@@ -30,6 +30,7 @@ mintime_test(test_indirect_pedro LABEL slow SOURCES indirect/test_pedro_arm_indi
              LIBS mintime::indirect mintime::models)
 mintime_test(test_continuation_start LABEL unit
              SOURCES indirect/test_continuation_start.cpp indirect/test_weight_continuation.cpp
+                     indirect/test_fixed_time_start.cpp
              LIBS mintime::indirect mintime::models)
 mintime_test(test_continuation_start_slow LABEL slow
              SOURCES indirect/slow/test_puma_continuation.cpp LIBS mintime::indirect mintime::models)

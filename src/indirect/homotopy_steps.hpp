@@ -40,9 +40,9 @@ class HomotopySteps {
 };
 
 /// Linear extrapolation in a parameter s through two solutions (`before` at s_before, `now` at
-/// s_now) to s_next, on now's mesh; `now` itself where that leaves T <= 0 or values that are not
-/// finite, where the two s coincide, or where `before` has no rates for its cubic (a start that
-/// came from elsewhere).
+/// s_now) to s_next, on now's mesh (T extrapolated too where the problem has it as its parameter);
+/// `now` itself where that leaves T <= 0 or values that are not finite, where the two s coincide,
+/// or where `before` has no rates for its cubic (a start that came from elsewhere).
 inline bvp::BvpSolution secant_guess(double s_before, const bvp::BvpSolution& before, double s_now,
                                      const bvp::BvpSolution& now, double s_next) {
   bvp::BvpSolution guess = now;
@@ -52,7 +52,7 @@ inline bvp::BvpSolution secant_guess(double s_before, const bvp::BvpSolution& be
   for (std::size_t i = 0; i < now.mesh.size(); ++i)
     guess.y.col(i) = now.y.col(i) + r * (now.y.col(i) - cubic.state(now.mesh[i]));
   guess.p = now.p + r * (now.p - before.p);
-  if (!(guess.p[0] > 0.0) || !guess.y.allFinite()) return now;
+  if ((guess.p.size() > 0 && !(guess.p[0] > 0.0)) || !guess.y.allFinite()) return now;
   return guess;
 }
 

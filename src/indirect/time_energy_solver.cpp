@@ -1,6 +1,5 @@
 #include "mintime/indirect/time_energy_solver.hpp"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,6 +8,7 @@
 #include <sstream>
 #include <utility>
 
+#include "fixed_time_start.hpp"
 #include "homotopy_steps.hpp"
 #include "mintime/core/error.hpp"
 #include "mintime/indirect/weight_continuation.hpp"
@@ -277,28 +277,6 @@ void fill_from_bvp(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergyP
   }
 }
 
-/// Costates lam whose minimiser of H is the control u that best fits x' = a(x) + B(x) u to the
-/// rate `rate` of a guessed path (least squares, clamped into the box): the min-norm solution of
-/// sigma = B' lam = -eps W u. With zero costates the guess would mean u = 0, which under gravity
-/// lets the arm fall and puts Newton's start far from any solution.
-Eigen::VectorXd fitting_costates(ocp::DifferentiableDynamics& dynamics,
-                                 const ocp::TimeEnergyProblem& problem, double eps,
-                                 const Eigen::VectorXd& x, const Eigen::VectorXd& rate) {
-  const int nu = dynamics.control_dim();
-  Eigen::VectorXd a;
-  Eigen::MatrixXd fx, B;
-  dynamics.jacobians(x, Eigen::VectorXd::Zero(nu), a, fx, B);
-  const Eigen::MatrixXd BtB = B.transpose() * B;
-  Eigen::LDLT<Eigen::MatrixXd> normal(BtB);
-  if (normal.info() != Eigen::Success || !(normal.rcond() > 1e-12))
-    return Eigen::VectorXd::Zero(x.size());
-  Eigen::VectorXd u = normal.solve(B.transpose() * (rate - a));
-  u = u.cwiseMax(problem.control_lower).cwiseMin(problem.control_upper);
-  const Eigen::VectorXd sigma = -eps * problem.weight_vector(nu).cwiseProduct(u);
-  const Eigen::VectorXd lam = B * normal.solve(sigma);
-  return lam.allFinite() ? lam : Eigen::VectorXd::Zero(x.size());
-}
-
 /// The collocation options of a step: the final one at options.collocation's tolerance, those
 /// before it at the intermediate tolerance.
 bvp::CollocationOptions collocation_at(const ContinuationOptions& options, bool last) {
@@ -331,6 +309,99 @@ bool trivial_transfer(const ocp::TimeEnergyProblem& problem, IndirectSolution& o
   out.status = Status::success;
   out.message = "the target equals the start: T = 0";
   return true;
+}
+
+/// H at the last node of a PMP solution y (2 nx rows) at eps; constant along a fixed-time one.
+double end_hamiltonian(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergyProblem& problem,
+                       double eps, const Eigen::MatrixXd& y) {
+  const int nx = dynamics.state_dim();
+  PmpPoint end(dynamics, problem, eps);
+  const Eigen::VectorXd x1 = y.col(y.cols() - 1).head(nx), lam1 = y.col(y.cols() - 1).tail(nx);
+  end.evaluate(x1, lam1);
+  return ocp::hamiltonian(end.cost, end.law.u, lam1, end.f);
+}
+
+/// Where the continuation stalls at a fold of the branch of free-time extremals (T(eps) turns
+/// back) or where T(eps) is so steep that short steps in eps still fail, the branch is followed
+/// in T instead. The stalled solution also solves the fixed-time problem at its T (with H = c),
+/// and those fixed-time problems are continued to shorter T, each from the last; along them
+/// H = c + h0(T), and the scaling of scaled_start turns each into an exact free-time solution at
+/// eps' = eps c / -h0. The march stops at the first T below the stalled eps' where eps' falls
+/// with T (a branch of minimisers) at least as fast as T, where the eps continuation is at home
+/// again; failing that, at the lowest such eps' seen, before eps_end, kShortestShare of the
+/// stalled T, or a failed step of T below kSmallestStep
+/// (docs/derivations/pmp_time_energy.md). Empty when no such T is found.
+std::optional<IndirectSolution> across_fold(ocp::DifferentiableDynamics& dynamics,
+                                            const ocp::TimeEnergyProblem& problem,
+                                            const ContinuationOptions& options,
+                                            const IndirectSolution& stalled,
+                                            std::vector<ContinuationStep>& log) {
+  constexpr double kFirstStep = 0.01, kLargestStep = 0.05, kSmallestStep = 1e-4;
+  constexpr double kShortestShare = 0.5;
+  const int nx = dynamics.state_dim();
+  const double eps = stalled.eps, c = problem.time_weight, T_stalled = stalled.final_time;
+  bvp::CollocationOptions collocation = collocation_at(options, false);
+  // As a continuation step's: a step of T whose mesh outgrows this is failing.
+  const double budget = options.step_mesh_growth * static_cast<double>(stalled.bvp.mesh.size()) +
+                        options.step_mesh_slack;
+  if (budget < collocation.max_nodes) collocation.max_nodes = static_cast<int>(budget);
+  bvp::BvpSolution now = stalled.bvp;
+  double T = T_stalled, step = kFirstStep, last_scaled = eps;
+  // The fixed-time solution where eps' fell lowest below eps, falling with T.
+  struct Point {
+    bvp::BvpSolution fixed;
+    double T, scaled;
+  };
+  std::optional<Point> best;
+  for (int k = 0; k < options.max_steps && step >= kSmallestStep; ++k) {
+    const double next = T * (1.0 - step);
+    if (next < kShortestShare * T_stalled) break;
+    bvp::BvpSolution fixed =
+        bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, eps, next), now.mesh, now.y,
+                       Eigen::VectorXd(0), collocation);
+    const bool solved = fixed.status == Status::success;
+    const double h0 = solved ? end_hamiltonian(dynamics, problem, eps, fixed.y) - c : 0.0;
+    const double scaled = h0 < 0.0 ? eps * c / -h0 : std::numeric_limits<double>::infinity();
+    std::ostringstream text;
+    text.precision(6);
+    text << "across a fold in T (at eps = " << eps;
+    if (solved) text << ", a free-time solution at eps = " << scaled;
+    text << "): " << fixed.message;
+    options.record(log, {eps, solved, next, static_cast<int>(fixed.mesh.size()),
+                         fixed.max_rms_residual, text.str(), true});
+    if (!solved) {
+      step *= 0.5;
+      continue;
+    }
+    if (!std::isfinite(scaled)) {  // H >= c here: not scaled into a free-time solution
+      T = next;
+      now = std::move(fixed);
+      last_scaled = scaled;
+      continue;
+    }
+    const bool falling = scaled < last_scaled;
+    if (falling && scaled <= options.eps_end) break;  // past eps_end: the continuation's job
+    const double slope = std::log(last_scaled / scaled) / std::log(T / next);
+    T = next;
+    now = std::move(fixed);
+    last_scaled = scaled;
+    step = std::min(kLargestStep, 2.0 * step);
+    if (!falling || scaled >= eps) continue;
+    if (!best || scaled < best->scaled) best = Point{now, T, scaled};
+    if (slope >= 5.0) break;
+  }
+  if (!best) return std::nullopt;
+  // An exact free-time solution at (eps', its T) after the scaling: solved as one to confirm it.
+  best->fixed.y.bottomRows(nx) *= best->scaled / eps;
+  IndirectSolution out;
+  out.bvp =
+      bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, best->scaled), best->fixed.mesh,
+                     best->fixed.y, Eigen::VectorXd::Constant(1, best->T), collocation);
+  options.record(log, step_of(best->scaled, out.bvp));
+  if (!log.back().accepted) return std::nullopt;
+  out.eps = best->scaled;
+  out.final_time = out.bvp.p[0];
+  return out;
 }
 
 }  // namespace
@@ -386,6 +457,9 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
   // out.bvp solved at the final tolerance.
   const bool loose = options.intermediate_tolerance > options.collocation.tolerance;
   bool polished = !loose;
+  // Folds crossed in T (across_fold); each costs a march of fixed-time BVPs.
+  constexpr int kMaxFolds = 4;
+  int folds = 0;
   for (int step = 0; step < options.max_steps && before_end(out.eps); ++step) {
     const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, eps);
     Eigen::MatrixXd y_guess = out.bvp.y;
@@ -452,8 +526,21 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
       // A shorter step; where eps_end clamps it, shorter until it is a different eps at all.
       do factor = std::sqrt(factor);
       while (factor <= options.max_factor && towards_end(out.eps, factor) == eps);
-      if (factor > options.max_factor) {
-        if (polished) break;
+      if (factor > options.max_factor && polished) {
+        // Stalled at the final tolerance too: a fold, where the branch goes on in T.
+        std::optional<IndirectSolution> beyond;
+        if (!rising && !problem.has_fuel() && folds < kMaxFolds)
+          beyond = across_fold(dynamics, problem, options, out, out.log);
+        if (!beyond) break;
+        ++folds;
+        previous.reset();
+        tangent.reset();
+        out.bvp = std::move(beyond->bvp);
+        out.eps = beyond->eps;
+        out.final_time = beyond->final_time;
+        factor = options.first_factor;
+        polished = !loose;
+      } else if (factor > options.max_factor) {
         // Stalled from a solution at the intermediate tolerance, on the coarse mesh fitted to it:
         // where T(eps) is steep, Newton fails from there even on short steps and succeeds from
         // the same solution on a finer mesh. It is re-solved at the final tolerance at its own
@@ -499,96 +586,6 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
 
 namespace {
 
-/// The guess path (options.guess_path when use_path, else the straight line from start to
-/// target) over T, with costates that make u* the control fitting the path's rate best (zero for
-/// drift-free rest states, the holding torque under gravity), on options.initial_nodes equally
-/// spaced nodes.
-void fixed_time_start_guess(ocp::DifferentiableDynamics& dynamics,
-                            const ocp::TimeEnergyProblem& problem,
-                            const ContinuationOptions& options, double eps, double T, bool use_path,
-                            std::vector<double>& mesh, Eigen::MatrixXd& y) {
-  const int nx = dynamics.state_dim(), m = options.initial_nodes;
-  mesh.resize(m);
-  y.setZero(2 * nx, m);
-  const Eigen::VectorXd move = problem.final_state - problem.initial_state;
-  Eigen::VectorXd x, rate = move / T;
-  for (int i = 0; i < m; ++i) {
-    mesh[i] = static_cast<double>(i) / (m - 1);
-    if (use_path) {
-      options.guess_path(mesh[i], T, x, rate);
-      if (x.size() != nx || rate.size() != nx || !x.allFinite() || !rate.allFinite())
-        throw InvalidArgument("ContinuationOptions.guess_path: expected finite x and rate with " +
-                              std::to_string(nx) + " entries");
-    } else {
-      x = problem.initial_state + mesh[i] * move;
-    }
-    y.col(i).head(nx) = x;
-    y.col(i).tail(nx) = fitting_costates(dynamics, problem, eps, x, rate);
-  }
-}
-
-/// The problem at eps with the final time fixed at T (states pinned at both ends make the
-/// guess-free start well posed), solved from fixed_time_start_guess. The guess is far from its
-/// solution: Newton takes its smallest steps there rather than stopping.
-bvp::BvpSolution fixed_time_start(ocp::DifferentiableDynamics& dynamics,
-                                  const ocp::TimeEnergyProblem& problem,
-                                  const ContinuationOptions& options, double eps, double T,
-                                  bool use_path, bvp::CollocationOptions collocation) {
-  std::vector<double> mesh;
-  Eigen::MatrixXd y;
-  fixed_time_start_guess(dynamics, problem, options, eps, T, use_path, mesh, y);
-  collocation.stop_without_descent = false;
-  if (problem.has_fuel()) {
-    // A fuel term's dead zone makes u* = 0 with du*/dsigma = 0 wherever the guess needs little
-    // control, and Newton's matrix singular: the same problem without it comes first.
-    ocp::TimeEnergyProblem smooth = problem;
-    smooth.fuel_weights.resize(0);
-    const bvp::BvpSolution first =
-        bvp::solve_bvp(pmp_boundary_value_problem(dynamics, smooth, eps, T), mesh, y,
-                       Eigen::VectorXd(0), collocation);
-    if (first.status != Status::success) return first;
-    mesh = first.mesh;
-    y = first.y;
-  }
-  const bvp::BvpProblem fixed = pmp_boundary_value_problem(dynamics, problem, eps, T);
-  return bvp::solve_bvp(fixed, mesh, y, Eigen::VectorXd(0), collocation);
-}
-
-/// fixed_time_start from one guess (options.guess_path when use_path, else the straight line),
-/// logged in `log` (the message prefixed by `label`) and reported to options.progress.
-bvp::BvpSolution fixed_time_attempt(ocp::DifferentiableDynamics& dynamics,
-                                    const ocp::TimeEnergyProblem& problem,
-                                    const ContinuationOptions& options, double eps, double T,
-                                    bool use_path, const bvp::CollocationOptions& collocation,
-                                    const std::string& label, std::vector<ContinuationStep>& log) {
-  const bvp::BvpSolution s =
-      fixed_time_start(dynamics, problem, options, eps, T, use_path, collocation);
-  options.record(log, {eps, s.status == Status::success, T, static_cast<int>(s.mesh.size()),
-                       s.max_rms_residual,
-                       label + (use_path ? " from the guess path: " : ": ") + s.message, true});
-  return s;
-}
-
-/// fixed_time_attempt from the straight line, then from options.guess_path where that fails
-/// (Newton's region of convergence is a matter of luck from any guess); from_path says which
-/// guess the result comes from.
-bvp::BvpSolution fixed_time_from_guesses(ocp::DifferentiableDynamics& dynamics,
-                                         const ocp::TimeEnergyProblem& problem,
-                                         const ContinuationOptions& options, double eps, double T,
-                                         const bvp::CollocationOptions& collocation,
-                                         const std::string& label, IndirectSolution& out,
-                                         bool& from_path) {
-  bvp::BvpSolution s;
-  for (const bool use_path : {false, true}) {
-    if (use_path && !options.guess_path) break;
-    s = fixed_time_attempt(dynamics, problem, options, eps, T, use_path, collocation, label,
-                           out.log);
-    from_path = use_path;
-    if (s.status == Status::success) break;
-  }
-  return s;
-}
-
 /// A fixed-time solution as the start of the free-time problem: at eps with T = the fixed time.
 struct FreeTimeStart {
   double eps = 0.0, T = 0.0;
@@ -596,16 +593,6 @@ struct FreeTimeStart {
   Eigen::MatrixXd y;
   bool scaled = false;  ///< an exact free-time solution; else a fixed-time one (H = H0 != 0)
 };
-
-/// H at the last node of a PMP solution y (2 nx rows) at eps; constant along a fixed-time one.
-double end_hamiltonian(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergyProblem& problem,
-                       double eps, const Eigen::MatrixXd& y) {
-  const int nx = dynamics.state_dim();
-  PmpPoint end(dynamics, problem, eps);
-  const Eigen::VectorXd x1 = y.col(y.cols() - 1).head(nx), lam1 = y.col(y.cols() - 1).tail(nx);
-  end.evaluate(x1, lam1);
-  return ocp::hamiltonian(end.cost, end.law.u, lam1, end.f);
-}
 
 /// The fixed-time solution s (T, solved at eps_start) scaled into an exact free-time solution.
 /// H is constant along it, H = c + h0 (c the time weight). Scaling eps and the costates by one
@@ -725,6 +712,8 @@ class FinalTimeSearch {
   void too_short(double T) { low_ = std::max(low_, T); }
   void too_long(double T) { high_ = std::min(high_, T); }
   void failed(double T) { failures_.push_back(T); }
+  /// Every T handed out, the guess first.
+  const std::vector<double>& tried() const { return tried_; }
 
   double next() {
     double above = kInf, below = 0.0;  // the nearest failures between the bounds
@@ -784,16 +773,15 @@ class FinalTimeSearch {
 };
 
 /// solve_time_energy with the problem's weights only.
-IndirectSolution solve_with_given_weights(ocp::DifferentiableDynamics& dynamics,
-                                          const ocp::TimeEnergyProblem& problem,
-                                          const ContinuationOptions& options) {
-  problem.validate(dynamics.state_dim(), dynamics.control_dim());
-  validate_continuation(options);
-  if (!(options.eps_end <= options.eps_start))
-    throw InvalidArgument("ContinuationOptions: expected eps_end <= eps_start");
-
+/// The fixed-time starts searched over T, each from guessed paths (or, `warm`, from the nearest
+/// fixed-time solution found and by moving the target), then the continuation from the best one;
+/// the log goes on from `log`.
+IndirectSolution search_starts_and_continue(ocp::DifferentiableDynamics& dynamics,
+                                            const ocp::TimeEnergyProblem& problem,
+                                            const ContinuationOptions& options, bool warm,
+                                            std::vector<ContinuationStep> earlier) {
   IndirectSolution out;
-  if (trivial_transfer(problem, out)) return out;
+  out.log = std::move(earlier);
   // The fixed-time start is searched over T (FinalTimeSearch): a T too short for the bounds has
   // no solution (the controls saturate everywhere and Newton's matrix is singular); a T too long
   // (h0 >= 0, e.g. holding an arm against gravity costs energy over time) cannot be scaled into
@@ -806,15 +794,20 @@ IndirectSolution solve_with_given_weights(ocp::DifferentiableDynamics& dynamics,
   // Scaled past eps_end, a start is a solution below it, from which the continuation could rise
   // to eps_end: kept in case no T gives one above (rising from near bang-bang is harder).
   std::vector<FreeTimeStart> below_end;
-  std::vector<double> straight_line;  // T whose start came from the straight line
-  bool falling = false;               // start scaled above eps_end
+  std::vector<double> straight_line;     // T whose start came from the straight line
+  detail::FixedTimeSolutions converged;  // the fixed-time solutions found, guesses at other T
+  bool falling = false;                  // start scaled above eps_end
   for (int attempt = 0; attempt <= options.final_time_search; ++attempt) {
     const double T = attempt == 0 ? options.final_time_guess : search.next();
     if (!(T > 0.0)) break;
-    bool from_path = false;
+    detail::FixedTimeGuess source{};
+    const bvp::CollocationOptions collocation = collocation_at(options, false);
     const bvp::BvpSolution fixed =
-        fixed_time_from_guesses(dynamics, problem, options, options.eps_start, T,
-                                collocation_at(options, false), "fixed-time start", out, from_path);
+        warm ? detail::fixed_time_from_nearby_or_moving_target(
+                   dynamics, problem, options, options.eps_start, T, collocation,
+                   "fixed-time start", converged, out.log, source)
+             : detail::fixed_time_from_guesses(dynamics, problem, options, options.eps_start, T,
+                                               collocation, "fixed-time start", out.log, source);
     if (fixed.status != Status::success) {
       search.failed(T);
       continue;
@@ -822,7 +815,8 @@ IndirectSolution solve_with_given_weights(ocp::DifferentiableDynamics& dynamics,
     // Not scaled: solved at eps_start as it is (the last one, when none scales).
     start = FreeTimeStart{options.eps_start, T, fixed.mesh, fixed.y};
     if (!scaling) break;
-    if (!from_path) straight_line.push_back(T);
+    if (source == detail::FixedTimeGuess::straight_line) straight_line.push_back(T);
+    converged.emplace_back(T, fixed);
     FreeTimeStart scaled = scaled_start(dynamics, problem, options, T, fixed);
     if (scaled.eps > options.eps_end) {
       start = std::move(scaled);
@@ -843,18 +837,23 @@ IndirectSolution solve_with_given_weights(ocp::DifferentiableDynamics& dynamics,
     start = std::move(below_end.front());
     below_end.erase(below_end.begin());
   }
-  if (!start) {  // no fixed-time start converged: the free-time problem from the guess
-    start = FreeTimeStart{options.eps_start, options.final_time_guess, {}, {}};
-    fixed_time_start_guess(dynamics, problem, options, options.eps_start, options.final_time_guess,
-                           false, start->mesh, start->y);
+  if (!start) {
     std::ostringstream prefix;
     prefix.precision(4);
     prefix << "no fixed-time start converged, for T =";
-    double last = 0.0;
-    for (const ContinuationStep& step : out.log)
-      if (step.fixed_time && step.final_time != last) prefix << ' ' << (last = step.final_time);
+    for (const double T : search.tried()) prefix << ' ' << T;
     prefix << " s (is the target reachable within the bounds? a final_time_guess near the "
-              "expected time helps), and ";
+              "expected time helps)";
+    if (warm) {
+      out.status = Status::numerical_failure;
+      out.message = prefix.str();
+      return out;
+    }
+    // The free-time problem from the guess, once.
+    start = FreeTimeStart{options.eps_start, options.final_time_guess, {}, {}};
+    detail::fixed_time_start_guess(dynamics, problem, options, options.eps_start,
+                                   options.final_time_guess, false, start->mesh, start->y);
+    prefix << ", and ";
     return free_time_from(dynamics, problem, options, *start, std::move(out.log), prefix.str());
   }
   IndirectSolution first = free_time_from(dynamics, problem, options, *start, std::move(out.log),
@@ -869,9 +868,9 @@ IndirectSolution solve_with_given_weights(ocp::DifferentiableDynamics& dynamics,
   std::vector<FreeTimeStart> above_end;
   if (options.guess_path) {
     for (const double T : straight_line) {
-      const bvp::BvpSolution fixed =
-          fixed_time_attempt(dynamics, problem, options, options.eps_start, T, true,
-                             collocation_at(options, false), "another fixed-time start", log);
+      const bvp::BvpSolution fixed = detail::fixed_time_attempt(
+          dynamics, problem, options, options.eps_start, T, true, collocation_at(options, false),
+          "another fixed-time start", log);
       if (fixed.status != Status::success) continue;
       FreeTimeStart scaled = scaled_start(dynamics, problem, options, T, fixed);
       if (scaled.eps > options.eps_end)
@@ -896,6 +895,21 @@ IndirectSolution solve_with_given_weights(ocp::DifferentiableDynamics& dynamics,
     first.message += "; from " + std::to_string(above_end.size()) + " further start" +
                      (above_end.size() == 1 ? "" : "s") + " the continuation failed too";
   return first;
+}
+
+/// solve_time_energy with the problem's weights only, its fixed-time starts from guessed paths or
+/// (`warm`) from nearby solutions and moving targets; the log goes on from `earlier`.
+IndirectSolution solve_with_given_weights(ocp::DifferentiableDynamics& dynamics,
+                                          const ocp::TimeEnergyProblem& problem,
+                                          const ContinuationOptions& options, bool warm,
+                                          std::vector<ContinuationStep> earlier = {}) {
+  problem.validate(dynamics.state_dim(), dynamics.control_dim());
+  validate_continuation(options);
+  if (!(options.eps_end <= options.eps_start))
+    throw InvalidArgument("ContinuationOptions: expected eps_end <= eps_start");
+  IndirectSolution out;
+  if (trivial_transfer(problem, out)) return out;
+  return search_starts_and_continue(dynamics, problem, options, warm, std::move(earlier));
 }
 
 std::string weights_text(const Eigen::VectorXd& w) {
@@ -924,7 +938,7 @@ IndirectSolution through_balanced_weights(ocp::DifferentiableDynamics& dynamics,
                                           const ocp::TimeEnergyProblem& problem,
                                           const ContinuationOptions& options,
                                           const Eigen::VectorXd& balanced,
-                                          const IndirectSolution& given) {
+                                          const IndirectSolution& given, bool warm) {
   constexpr double kLowerEps = 1e-2;
   ContinuationOptions labelled = options;
   labelled.step_label = options.step_label + "balanced weights: ";
@@ -943,7 +957,7 @@ IndirectSolution through_balanced_weights(ocp::DifferentiableDynamics& dynamics,
     out.message = route.str() + why;
     return out;
   };
-  IndirectSolution first = solve_with_given_weights(dynamics, balanced_problem, labelled);
+  IndirectSolution first = solve_with_given_weights(dynamics, balanced_problem, labelled, warm, {});
   append_log(log, first, 0);
   first.log.clear();
   if (first.status != Status::success) return failed(first.message);
@@ -994,15 +1008,48 @@ IndirectSolution through_balanced_weights(ocp::DifferentiableDynamics& dynamics,
 IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
                                    const ocp::TimeEnergyProblem& problem,
                                    const ContinuationOptions& options) {
-  IndirectSolution out = solve_with_given_weights(dynamics, problem, options);
-  if (out.status == Status::success || !options.balanced_weights_start) return out;
-  // Weights within a factor kCloseWeights of each other in shape make the same start problem.
-  constexpr double kCloseWeights = 10.0;
-  const Eigen::VectorXd balanced = input_balanced_weights(dynamics, problem);
-  if (balanced.size() == 0) return out;
-  const Eigen::ArrayXd ratio = balanced.array() / problem.weight_vector(balanced.size()).array();
-  if (ratio.maxCoeff() < kCloseWeights * ratio.minCoeff()) return out;
-  return through_balanced_weights(dynamics, problem, options, balanced, out);
+  // The routes from the cheapest: starts from guessed paths with the problem's weights, then with
+  // input-balanced ones, then starts from moving targets, with either.
+  IndirectSolution out = solve_with_given_weights(dynamics, problem, options, false);
+  if (out.status == Status::success) return out;
+  Eigen::VectorXd balanced;
+  if (options.balanced_weights_start) {
+    // Weights within a factor kCloseWeights of each other in shape make the same start problem.
+    constexpr double kCloseWeights = 10.0;
+    balanced = input_balanced_weights(dynamics, problem);
+    if (balanced.size() != 0) {
+      const Eigen::ArrayXd ratio =
+          balanced.array() / problem.weight_vector(balanced.size()).array();
+      if (ratio.maxCoeff() < kCloseWeights * ratio.minCoeff()) balanced.resize(0);
+    }
+  }
+  if (balanced.size() != 0) {
+    out = through_balanced_weights(dynamics, problem, options, balanced, out, false);
+    if (out.status == Status::success) return out;
+  }
+  if (!options.moving_target_start) return out;
+  IndirectSolution warm = solve_with_given_weights(dynamics, problem, options, true, out.log);
+  if (warm.status == Status::success) {
+    warm.message +=
+        "; from a fixed-time start found by moving the target, as those from "
+        "guessed paths failed: " +
+        out.message;
+    return warm;
+  }
+  // The partial result that came nearer eps_end stands, with both messages and the whole log.
+  const auto distance = [&](const IndirectSolution& s) {
+    return s.bvp.mesh.empty() ? std::numeric_limits<double>::infinity()
+                              : std::abs(std::log(s.eps / options.eps_end));
+  };
+  std::string message =
+      out.message + "; from fixed-time starts found by moving the target: " + warm.message;
+  std::vector<ContinuationStep> log = std::move(warm.log);  // the earlier routes' steps first
+  if (distance(warm) < distance(out)) out = std::move(warm);
+  out.log = std::move(log);
+  out.message = std::move(message);
+  if (balanced.size() != 0)
+    return through_balanced_weights(dynamics, problem, options, balanced, out, true);
+  return out;
 }
 
 IndirectSolution solve_minimum_energy(ocp::DifferentiableDynamics& dynamics,
@@ -1020,9 +1067,27 @@ IndirectSolution solve_minimum_energy(ocp::DifferentiableDynamics& dynamics,
   out.fixed_time = true;
   out.eps = 1.0;  // J = int (1/2) u'Wu: the time term is a constant T
   out.final_time = final_time;
-  bool from_path = false;
-  out.bvp = fixed_time_from_guesses(dynamics, problem, options, 1.0, final_time,
-                                    options.collocation, "minimum energy", out, from_path);
+  detail::FixedTimeGuess source{};
+  out.bvp = detail::fixed_time_from_guesses(dynamics, problem, options, 1.0, final_time,
+                                            options.collocation, "minimum energy", out.log, source);
+  if (out.bvp.status != Status::success && options.moving_target_start) {
+    // The target moved at the intermediate tolerance, then the answer at the final one.
+    const bvp::BvpSolution moved = detail::fixed_time_from_nearby_or_moving_target(
+        dynamics, problem, options, 1.0, final_time, collocation_at(options, false),
+        "minimum energy", {}, out.log, source);
+    if (moved.status == Status::success) {
+      out.bvp = bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, 1.0, final_time),
+                               moved.mesh, moved.y, Eigen::VectorXd(0), options.collocation);
+      ContinuationStep polished{1.0,
+                                out.bvp.status == Status::success,
+                                final_time,
+                                static_cast<int>(out.bvp.mesh.size()),
+                                out.bvp.max_rms_residual,
+                                "minimum energy at the final tolerance: " + out.bvp.message,
+                                true};
+      options.record(out.log, std::move(polished));
+    }
+  }
   out.status = out.bvp.status;
   out.message =
       out.status == Status::success

@@ -602,12 +602,12 @@ void cost_section(Parser& p, const Entry& e) {
 
 void solver_section(Parser& p, const Entry& e) {
   ProblemSolver& s = p.out().solver;
-  const Map m(
-      p, e,
-      {"tolerance", "intermediate_tolerance", "bc_tolerance", "max_nodes", "initial_nodes",
-       "max_newton_iterations", "max_mesh_iterations", "final_time_guess", "final_time_search",
-       "max_steps", "eps_factor", "min_eps_factor", "max_eps_factor", "max_time_rise",
-       "step_mesh_growth", "step_mesh_slack", "balanced_start", "hamiltonian_homotopy"});
+  const Map m(p, e,
+              {"tolerance", "intermediate_tolerance", "bc_tolerance", "max_nodes", "initial_nodes",
+               "max_newton_iterations", "max_mesh_iterations", "final_time_guess",
+               "final_time_search", "max_steps", "eps_factor", "min_eps_factor", "max_eps_factor",
+               "max_time_rise", "step_mesh_growth", "step_mesh_slack", "balanced_start",
+               "hamiltonian_homotopy", "moving_target_start"});
   if (m.has("tolerance"))
     s.tolerance = in_range(p, m.get("tolerance"), 1e-13, 0.1,
                            "a relative residual: below 1e-13 rounding errors prevent it, above "
@@ -651,6 +651,8 @@ void solver_section(Parser& p, const Entry& e) {
   if (m.has("balanced_start")) s.balanced_start = boolean(p, m.get("balanced_start"));
   if (m.has("hamiltonian_homotopy"))
     s.hamiltonian_homotopy = boolean(p, m.get("hamiltonian_homotopy"));
+  if (m.has("moving_target_start"))
+    s.moving_target_start = boolean(p, m.get("moving_target_start"));
   const auto factor = [&](const char* key, double& value) {
     if (m.has(key)) value = any_number(p, m.get(key));
     if (!(value > 0.0 && value < 1.0)) p.fail(m.get(key), "a number in (0, 1)");

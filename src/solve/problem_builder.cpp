@@ -407,6 +407,7 @@ BuiltProblem build_problem(const io::ProblemFile& f) {
   o.step_mesh_slack = f.solver.step_mesh_slack;
   o.balanced_weights_start = f.solver.balanced_start;
   o.hamiltonian_homotopy = f.solver.hamiltonian_homotopy;
+  o.moving_target_start = f.solver.moving_target_start;
   o.initial_nodes = f.solver.initial_nodes;
   o.collocation.tolerance = f.solver.tolerance;
   o.intermediate_tolerance = f.solver.intermediate_tolerance;

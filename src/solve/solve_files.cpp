@@ -153,7 +153,8 @@ Json problem_json(const io::ProblemFile& f, const BuiltProblem& built) {
                  {"step_mesh_growth", o.step_mesh_growth},
                  {"step_mesh_slack", o.step_mesh_slack},
                  {"balanced_start", o.balanced_weights_start},
-                 {"hamiltonian_homotopy", o.hamiltonian_homotopy}};
+                 {"hamiltonian_homotopy", o.hamiltonian_homotopy},
+                 {"moving_target_start", o.moving_target_start}};
   j["checks"] = {{"final_state_error", c.final_state_error},
                  {"hamiltonian", c.hamiltonian},
                  {"minimum_condition", c.minimum_condition}};

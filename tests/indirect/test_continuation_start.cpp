@@ -63,6 +63,13 @@ void expect_time_follows_eps(const IndirectSolution& s, double share) {
   }
 }
 
+/// A fixed-time start of the first search, from the straight line or the guess path (not one of
+/// the second search, from a nearby solution or a moving target).
+bool from_guessed_path(const ContinuationStep& step) {
+  return step.fixed_time && (step.message.starts_with("fixed-time start: ") ||
+                             step.message.starts_with("fixed-time start from the guess path"));
+}
+
 std::vector<double> fixed_time_attempts(const IndirectSolution& s) {
   std::vector<double> T;
   for (const ContinuationStep& step : s.log)
@@ -106,9 +113,14 @@ TEST(ContinuationStart, SearchWithoutAnySolutionEnds) {
   EXPECT_NE(s.message.find("no fixed-time start converged"), std::string::npos) << s.message;
   std::vector<double> tried;
   for (const ContinuationStep& step : s.log)
-    if (step.fixed_time && (tried.empty() || step.final_time != tried.back()))
+    if (from_guessed_path(step) && (tried.empty() || step.final_time != tried.back()))
       tried.push_back(step.final_time);  // each T once (a T may be tried from two guesses)
   EXPECT_LE(tried.size(), 101u);
+  // The second search, by moving the target, ran too and failed the same way.
+  EXPECT_NE(s.message.find("from fixed-time starts found by moving the target: no fixed-time "
+                           "start converged"),
+            std::string::npos)
+      << s.message;
   for (std::size_t a = 0; a < tried.size(); ++a) {
     EXPECT_TRUE(std::isnormal(tried[a])) << tried[a];
     for (std::size_t b = 0; b < a; ++b)
@@ -177,8 +189,7 @@ ocp::TimeEnergyProblem puma_move() {
 std::vector<double> searched_fixed_times(const IndirectSolution& s) {
   std::vector<double> T;
   for (const ContinuationStep& step : s.log)
-    if (step.fixed_time && step.message.starts_with("fixed-time start") &&
-        (T.empty() || step.final_time != T.back()))
+    if (from_guessed_path(step) && (T.empty() || step.final_time != T.back()))
       T.push_back(step.final_time);
   return T;
 }
@@ -233,7 +244,9 @@ TEST(ContinuationStart, PumaSteepRiseReachesEpsEndFromAFinerMesh) {
 // The PUMA 600 under gravity with a 1 s guess: the fixed-time start at 1 s is too long to scale
 // (h0 >= 0). Solved from there without the search, the free-time problem lands on an extremal
 // along which T rises as eps falls, which no branch of minimisers does; the continuation then
-// refuses those steps. With the search (the default) it starts at 0.5 s and reaches eps_end.
+// refuses those steps, stalls at once, and follows the branch in T instead (across_fold) to a
+// branch of minimisers, which reaches eps_end. With the search (the default) it starts at 0.5 s
+// and reaches eps_end on another one, shorter still.
 TEST(ContinuationStart, PumaFromATooLongGuess) {
   auto dynamics = puma_torques();
   ContinuationOptions options;
@@ -257,14 +270,22 @@ TEST(ContinuationStart, PumaFromATooLongGuess) {
   options.max_time_rise = 1e-4;
   options.max_steps = 200;
   const IndirectSolution refused = solve_time_energy(dynamics, puma_move(), options);
-  EXPECT_NE(refused.status, Status::success);
-  EXPECT_NE(refused.message.find("T rose"), std::string::npos) << refused.message;
+  ASSERT_EQ(refused.status, Status::success) << refused.message;
+  const auto logged = [&](const std::string& text) {
+    return std::any_of(refused.log.begin(), refused.log.end(), [&](const ContinuationStep& step) {
+      return step.message.find(text) != std::string::npos;
+    });
+  };
+  EXPECT_TRUE(logged("rejected: T rose"));
+  EXPECT_TRUE(logged("across a fold in T"));
   expect_time_follows_eps(refused, 1e-7);
+  testing::expect_checks_pass(dynamics, puma_move(), refused);
 
   options.final_time_search = ContinuationOptions{}.final_time_search;
   const IndirectSolution s = solve_time_energy(dynamics, puma_move(), options);
   ASSERT_EQ(s.status, Status::success) << s.message;
   EXPECT_LT(s.final_time, 0.6);
+  EXPECT_LT(s.final_time, refused.final_time);
   expect_time_follows_eps(s, 1e-7);
   testing::expect_checks_pass(dynamics, puma_move(), s);
 }

@@ -401,6 +401,7 @@ TEST(TimeEnergySolver, UnscaledStartReachesFreeTimeThroughTheHamiltonian) {
   ContinuationOptions options = time_fuel_options();
   options.final_time_guess = 30.0;
   options.hamiltonian_homotopy = false;
+  options.moving_target_start = false;  // it finds another start
   const IndirectSolution direct = solve_time_energy(dynamics, problem, options);
   EXPECT_NE(direct.status, Status::success);
   options.hamiltonian_homotopy = true;

@@ -83,7 +83,7 @@ solver: {tolerance: 1e-8, bc_tolerance: 1e-10, max_nodes: 700, initial_nodes: 21
          final_time_guess: 1.7, max_steps: 9, max_newton_iterations: 7, max_mesh_iterations: 5,
          eps_factor: 0.4, min_eps_factor: 0.1, max_eps_factor: 0.9, final_time_search: 2,
          max_time_rise: 0.01, balanced_start: false, step_mesh_growth: 4, step_mesh_slack: 50,
-         hamiltonian_homotopy: false}
+         hamiltonian_homotopy: false, moving_target_start: false}
 checks: {hamiltonian: 1e-5}
 )");
   EXPECT_DOUBLE_EQ(b.problem.final_state[1], 60.0);  // radians as written
@@ -109,6 +109,7 @@ checks: {hamiltonian: 1e-5}
   EXPECT_EQ(o.step_mesh_slack, 50);
   EXPECT_FALSE(o.balanced_weights_start);
   EXPECT_FALSE(o.hamiltonian_homotopy);
+  EXPECT_FALSE(o.moving_target_start);
   EXPECT_EQ(b.check_limits.hamiltonian, 1e-5);
 }
 

@@ -49,6 +49,10 @@ struct ContinuationOptions {
   /// scale) and the free-time BVP from the fixed-time start fails: reach it through
   /// H(T) = (1 - s) H0 instead, s = 0 -> 1 (H0 the start's constant H), then continue in eps.
   bool hamiltonian_homotopy = true;
+  /// When the continuation fails from every fixed-time start found from the guesses (or none
+  /// converges): search the starts again, each fixed-time problem from the nearest one solved or
+  /// by moving its target from where the motion that holds the start ends (slower).
+  bool moving_target_start = true;
   int initial_nodes = 41;
   /// The path that starts the fixed-time problem: states x and rates dx/dt at s = t / T in [0, 1]
   /// for a motion lasting T. Empty: the straight line from start to target (rate (xf - x0) / T).
@@ -143,10 +147,12 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
 
 /// Minimum energy in a given time T: J = integral of (1/2) u'Wu dt over [0, T] with the problem's
 /// bounds and end conditions (paper 001's cost without its time term; eps = 1 in the result). One
-/// fixed-time BVP from the straight line with fitted costates, and from options.guess_path if that
-/// fails; options.collocation sets its tolerance (initial_nodes, guess_path and progress are the
-/// other options used). The status is not success when Newton does not converge (a T too short
-/// for the bounds has no solution).
+/// fixed-time BVP from the straight line with fitted costates, from options.guess_path if that
+/// fails, and by moving the target if that fails too (options.moving_target_start, its steps at
+/// options.intermediate_tolerance); options.collocation sets the tolerance of the answer
+/// (initial_nodes, guess_path, max_steps, step_mesh_growth/slack and progress are the other
+/// options used). The status is not success when no route converges (a T too short for the
+/// bounds has no solution).
 IndirectSolution solve_minimum_energy(ocp::DifferentiableDynamics& dynamics,
                                       const ocp::TimeEnergyProblem& problem, double final_time,
                                       const ContinuationOptions& options = {});

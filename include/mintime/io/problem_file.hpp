@@ -99,6 +99,7 @@ struct ProblemSolver {
   int step_mesh_slack = 200;         ///< plus this many nodes
   bool balanced_start = true;        ///< retry with input-balanced weights when the solve fails
   bool hamiltonian_homotopy = true;  ///< unscaled start: reach free time through H(T) = (1-s) H0
+  bool moving_target_start = true;   ///< failing that: fixed-time starts by moving the target
 };
 
 /// Limits the independent checks of a solution must meet for the run to count as a success.

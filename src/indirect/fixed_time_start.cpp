@@ -1,0 +1,253 @@
+#include "fixed_time_start.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+#include "homotopy_steps.hpp"
+#include "mintime/core/error.hpp"
+#include "mintime/ode/dense_integrator.hpp"
+
+namespace mintime::indirect::detail {
+
+Eigen::VectorXd fitting_costates(ocp::DifferentiableDynamics& dynamics,
+                                 const ocp::TimeEnergyProblem& problem, double eps,
+                                 const Eigen::VectorXd& x, const Eigen::VectorXd& rate) {
+  const int nu = dynamics.control_dim();
+  Eigen::VectorXd a;
+  Eigen::MatrixXd fx, B;
+  dynamics.jacobians(x, Eigen::VectorXd::Zero(nu), a, fx, B);
+  const Eigen::MatrixXd BtB = B.transpose() * B;
+  Eigen::LDLT<Eigen::MatrixXd> normal(BtB);
+  if (normal.info() != Eigen::Success || !(normal.rcond() > 1e-12))
+    return Eigen::VectorXd::Zero(x.size());
+  Eigen::VectorXd u = normal.solve(B.transpose() * (rate - a));
+  u = u.cwiseMax(problem.control_lower).cwiseMin(problem.control_upper);
+  const Eigen::VectorXd sigma = -eps * problem.weight_vector(nu).cwiseProduct(u);
+  const Eigen::VectorXd lam = B * normal.solve(sigma);
+  return lam.allFinite() ? lam : Eigen::VectorXd::Zero(x.size());
+}
+
+void fixed_time_start_guess(ocp::DifferentiableDynamics& dynamics,
+                            const ocp::TimeEnergyProblem& problem,
+                            const ContinuationOptions& options, double eps, double T, bool use_path,
+                            std::vector<double>& mesh, Eigen::MatrixXd& y) {
+  const int nx = dynamics.state_dim(), m = options.initial_nodes;
+  mesh.resize(m);
+  y.setZero(2 * nx, m);
+  const Eigen::VectorXd move = problem.final_state - problem.initial_state;
+  Eigen::VectorXd x, rate = move / T;
+  for (int i = 0; i < m; ++i) {
+    mesh[i] = static_cast<double>(i) / (m - 1);
+    if (use_path) {
+      options.guess_path(mesh[i], T, x, rate);
+      if (x.size() != nx || rate.size() != nx || !x.allFinite() || !rate.allFinite())
+        throw InvalidArgument("ContinuationOptions.guess_path: expected finite x and rate with " +
+                              std::to_string(nx) + " entries");
+    } else {
+      x = problem.initial_state + mesh[i] * move;
+    }
+    y.col(i).head(nx) = x;
+    y.col(i).tail(nx) = fitting_costates(dynamics, problem, eps, x, rate);
+  }
+}
+
+namespace {
+
+/// The fixed-time problem at (eps, T) solved from (mesh, y). A fuel term's dead zone makes
+/// u* = 0 with du*/dsigma = 0 wherever the guess needs little control, and Newton's matrix
+/// singular: the same problem without it comes first.
+bvp::BvpSolution solve_fixed_time(ocp::DifferentiableDynamics& dynamics,
+                                  const ocp::TimeEnergyProblem& problem, double eps, double T,
+                                  std::vector<double> mesh, Eigen::MatrixXd y,
+                                  const bvp::CollocationOptions& collocation) {
+  if (problem.has_fuel()) {
+    ocp::TimeEnergyProblem smooth = problem;
+    smooth.fuel_weights.resize(0);
+    bvp::BvpSolution first =
+        bvp::solve_bvp(pmp_boundary_value_problem(dynamics, smooth, eps, T), std::move(mesh),
+                       std::move(y), Eigen::VectorXd(0), collocation);
+    if (first.status != Status::success) return first;
+    mesh = std::move(first.mesh);
+    y = std::move(first.y);
+  }
+  return bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, eps, T), std::move(mesh),
+                        std::move(y), Eigen::VectorXd(0), collocation);
+}
+
+ContinuationStep fixed_time_step(double eps, double T, const bvp::BvpSolution& s,
+                                 const std::string& message) {
+  return {eps,
+          s.status == Status::success,
+          T,
+          static_cast<int>(s.mesh.size()),
+          s.max_rms_residual,
+          message,
+          true};
+}
+
+/// The motion from the start over T under the constant control u0 that best holds the start
+/// (least squares of f(x0, u0) = 0, clamped into the box), on options.initial_nodes equally
+/// spaced nodes, with costates fitting u0: an arm at rest stays where it is, held against gravity;
+/// a start that no control in the box holds drifts (an oscillator swings, an arm falls). Without
+/// drift (u0 = 0, zero costates) it solves the fixed-time problem whose target is where it ends
+/// exactly; holding against gravity, nearly. False when the motion is not finite.
+bool holding_motion(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergyProblem& problem,
+                    const ContinuationOptions& options, double eps, double T,
+                    bvp::BvpSolution& motion) {
+  const int nx = dynamics.state_dim(), nu = dynamics.control_dim(), m = options.initial_nodes;
+  Eigen::VectorXd a, u0;
+  Eigen::MatrixXd fx, B;
+  dynamics.jacobians(problem.initial_state, Eigen::VectorXd::Zero(nu), a, fx, B);
+  const Eigen::LDLT<Eigen::MatrixXd> normal(B.transpose() * B);
+  u0 = normal.solve(-B.transpose() * a);
+  if (normal.info() != Eigen::Success || !u0.allFinite()) u0.setZero(nu);
+  u0 = u0.cwiseMax(problem.control_lower).cwiseMin(problem.control_upper);
+  Eigen::VectorXd x(nx), f(nx);
+  ode::DenseIntegrator integrator(
+      [&](double, const Eigen::Ref<const Eigen::VectorXd>& state,
+          Eigen::Ref<Eigen::VectorXd> rate) {
+        x = state;
+        dynamics.value(x, u0, f);
+        rate = f;
+      },
+      nx);
+  integrator.initialize(0.0, problem.initial_state);
+  motion.mesh.resize(m);
+  motion.y.resize(2 * nx, m);
+  for (int i = 0; i < m; ++i) {
+    motion.mesh[i] = static_cast<double>(i) / (m - 1);
+    if (i > 0 && integrator.run(motion.mesh[i] * T).status != Status::success) return false;
+    x = integrator.state();
+    dynamics.value(x, u0, f);
+    if (!x.allFinite() || !f.allFinite()) return false;
+    motion.y.col(i).head(nx) = x;
+    motion.y.col(i).tail(nx) = fitting_costates(dynamics, problem, eps, x, f);
+  }
+  return true;
+}
+
+/// The fixed-time problem at (eps, T) reached by moving its target: from where holding_motion
+/// ends (s = 0, which that motion solves, at least nearly) straight to the problem's target
+/// (s = 1), each step a fixed-time BVP from the secant through the last two solutions
+/// (HomotopySteps). Saturation and the nonlinearity of a long move come in a step at a time,
+/// where Newton from a guess of the whole move diverges. Each step's mesh may grow as much as a
+/// continuation step's. Not converged when s = 1 is not reached.
+bvp::BvpSolution moving_target_start(ocp::DifferentiableDynamics& dynamics,
+                                     const ocp::TimeEnergyProblem& problem,
+                                     const ContinuationOptions& options, double eps, double T,
+                                     const bvp::CollocationOptions& collocation,
+                                     const std::string& label, std::vector<ContinuationStep>& log) {
+  bvp::BvpSolution now;
+  if (!holding_motion(dynamics, problem, options, eps, T, now)) {
+    now.status = Status::numerical_failure;
+    now.message = "the holding motion that starts the moving target is not finite";
+    return now;
+  }
+  const Eigen::VectorXd from = now.y.col(now.y.cols() - 1).head(dynamics.state_dim());
+  // A first step that fails down to this share of the move fails near the holding motion
+  // itself: a start the moving target does not help (smaller steps cost as much each).
+  constexpr double kSmallestFirstStep = 1.0 / 16.0;
+  std::optional<bvp::BvpSolution> failed;  // the last refused step, for the message
+  bool moved_yet = false;
+  const double reached = follow_homotopy(
+      now, options.max_steps,
+      [&](double s, const bvp::BvpSolution& guess) -> std::optional<bvp::BvpSolution> {
+        if (!moved_yet && s < kSmallestFirstStep) return std::nullopt;
+        ocp::TimeEnergyProblem moved = problem;
+        moved.final_state = from + s * (problem.final_state - from);
+        bvp::CollocationOptions step = collocation;
+        // Newton's smallest steps rather than a stop: from the last target the next one is often
+        // reached only through them.
+        step.stop_without_descent = false;
+        const double budget = options.step_mesh_growth * static_cast<double>(guess.mesh.size()) +
+                              options.step_mesh_slack;
+        if (budget < step.max_nodes) step.max_nodes = static_cast<int>(budget);
+        bvp::BvpSolution solved =
+            solve_fixed_time(dynamics, moved, eps, T, guess.mesh, guess.y, step);
+        std::ostringstream text;
+        text.precision(4);
+        text << label << " with the target moved " << s << " of the way: " << solved.message;
+        options.record(log, fixed_time_step(eps, T, solved, text.str()));
+        if (solved.status == Status::success) {
+          moved_yet = true;
+          return solved;
+        }
+        failed = std::move(solved);
+        return std::nullopt;
+      });
+  if (reached >= 1.0) return now;
+  bvp::BvpSolution out = failed ? std::move(*failed) : std::move(now);
+  std::ostringstream why;
+  why.precision(4);
+  why << "moving the target stopped at " << reached << " of the way: " << out.message;
+  out.status = out.status == Status::success ? Status::not_converged : out.status;
+  out.message = why.str();
+  return out;
+}
+
+}  // namespace
+
+bvp::BvpSolution fixed_time_attempt(ocp::DifferentiableDynamics& dynamics,
+                                    const ocp::TimeEnergyProblem& problem,
+                                    const ContinuationOptions& options, double eps, double T,
+                                    bool use_path, const bvp::CollocationOptions& collocation,
+                                    const std::string& label, std::vector<ContinuationStep>& log) {
+  std::vector<double> mesh;
+  Eigen::MatrixXd y;
+  fixed_time_start_guess(dynamics, problem, options, eps, T, use_path, mesh, y);
+  // The guess is far from its solution: Newton takes its smallest steps there rather than
+  // stopping.
+  bvp::CollocationOptions far = collocation;
+  far.stop_without_descent = false;
+  const bvp::BvpSolution s =
+      solve_fixed_time(dynamics, problem, eps, T, std::move(mesh), std::move(y), far);
+  options.record(
+      log,
+      fixed_time_step(eps, T, s, label + (use_path ? " from the guess path: " : ": ") + s.message));
+  return s;
+}
+
+bvp::BvpSolution fixed_time_from_guesses(ocp::DifferentiableDynamics& dynamics,
+                                         const ocp::TimeEnergyProblem& problem,
+                                         const ContinuationOptions& options, double eps, double T,
+                                         const bvp::CollocationOptions& collocation,
+                                         const std::string& label,
+                                         std::vector<ContinuationStep>& log,
+                                         FixedTimeGuess& source) {
+  bvp::BvpSolution s;
+  for (const bool use_path : {false, true}) {
+    if (use_path && !options.guess_path) break;
+    s = fixed_time_attempt(dynamics, problem, options, eps, T, use_path, collocation, label, log);
+    source = use_path ? FixedTimeGuess::guess_path : FixedTimeGuess::straight_line;
+    if (s.status == Status::success) break;
+  }
+  return s;
+}
+
+bvp::BvpSolution fixed_time_from_nearby_or_moving_target(
+    ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergyProblem& problem,
+    const ContinuationOptions& options, double eps, double T,
+    const bvp::CollocationOptions& collocation, const std::string& label,
+    const FixedTimeSolutions& nearby, std::vector<ContinuationStep>& log, FixedTimeGuess& source) {
+  const auto ratio = [T](const auto& entry) { return std::abs(std::log(entry.first / T)); };
+  const auto nearest =
+      std::min_element(nearby.begin(), nearby.end(),
+                       [&](const auto& a, const auto& b) { return ratio(a) < ratio(b); });
+  if (nearest != nearby.end()) {
+    bvp::BvpSolution s = solve_fixed_time(dynamics, problem, eps, T, nearest->second.mesh,
+                                          nearest->second.y, collocation);
+    std::ostringstream text;
+    text.precision(8);
+    text << label << " from the solution at T = " << nearest->first << " s: " << s.message;
+    options.record(log, fixed_time_step(eps, T, s, text.str()));
+    source = FixedTimeGuess::nearby_solution;
+    if (s.status == Status::success) return s;
+  }
+  source = FixedTimeGuess::moving_target;
+  return moving_target_start(dynamics, problem, options, eps, T, collocation, label, log);
+}
+
+}  // namespace mintime::indirect::detail

@@ -1,0 +1,75 @@
+#pragma once
+
+// The fixed-time PMP problems that start the time-energy continuation without hand-made costate
+// guesses: from guessed paths, from a nearby solution, or by moving the target
+// (docs/derivations/pmp_time_energy.md).
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "mintime/bvp/collocation_solver.hpp"
+#include "mintime/indirect/time_energy_solver.hpp"
+#include "mintime/ocp/dynamics_interface.hpp"
+#include "mintime/ocp/time_energy_problem.hpp"
+
+namespace mintime::indirect::detail {
+
+/// Costates lam whose minimiser of H is the control u that best fits x' = a(x) + B(x) u to the
+/// rate `rate` of a guessed path (least squares, clamped into the box): the min-norm solution of
+/// sigma = B' lam = -eps W u. With zero costates the guess would mean u = 0, which under gravity
+/// lets the arm fall and puts Newton's start far from any solution.
+Eigen::VectorXd fitting_costates(ocp::DifferentiableDynamics& dynamics,
+                                 const ocp::TimeEnergyProblem& problem, double eps,
+                                 const Eigen::VectorXd& x, const Eigen::VectorXd& rate);
+
+/// The guess path (options.guess_path when use_path, else the straight line from start to
+/// target) over T, with costates that make u* the control fitting the path's rate best (zero for
+/// drift-free rest states, the holding torque under gravity), on options.initial_nodes equally
+/// spaced nodes.
+void fixed_time_start_guess(ocp::DifferentiableDynamics& dynamics,
+                            const ocp::TimeEnergyProblem& problem,
+                            const ContinuationOptions& options, double eps, double T, bool use_path,
+                            std::vector<double>& mesh, Eigen::MatrixXd& y);
+
+/// Where a fixed-time solution came from.
+enum class FixedTimeGuess {
+  straight_line,    ///< the straight line from start to target
+  guess_path,       ///< options.guess_path
+  nearby_solution,  ///< the converged fixed-time solution at the nearest other T
+  moving_target,    ///< the target moved from where the holding motion ends (moving_target_start)
+};
+
+/// Converged fixed-time solutions at one eps, by their T.
+using FixedTimeSolutions = std::vector<std::pair<double, bvp::BvpSolution>>;
+
+/// The fixed-time problem at (eps, T) from one guess (FixedTimeGuess::straight_line or
+/// guess_path), logged in `log` with its message after `label` and reported to options.progress.
+bvp::BvpSolution fixed_time_attempt(ocp::DifferentiableDynamics& dynamics,
+                                    const ocp::TimeEnergyProblem& problem,
+                                    const ContinuationOptions& options, double eps, double T,
+                                    bool use_path, const bvp::CollocationOptions& collocation,
+                                    const std::string& label, std::vector<ContinuationStep>& log);
+
+/// The fixed-time problem at (eps, T) from the straight line, then from options.guess_path where
+/// that fails (Newton's region of convergence from any one guess is a matter of luck); `source`
+/// says which guess the result comes from.
+bvp::BvpSolution fixed_time_from_guesses(ocp::DifferentiableDynamics& dynamics,
+                                         const ocp::TimeEnergyProblem& problem,
+                                         const ContinuationOptions& options, double eps, double T,
+                                         const bvp::CollocationOptions& collocation,
+                                         const std::string& label,
+                                         std::vector<ContinuationStep>& log,
+                                         FixedTimeGuess& source);
+
+/// The fixed-time problem at (eps, T) from the solution in `nearby` (same eps) whose T is
+/// nearest in ratio, then by moving the target from where the holding motion ends (each step a
+/// fixed-time BVP; docs/derivations/pmp_time_energy.md): where the guesses of
+/// fixed_time_from_guesses fail, at a higher cost. `source` says which one the result comes from.
+bvp::BvpSolution fixed_time_from_nearby_or_moving_target(
+    ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergyProblem& problem,
+    const ContinuationOptions& options, double eps, double T,
+    const bvp::CollocationOptions& collocation, const std::string& label,
+    const FixedTimeSolutions& nearby, std::vector<ContinuationStep>& log, FixedTimeGuess& source);
+
+}  // namespace mintime::indirect::detail

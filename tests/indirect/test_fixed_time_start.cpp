@@ -1,0 +1,133 @@
+// The fixed-time start found by moving the target, and the continuation across folds in T, on a
+// harmonic oscillator x'' = -4 x + u, |u| <= 1: its minimum times follow from the bang-bang
+// structure in closed form (arcs of half a period between switches), computed here independently
+// of the solver.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "mintime/indirect/solution_checks.hpp"
+#include "mintime/indirect/time_energy_solver.hpp"
+#include "support/double_integrator_dynamics.hpp"
+#include "support/solution_expectations.hpp"
+
+namespace mintime::indirect {
+namespace {
+
+constexpr double kFrequency = 2.0;  // [rad/s]
+
+testing::DoubleIntegratorDynamics oscillator() {
+  return testing::DoubleIntegratorDynamics(0.0, kFrequency * kFrequency);
+}
+
+ocp::TimeEnergyProblem to_rest_from(double x, double v) {
+  return {Eigen::Vector2d(x, v),
+          Eigen::Vector2d(0, 0),
+          Eigen::VectorXd::Constant(1, -1.0),
+          Eigen::VectorXd::Constant(1, 1.0),
+          {}};
+}
+
+/// The state after t under the constant control u, from (x, v): a rotation about x = u / w^2.
+Eigen::Vector2d arc(const Eigen::Vector2d& from, double u, double t) {
+  const double w = kFrequency, centre = u / (w * w), a = from[0] - centre, b = from[1] / w;
+  return {centre + a * std::cos(w * t) + b * std::sin(w * t),
+          w * (-a * std::sin(w * t) + b * std::cos(w * t))};
+}
+
+/// The minimum time to rest from `start`: u = s for tau, then k arcs of pi / w with u switching
+/// sign, then u = -+s for r, (tau, r) in [0, pi / w] solving "at rest at 0" by Newton from a grid
+/// of guesses; the shortest over s = +-1 and k < 12.
+double minimum_time_to_rest(const Eigen::Vector2d& start) {
+  const double half = std::numbers::pi / kFrequency;
+  double best = std::numeric_limits<double>::infinity();
+  for (const double s : {1.0, -1.0}) {
+    for (int k = 0; k < 12; ++k) {
+      const auto end = [&](const Eigen::Vector2d& p) {
+        Eigen::Vector2d z = arc(start, s, p[0]);
+        double u = s;
+        for (int i = 0; i <= k; ++i) {
+          u = -u;
+          z = arc(z, u, i < k ? half : p[1]);
+        }
+        return z;
+      };
+      for (double tau = 0.05; tau < half; tau += 0.1) {
+        for (double r = 0.05; r < half; r += 0.1) {
+          Eigen::Vector2d p(tau, r);
+          for (int it = 0; it < 50; ++it) {
+            const Eigen::Vector2d e = end(p);
+            Eigen::Matrix2d J;
+            for (int c = 0; c < 2; ++c) {
+              Eigen::Vector2d q = p;
+              q[c] += 1e-7;
+              J.col(c) = (end(q) - e) / 1e-7;
+            }
+            p -= J.fullPivLu().solve(e);
+          }
+          if (end(p).norm() < 1e-10 && p.minCoeff() >= 0.0 && p.maxCoeff() <= half + 1e-12)
+            best = std::min(best, p[0] + k * half + p[1]);
+        }
+      }
+    }
+  }
+  return best;
+}
+
+bool logged(const IndirectSolution& s, const std::string& text) {
+  return std::any_of(s.log.begin(), s.log.end(), [&](const ContinuationStep& step) {
+    return step.accepted && step.message.find(text) != std::string::npos;
+  });
+}
+
+// The arcs reproduce the textbook case: from (1, 0) two half periods, T = 2 pi / w (a degenerate
+// end of the structure, tau = 0, which Newton approaches slowly: 1e-6).
+TEST(FixedTimeStart, BangBangReferenceTimes) {
+  EXPECT_NEAR(minimum_time_to_rest({1.0, 0.0}), std::numbers::pi, 1e-6);
+  EXPECT_NEAR(minimum_time_to_rest({1.0, 0.5}), 3.4850887645, 1e-8);
+}
+
+// Minimum energy in 4 s (the minimum time is pi): the controls saturate on part of the move, and
+// Newton from the straight line diverges. Moving the target from where the free swing ends
+// reaches it. The problem is convex (linear dynamics, convex cost and box), so the extremal that
+// passes the checks is the minimiser.
+TEST(FixedTimeStart, MovingTargetReachesASaturatedMinimumEnergyMove) {
+  auto dynamics = oscillator();
+  const ocp::TimeEnergyProblem problem = to_rest_from(1.0, 0.0);
+  ContinuationOptions options;
+  options.collocation.tolerance = 1e-6;
+  const IndirectSolution s = solve_minimum_energy(dynamics, problem, 4.0, options);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  ASSERT_FALSE(s.log.empty());
+  EXPECT_FALSE(s.log.front().accepted) << s.log.front().message;  // the straight line
+  EXPECT_TRUE(logged(s, "with the target moved 1 of the way")) << s.message;
+  EXPECT_GT((s.controls.array().abs() > 1.0 - 1e-9).count(), 0);
+  testing::expect_checks_pass(dynamics, problem, s);
+}
+
+// From (3, 1) the branch of time-energy extremals folds several times (T(eps) turns back where
+// one more half period of saturation sets in): the eps continuation stalls at each fold and the
+// branch is followed in T across it. The end is the bang-bang minimum time, approached from above.
+TEST(FixedTimeStart, ContinuationCrossesFoldsInTToTheMinimumTime) {
+  auto dynamics = oscillator();
+  const ocp::TimeEnergyProblem problem = to_rest_from(3.0, 1.0);
+  ContinuationOptions options;
+  options.eps_start = 10.0;
+  options.eps_end = 1e-3;
+  options.collocation.tolerance = 1e-6;
+  const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  EXPECT_TRUE(logged(s, "across a fold in T")) << s.message;
+  const double minimum = minimum_time_to_rest({3.0, 1.0});
+  EXPECT_GE(s.final_time, minimum - 1e-9);
+  EXPECT_NEAR(s.final_time, minimum, 1e-5);
+  testing::expect_checks_pass(dynamics, problem, s);
+}
+
+}  // namespace
+}  // namespace mintime::indirect
