@@ -106,7 +106,7 @@ if(MINTIME_BUILD_APPS)
   # mintime solve (docs/problem_file.md). The fast examples solve and check themselves.
   set(problems ${PROJECT_SOURCE_DIR}/examples/problems)
   set(check_solve ${MINTIME_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_solve.py)
-  foreach(example double_integrator two_link_torque)
+  foreach(example double_integrator two_link_torque harmonic_oscillator)
     set(dir ${CMAKE_CURRENT_BINARY_DIR}/cli_solve_${example})
     add_test(NAME cli.solve_${example}
              COMMAND ${cli} solve ${problems}/${example}.yaml --out ${dir} --json ${dir}.json)
