@@ -12,21 +12,41 @@
 
 namespace mintime::indirect::detail {
 
+namespace {
+
+/// The control u (clamped into the box) that best fits x' = a(x) + B(x) u to `rate` at x, and
+/// the factorised B'B; empty when B'B is singular (no control reaches some rate direction).
+struct BestFit {
+  Eigen::VectorXd u;
+  Eigen::MatrixXd B;
+  Eigen::LDLT<Eigen::MatrixXd> normal;
+};
+std::optional<BestFit> best_fit_control(ocp::DifferentiableDynamics& dynamics,
+                                        const ocp::TimeEnergyProblem& problem,
+                                        const Eigen::VectorXd& x, const Eigen::VectorXd& rate) {
+  const int nu = dynamics.control_dim();
+  Eigen::VectorXd a;
+  Eigen::MatrixXd fx;
+  BestFit fit;
+  dynamics.jacobians(x, Eigen::VectorXd::Zero(nu), a, fx, fit.B);
+  fit.normal.compute(fit.B.transpose() * fit.B);
+  if (fit.normal.info() != Eigen::Success || !(fit.normal.rcond() > 1e-12)) return std::nullopt;
+  fit.u = fit.normal.solve(fit.B.transpose() * (rate - a));
+  if (!fit.u.allFinite()) return std::nullopt;
+  fit.u = fit.u.cwiseMax(problem.control_lower).cwiseMin(problem.control_upper);
+  return fit;
+}
+
+}  // namespace
+
 Eigen::VectorXd fitting_costates(ocp::DifferentiableDynamics& dynamics,
                                  const ocp::TimeEnergyProblem& problem, double eps,
                                  const Eigen::VectorXd& x, const Eigen::VectorXd& rate) {
-  const int nu = dynamics.control_dim();
-  Eigen::VectorXd a;
-  Eigen::MatrixXd fx, B;
-  dynamics.jacobians(x, Eigen::VectorXd::Zero(nu), a, fx, B);
-  const Eigen::MatrixXd BtB = B.transpose() * B;
-  Eigen::LDLT<Eigen::MatrixXd> normal(BtB);
-  if (normal.info() != Eigen::Success || !(normal.rcond() > 1e-12))
-    return Eigen::VectorXd::Zero(x.size());
-  Eigen::VectorXd u = normal.solve(B.transpose() * (rate - a));
-  u = u.cwiseMax(problem.control_lower).cwiseMin(problem.control_upper);
-  const Eigen::VectorXd sigma = -eps * problem.weight_vector(nu).cwiseProduct(u);
-  const Eigen::VectorXd lam = B * normal.solve(sigma);
+  const std::optional<BestFit> fit = best_fit_control(dynamics, problem, x, rate);
+  if (!fit) return Eigen::VectorXd::Zero(x.size());
+  const Eigen::VectorXd sigma =
+      -eps * problem.weight_vector(dynamics.control_dim()).cwiseProduct(fit->u);
+  const Eigen::VectorXd lam = fit->B * fit->normal.solve(sigma);
   return lam.allFinite() ? lam : Eigen::VectorXd::Zero(x.size());
 }
 
@@ -54,6 +74,26 @@ void fixed_time_start_guess(ocp::DifferentiableDynamics& dynamics,
   }
 }
 
+ContinuationStep fixed_time_step(double eps, double T, const bvp::BvpSolution& s,
+                                 const std::string& message) {
+  return {eps,
+          s.status == Status::success,
+          T,
+          static_cast<int>(s.mesh.size()),
+          s.max_rms_residual,
+          message,
+          true};
+}
+
+bool cap_step_mesh(const ContinuationOptions& options, std::size_t mesh_size,
+                   bvp::CollocationOptions& collocation) {
+  const double budget =
+      options.step_mesh_growth * static_cast<double>(mesh_size) + options.step_mesh_slack;
+  if (!(budget < collocation.max_nodes)) return false;
+  collocation.max_nodes = static_cast<int>(budget);
+  return true;
+}
+
 namespace {
 
 /// The fixed-time problem at (eps, T) solved from (mesh, y). A fuel term's dead zone makes
@@ -77,17 +117,6 @@ bvp::BvpSolution solve_fixed_time(ocp::DifferentiableDynamics& dynamics,
                         std::move(y), Eigen::VectorXd(0), collocation);
 }
 
-ContinuationStep fixed_time_step(double eps, double T, const bvp::BvpSolution& s,
-                                 const std::string& message) {
-  return {eps,
-          s.status == Status::success,
-          T,
-          static_cast<int>(s.mesh.size()),
-          s.max_rms_residual,
-          message,
-          true};
-}
-
 /// The motion from the start over T under the constant control u0 that best holds the start
 /// (least squares of f(x0, u0) = 0, clamped into the box), on options.initial_nodes equally
 /// spaced nodes, with costates fitting u0: an arm at rest stays where it is, held against gravity;
@@ -98,13 +127,12 @@ bool holding_motion(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergy
                     const ContinuationOptions& options, double eps, double T,
                     bvp::BvpSolution& motion) {
   const int nx = dynamics.state_dim(), nu = dynamics.control_dim(), m = options.initial_nodes;
-  Eigen::VectorXd a, u0;
-  Eigen::MatrixXd fx, B;
-  dynamics.jacobians(problem.initial_state, Eigen::VectorXd::Zero(nu), a, fx, B);
-  const Eigen::LDLT<Eigen::MatrixXd> normal(B.transpose() * B);
-  u0 = normal.solve(-B.transpose() * a);
-  if (normal.info() != Eigen::Success || !u0.allFinite()) u0.setZero(nu);
-  u0 = u0.cwiseMax(problem.control_lower).cwiseMin(problem.control_upper);
+  const std::optional<BestFit> fit =
+      best_fit_control(dynamics, problem, problem.initial_state, Eigen::VectorXd::Zero(nx));
+  const Eigen::VectorXd u0 = fit ? fit->u
+                                 : Eigen::VectorXd::Zero(nu)
+                                       .cwiseMax(problem.control_lower)
+                                       .cwiseMin(problem.control_upper);
   Eigen::VectorXd x(nx), f(nx);
   ode::DenseIntegrator integrator(
       [&](double, const Eigen::Ref<const Eigen::VectorXd>& state,
@@ -129,17 +157,14 @@ bool holding_motion(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergy
   return true;
 }
 
-/// The fixed-time problem at (eps, T) reached by moving its target: from where holding_motion
-/// ends (s = 0, which that motion solves, at least nearly) straight to the problem's target
-/// (s = 1), each step a fixed-time BVP from the secant through the last two solutions
-/// (HomotopySteps). Saturation and the nonlinearity of a long move come in a step at a time,
-/// where Newton from a guess of the whole move diverges. Each step's mesh may grow as much as a
-/// continuation step's. Not converged when s = 1 is not reached.
-bvp::BvpSolution moving_target_start(ocp::DifferentiableDynamics& dynamics,
-                                     const ocp::TimeEnergyProblem& problem,
-                                     const ContinuationOptions& options, double eps, double T,
-                                     const bvp::CollocationOptions& collocation,
-                                     const std::string& label, std::vector<ContinuationStep>& log) {
+}  // namespace
+
+bvp::BvpSolution fixed_time_by_moving_target(ocp::DifferentiableDynamics& dynamics,
+                                             const ocp::TimeEnergyProblem& problem,
+                                             const ContinuationOptions& options, double eps,
+                                             double T, const bvp::CollocationOptions& collocation,
+                                             const std::string& label,
+                                             std::vector<ContinuationStep>& log) {
   bvp::BvpSolution now;
   if (!holding_motion(dynamics, problem, options, eps, T, now)) {
     now.status = Status::numerical_failure;
@@ -162,9 +187,7 @@ bvp::BvpSolution moving_target_start(ocp::DifferentiableDynamics& dynamics,
         // Newton's smallest steps rather than a stop: from the last target the next one is often
         // reached only through them.
         step.stop_without_descent = false;
-        const double budget = options.step_mesh_growth * static_cast<double>(guess.mesh.size()) +
-                              options.step_mesh_slack;
-        if (budget < step.max_nodes) step.max_nodes = static_cast<int>(budget);
+        cap_step_mesh(options, guess.mesh.size(), step);
         bvp::BvpSolution solved =
             solve_fixed_time(dynamics, moved, eps, T, guess.mesh, guess.y, step);
         std::ostringstream text;
@@ -179,16 +202,24 @@ bvp::BvpSolution moving_target_start(ocp::DifferentiableDynamics& dynamics,
         return std::nullopt;
       });
   if (reached >= 1.0) return now;
-  bvp::BvpSolution out = failed ? std::move(*failed) : std::move(now);
+  // From the holding motion the failure itself is the answer; further on, the last target
+  // reached (a solution of another problem, never a success).
   std::ostringstream why;
   why.precision(4);
-  why << "moving the target stopped at " << reached << " of the way: " << out.message;
-  out.status = out.status == Status::success ? Status::not_converged : out.status;
+  why << "moving the target stopped at " << reached << " of the way: ";
+  bvp::BvpSolution out;
+  if (reached > 0.0 || !failed) {
+    out = std::move(now);
+    out.status = failed ? Status::not_converged : Status::max_iterations;
+    why << (failed ? "the next step failed: " + failed->message : "max_steps attempts used");
+  } else {
+    out = std::move(*failed);
+    if (out.status == Status::success) out.status = Status::not_converged;
+    why << out.message;
+  }
   out.message = why.str();
   return out;
 }
-
-}  // namespace
 
 bvp::BvpSolution fixed_time_attempt(ocp::DifferentiableDynamics& dynamics,
                                     const ocp::TimeEnergyProblem& problem,
@@ -247,7 +278,7 @@ bvp::BvpSolution fixed_time_from_nearby_or_moving_target(
     if (s.status == Status::success) return s;
   }
   source = FixedTimeGuess::moving_target;
-  return moving_target_start(dynamics, problem, options, eps, T, collocation, label, log);
+  return fixed_time_by_moving_target(dynamics, problem, options, eps, T, collocation, label, log);
 }
 
 }  // namespace mintime::indirect::detail

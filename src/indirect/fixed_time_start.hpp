@@ -40,7 +40,17 @@ enum class FixedTimeGuess {
   moving_target,    ///< the target moved from where the holding motion ends (moving_target_start)
 };
 
-/// Converged fixed-time solutions at one eps, by their T.
+/// The log entry of a fixed-time BVP at (eps, T) with its message.
+ContinuationStep fixed_time_step(double eps, double T, const bvp::BvpSolution& s,
+                                 const std::string& message);
+
+/// Caps collocation.max_nodes at a continuation step's node budget for a start on mesh_size
+/// nodes (options.step_mesh_growth times it plus step_mesh_slack): a step whose mesh outgrows
+/// that is failing, and refinement would spend the whole node cap on it. True when it capped.
+bool cap_step_mesh(const ContinuationOptions& options, std::size_t mesh_size,
+                   bvp::CollocationOptions& collocation);
+
+/// Converged fixed-time solutions at one eps, with their T (in the order found).
 using FixedTimeSolutions = std::vector<std::pair<double, bvp::BvpSolution>>;
 
 /// The fixed-time problem at (eps, T) from one guess (FixedTimeGuess::straight_line or
@@ -61,6 +71,21 @@ bvp::BvpSolution fixed_time_from_guesses(ocp::DifferentiableDynamics& dynamics,
                                          const std::string& label,
                                          std::vector<ContinuationStep>& log,
                                          FixedTimeGuess& source);
+
+/// The fixed-time problem at (eps, T) reached by moving its target: from where the motion under
+/// the constant control that best holds the start (clamped into the box) ends at T (s = 0, which
+/// that motion solves, at least nearly) straight to the problem's target (s = 1), each step a
+/// fixed-time BVP from the secant through the last two solutions (HomotopySteps) on a
+/// continuation step's node budget. Saturation and the nonlinearity of a long move come in a step
+/// at a time, where Newton from a guess of the whole move diverges. Not converged when s = 1 is
+/// not reached (max_iterations when max_steps ran out), then with the last target's solution
+/// once one was reached.
+bvp::BvpSolution fixed_time_by_moving_target(ocp::DifferentiableDynamics& dynamics,
+                                             const ocp::TimeEnergyProblem& problem,
+                                             const ContinuationOptions& options, double eps,
+                                             double T, const bvp::CollocationOptions& collocation,
+                                             const std::string& label,
+                                             std::vector<ContinuationStep>& log);
 
 /// The fixed-time problem at (eps, T) from the solution in `nearby` (same eps) whose T is
 /// nearest in ratio, then by moving the target from where the holding motion ends (each step a

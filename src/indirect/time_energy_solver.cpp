@@ -323,31 +323,31 @@ double end_hamiltonian(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEne
 
 /// Where the continuation stalls at a fold of the branch of free-time extremals (T(eps) turns
 /// back) or where T(eps) is so steep that short steps in eps still fail, the branch is followed
-/// in T instead. The stalled solution also solves the fixed-time problem at its T (with H = c),
-/// and those fixed-time problems are continued to shorter T, each from the last; along them
-/// H = c + h0(T), and the scaling of scaled_start turns each into an exact free-time solution at
-/// eps' = eps c / -h0. The march stops at the first T below the stalled eps' where eps' falls
-/// with T (a branch of minimisers) at least as fast as T, where the eps continuation is at home
-/// again; failing that, at the lowest such eps' seen, before eps_end, kShortestShare of the
-/// stalled T, or a failed step of T below kSmallestStep
-/// (docs/derivations/pmp_time_energy.md). Empty when no such T is found.
+/// in T instead. The stalled solution also solves the fixed-time problem at its T (H = 0, i.e.
+/// h0 = -c), and those fixed-time problems are continued to shorter T, each from the last; along
+/// them H = c + h0(T), and the scaling of scaled_start turns each into an exact free-time
+/// solution at eps' = eps c / -h0. The march stops where eps' is below the stalled eps and falls
+/// with T at least kSteep times as fast in ratio as T (a branch of minimisers, steep enough for
+/// the eps continuation again), measured between two such points in a row, and starts the
+/// continuation there; failing that it starts it from the lowest such eps' seen when the march
+/// ends: before eps_end (a start below it is left alone), at kShortestShare of the stalled T, or
+/// at a failed step of T below kSmallestStep (docs/derivations/pmp_time_energy.md). Empty when no
+/// such point is found.
 std::optional<IndirectSolution> across_fold(ocp::DifferentiableDynamics& dynamics,
                                             const ocp::TimeEnergyProblem& problem,
                                             const ContinuationOptions& options,
                                             const IndirectSolution& stalled,
                                             std::vector<ContinuationStep>& log) {
   constexpr double kFirstStep = 0.01, kLargestStep = 0.05, kSmallestStep = 1e-4;
-  constexpr double kShortestShare = 0.5;
+  constexpr double kShortestShare = 0.5, kSteep = 5.0;
   const int nx = dynamics.state_dim();
   const double eps = stalled.eps, c = problem.time_weight, T_stalled = stalled.final_time;
   bvp::CollocationOptions collocation = collocation_at(options, false);
-  // As a continuation step's: a step of T whose mesh outgrows this is failing.
-  const double budget = options.step_mesh_growth * static_cast<double>(stalled.bvp.mesh.size()) +
-                        options.step_mesh_slack;
-  if (budget < collocation.max_nodes) collocation.max_nodes = static_cast<int>(budget);
+  detail::cap_step_mesh(options, stalled.bvp.mesh.size(), collocation);
   bvp::BvpSolution now = stalled.bvp;
   double T = T_stalled, step = kFirstStep, last_scaled = eps;
-  // The fixed-time solution where eps' fell lowest below eps, falling with T.
+  bool last_below = false;  // the last point's eps' was below eps and falling with T
+  // A fixed-time solution with eps' below eps, falling with T: the lowest, or the steep one.
   struct Point {
     bvp::BvpSolution fixed;
     double T, scaled;
@@ -367,28 +367,24 @@ std::optional<IndirectSolution> across_fold(ocp::DifferentiableDynamics& dynamic
     text << "across a fold in T (at eps = " << eps;
     if (solved) text << ", a free-time solution at eps = " << scaled;
     text << "): " << fixed.message;
-    options.record(log, {eps, solved, next, static_cast<int>(fixed.mesh.size()),
-                         fixed.max_rms_residual, text.str(), true});
+    options.record(log, detail::fixed_time_step(eps, next, fixed, text.str()));
     if (!solved) {
       step *= 0.5;
       continue;
     }
-    if (!std::isfinite(scaled)) {  // H >= c here: not scaled into a free-time solution
-      T = next;
-      now = std::move(fixed);
-      last_scaled = scaled;
-      continue;
-    }
-    const bool falling = scaled < last_scaled;
+    const bool falling = scaled < last_scaled;        // not where H >= c (no free-time solution)
     if (falling && scaled <= options.eps_end) break;  // past eps_end: the continuation's job
     const double slope = std::log(last_scaled / scaled) / std::log(T / next);
+    const bool below = falling && scaled < eps;
     T = next;
     now = std::move(fixed);
+    if (std::isfinite(scaled)) step = std::min(kLargestStep, 2.0 * step);
+    const bool steep = below && last_below && slope >= kSteep;
     last_scaled = scaled;
-    step = std::min(kLargestStep, 2.0 * step);
-    if (!falling || scaled >= eps) continue;
-    if (!best || scaled < best->scaled) best = Point{now, T, scaled};
-    if (slope >= 5.0) break;
+    last_below = below;
+    if (!below) continue;
+    if (steep || !best || scaled < best->scaled) best = Point{now, T, scaled};
+    if (steep) break;
   }
   if (!best) return std::nullopt;
   // An exact free-time solution at (eps', its T) after the scaling: solved as one to confirm it.
@@ -458,8 +454,11 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
   const bool loose = options.intermediate_tolerance > options.collocation.tolerance;
   bool polished = !loose;
   // Folds crossed in T (across_fold); each costs a march of fixed-time BVPs.
-  constexpr int kMaxFolds = 4;
+  // Folds crossed in T (across_fold), each a march of fixed-time BVPs; the scaling it relies on is
+  // what scaled_start turns off (a continuation that follows eps literally).
+  constexpr int kMaxFolds = 8;
   int folds = 0;
+  std::string last_attempt, fold_note;  // for the message when the continuation stalls
   for (int step = 0; step < options.max_steps && before_end(out.eps); ++step) {
     const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, eps);
     Eigen::MatrixXd y_guess = out.bvp.y;
@@ -493,12 +492,10 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
     collocation.keep_linearisation = options.predictor == Predictor::tangent;
     // A step whose mesh outgrows its budget is failing; refinement would spend the whole node
     // cap on it before the step is shortened anyway.
-    const double budget = options.step_mesh_growth * static_cast<double>(out.bvp.mesh.size()) +
-                          options.step_mesh_slack;
-    const bool budgeted = budget < collocation.max_nodes;
-    if (budgeted) collocation.max_nodes = static_cast<int>(budget);
+    const bool budgeted = detail::cap_step_mesh(options, out.bvp.mesh.size(), collocation);
     bvp::BvpSolution s = bvp::solve_bvp(P, out.bvp.mesh, y_guess, p_guess, collocation);
     ContinuationStep attempt = step_of(eps, s);
+    last_attempt = attempt.message;
     if (s.status == Status::mesh_limit && budgeted) {
       std::ostringstream why;
       why << " (the step's budget: " << options.step_mesh_growth << " times its starting mesh of "
@@ -529,8 +526,14 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
       if (factor > options.max_factor && polished) {
         // Stalled at the final tolerance too: a fold, where the branch goes on in T.
         std::optional<IndirectSolution> beyond;
-        if (!rising && !problem.has_fuel() && folds < kMaxFolds)
-          beyond = across_fold(dynamics, problem, options, out, out.log);
+        if (!rising && !problem.has_fuel() && options.scaled_start) {
+          if (folds < kMaxFolds) {
+            beyond = across_fold(dynamics, problem, options, out, out.log);
+            if (!beyond) fold_note = "; followed in T, the branch led below eps nowhere";
+          } else {
+            fold_note = "; " + std::to_string(kMaxFolds) + " folds crossed in T already";
+          }
+        }
         if (!beyond) break;
         ++folds;
         previous.reset();
@@ -552,6 +555,7 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
         ContinuationStep resolved = step_of(out.eps, fine);
         resolved.message = "at the final tolerance: " + resolved.message;
         options.record(out.log, resolved);
+        last_attempt = resolved.message;
         if (!resolved.accepted) break;
         out.bvp = std::move(fine);
         out.final_time = out.bvp.p[0];
@@ -578,7 +582,8 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
     out.status = Status::not_converged;
     message << "continuation stalled at eps = " << out.eps << " (T = " << out.final_time
             << " s): the next step failed even with factor " << options.max_factor
-            << "; last attempt: " << out.log.back().message;
+            << "; last attempt: " << (last_attempt.empty() ? out.log.back().message : last_attempt)
+            << fold_note;
   }
   out.message = message.str();
   return out;
@@ -772,10 +777,9 @@ class FinalTimeSearch {
   bool low_turn_ = true;  // whose bisection comes next, with failures between the bounds
 };
 
-/// solve_time_energy with the problem's weights only.
 /// The fixed-time starts searched over T, each from guessed paths (or, `warm`, from the nearest
 /// fixed-time solution found and by moving the target), then the continuation from the best one;
-/// the log goes on from `log`.
+/// the log goes on from `earlier`.
 IndirectSolution search_starts_and_continue(ocp::DifferentiableDynamics& dynamics,
                                             const ocp::TimeEnergyProblem& problem,
                                             const ContinuationOptions& options, bool warm,
@@ -946,8 +950,13 @@ IndirectSolution through_balanced_weights(ocp::DifferentiableDynamics& dynamics,
   balanced_problem.weights = balanced;
   std::ostringstream route;
   route.precision(4);
-  route << "the problem's weights failed (" << given.message
-        << "); with input-balanced weights W = " << weights_text(balanced) << ": ";
+  const std::string starts = warm ? " and fixed-time starts by moving the target" : "";
+  // given's message already tells the earlier routes where they are the warm ones' predecessors.
+  if (warm)
+    route << given.message;
+  else
+    route << "the problem's weights failed (" << given.message << ")";
+  route << "; with input-balanced weights W = " << weights_text(balanced) << starts << ": ";
   std::vector<ContinuationStep> log = given.log;
   // Unless the problem's weights are reached, the answer is the first route's failure: what the
   // other routes found is for other weights.
@@ -965,7 +974,9 @@ IndirectSolution through_balanced_weights(ocp::DifferentiableDynamics& dynamics,
   IndirectSolution out = continue_in_weights(dynamics, problem, first, balanced, options);
   append_log(log, out, 0);
   // A success says first what it reached, then how.
-  const std::string why_balanced = "as the problem's weights failed: " + given.message;
+  const std::string why_balanced =
+      (warm ? "its fixed-time start found by moving the target, " : "") +
+      std::string("as the problem's weights failed: ") + given.message;
   if (out.status == Status::success) {
     out.log = std::move(log);
     out.message += "; started with input-balanced weights W = " + weights_text(balanced) +
@@ -1037,9 +1048,10 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
     return warm;
   }
   // The partial result that came nearer eps_end stands, with both messages and the whole log.
+  // (A solution is filled only where a free-time BVP converged: a failed first BVP has none.)
   const auto distance = [&](const IndirectSolution& s) {
-    return s.bvp.mesh.empty() ? std::numeric_limits<double>::infinity()
-                              : std::abs(std::log(s.eps / options.eps_end));
+    return s.time.empty() ? std::numeric_limits<double>::infinity()
+                          : std::abs(std::log(s.eps / options.eps_end));
   };
   std::string message =
       out.message + "; from fixed-time starts found by moving the target: " + warm.message;
@@ -1063,6 +1075,10 @@ IndirectSolution solve_minimum_energy(ocp::DifferentiableDynamics& dynamics,
         "int F |u| (clear them, or use solve_time_energy for a time-fuel cost)");
   if (options.initial_nodes < 3)
     throw InvalidArgument("ContinuationOptions.initial_nodes: expected >= 3");
+  if (options.max_steps < 1) throw InvalidArgument("ContinuationOptions.max_steps: expected >= 1");
+  if (!(options.step_mesh_growth >= 1.0) || options.step_mesh_slack < 0)
+    throw InvalidArgument(
+        "ContinuationOptions: expected step_mesh_growth >= 1 and step_mesh_slack >= 0");
   IndirectSolution out;
   out.fixed_time = true;
   out.eps = 1.0;  // J = int (1/2) u'Wu: the time term is a constant T
@@ -1070,30 +1086,29 @@ IndirectSolution solve_minimum_energy(ocp::DifferentiableDynamics& dynamics,
   detail::FixedTimeGuess source{};
   out.bvp = detail::fixed_time_from_guesses(dynamics, problem, options, 1.0, final_time,
                                             options.collocation, "minimum energy", out.log, source);
+  std::string moving;  // what moving the target gave, where it was tried
   if (out.bvp.status != Status::success && options.moving_target_start) {
     // The target moved at the intermediate tolerance, then the answer at the final one.
-    const bvp::BvpSolution moved = detail::fixed_time_from_nearby_or_moving_target(
+    const bvp::BvpSolution moved = detail::fixed_time_by_moving_target(
         dynamics, problem, options, 1.0, final_time, collocation_at(options, false),
-        "minimum energy", {}, out.log, source);
+        "minimum energy", out.log);
     if (moved.status == Status::success) {
       out.bvp = bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, 1.0, final_time),
                                moved.mesh, moved.y, Eigen::VectorXd(0), options.collocation);
-      ContinuationStep polished{1.0,
-                                out.bvp.status == Status::success,
-                                final_time,
-                                static_cast<int>(out.bvp.mesh.size()),
-                                out.bvp.max_rms_residual,
-                                "minimum energy at the final tolerance: " + out.bvp.message,
-                                true};
-      options.record(out.log, std::move(polished));
+      options.record(out.log, detail::fixed_time_step(
+                                  1.0, final_time, out.bvp,
+                                  "minimum energy at the final tolerance: " + out.bvp.message));
+      moving = "; from a moving target, as the guessed paths failed";
+    } else {
+      moving = "; " + moved.message;
     }
   }
   out.status = out.bvp.status;
-  out.message =
-      out.status == Status::success
-          ? "minimum energy in T = " + std::to_string(final_time) + " s: " + out.bvp.message
-          : "the minimum-energy BVP (T = " + std::to_string(final_time) +
-                " s) failed: " + out.bvp.message;
+  out.message = out.status == Status::success
+                    ? "minimum energy in T = " + std::to_string(final_time) +
+                          " s: " + out.bvp.message + moving
+                    : "the minimum-energy BVP (T = " + std::to_string(final_time) +
+                          " s) failed: " + out.bvp.message + moving;
   fill_from_bvp(dynamics, problem, out);
   return out;
 }

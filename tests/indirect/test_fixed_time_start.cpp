@@ -11,6 +11,7 @@
 #include <limits>
 #include <numbers>
 
+#include "mintime/core/error.hpp"
 #include "mintime/indirect/solution_checks.hpp"
 #include "mintime/indirect/time_energy_solver.hpp"
 #include "support/double_integrator_dynamics.hpp"
@@ -86,7 +87,9 @@ bool logged(const IndirectSolution& s, const std::string& text) {
 }
 
 // The arcs reproduce the textbook case: from (1, 0) two half periods, T = 2 pi / w (a degenerate
-// end of the structure, tau = 0, which Newton approaches slowly: 1e-6).
+// end of the structure, tau = 0, which Newton approaches slowly: 1e-6), and from (1, 0.5) the
+// value of a separate computation (scipy's fsolve on the same switching structure, and a
+// bisection on the reachable set's radius).
 TEST(FixedTimeStart, BangBangReferenceTimes) {
   EXPECT_NEAR(minimum_time_to_rest({1.0, 0.0}), std::numbers::pi, 1e-6);
   EXPECT_NEAR(minimum_time_to_rest({1.0, 0.5}), 3.4850887645, 1e-8);
@@ -106,13 +109,27 @@ TEST(FixedTimeStart, MovingTargetReachesASaturatedMinimumEnergyMove) {
   ASSERT_FALSE(s.log.empty());
   EXPECT_FALSE(s.log.front().accepted) << s.log.front().message;  // the straight line
   EXPECT_TRUE(logged(s, "with the target moved 1 of the way")) << s.message;
+  EXPECT_NE(s.message.find("from a moving target"), std::string::npos) << s.message;
   EXPECT_GT((s.controls.array().abs() > 1.0 - 1e-9).count(), 0);
   testing::expect_checks_pass(dynamics, problem, s);
+
+  options.moving_target_start = false;
+  const IndirectSolution without = solve_minimum_energy(dynamics, problem, 4.0, options);
+  EXPECT_NE(without.status, Status::success);
+  // Shorter than the minimum time (pi) no target is reached: the failure says how far it got.
+  options.moving_target_start = true;
+  const IndirectSolution too_short = solve_minimum_energy(dynamics, problem, 3.0, options);
+  EXPECT_NE(too_short.status, Status::success);
+  EXPECT_NE(too_short.message.find("moving the target stopped at"), std::string::npos)
+      << too_short.message;
+  options.max_steps = 0;
+  EXPECT_THROW(solve_minimum_energy(dynamics, problem, 4.0, options), InvalidArgument);
 }
 
 // From (3, 1) the branch of time-energy extremals folds several times (T(eps) turns back where
 // one more half period of saturation sets in): the eps continuation stalls at each fold and the
-// branch is followed in T across it. The end is the bang-bang minimum time, approached from above.
+// branch is followed in T across it (without that it stalls at the first, T = 32 s). The end is
+// the bang-bang minimum time, approached from above. The moving target is off: the folds alone.
 TEST(FixedTimeStart, ContinuationCrossesFoldsInTToTheMinimumTime) {
   auto dynamics = oscillator();
   const ocp::TimeEnergyProblem problem = to_rest_from(3.0, 1.0);
@@ -120,9 +137,19 @@ TEST(FixedTimeStart, ContinuationCrossesFoldsInTToTheMinimumTime) {
   options.eps_start = 10.0;
   options.eps_end = 1e-3;
   options.collocation.tolerance = 1e-6;
+  options.moving_target_start = false;
   const IndirectSolution s = solve_time_energy(dynamics, problem, options);
   ASSERT_EQ(s.status, Status::success) << s.message;
   EXPECT_TRUE(logged(s, "across a fold in T")) << s.message;
+  // Every accepted step after a crossing: T falls as eps falls.
+  const ContinuationStep* previous = nullptr;
+  for (const ContinuationStep& step : s.log) {
+    if (!step.accepted || step.fixed_time) continue;
+    if (previous && step.eps < previous->eps) {
+      EXPECT_LE(step.final_time, previous->final_time * (1 + 1e-4));
+    }
+    previous = &step;
+  }
   const double minimum = minimum_time_to_rest({3.0, 1.0});
   EXPECT_GE(s.final_time, minimum - 1e-9);
   EXPECT_NEAR(s.final_time, minimum, 1e-5);

@@ -18,7 +18,9 @@ struct ContinuationStep {
   int nodes;
   double max_rms_residual;
   std::string message;
-  bool fixed_time = false;  ///< the fixed-time start (T = final_time_guess, not a result)
+  /// A fixed-time BVP (T = final_time, not a result): a start of the search over T, a step of a
+  /// moving target, or of a fold followed in T (at the stalled eps)
+  bool fixed_time = false;
 };
 
 /// How a continuation step guesses the next solution from the last one.
@@ -129,9 +131,11 @@ std::pair<bvp::RhsDerivative, bvp::BoundaryDerivative> pmp_log_eps_derivative(
 /// where it is one exactly when options.scaled_start (H = 1 + h0 is constant along it, and scaling
 /// eps and the costates by -1 / h0 leaves u* unchanged and makes H = 0). When the continuation
 /// fails from that start, it runs from the other starts found (and from the guess path at each T
-/// where the straight line converged) until one reaches eps_end. Returns the last accepted
-/// solution with its continuation log (of the first start, when none reaches eps_end); status
-/// success only when eps_end was reached.
+/// where the straight line converged) until one reaches eps_end. Where that fails, the same with
+/// input-balanced weights (options.balanced_weights_start), then both again with fixed-time
+/// starts found by moving the target (options.moving_target_start). Returns the last accepted
+/// solution with the log of every route (on failure the partial solution that came nearest
+/// eps_end among the problem's weights' routes); status success only when eps_end was reached.
 IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
                                    const ocp::TimeEnergyProblem& problem,
                                    const ContinuationOptions& options = {});
@@ -139,7 +143,10 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
 /// The continuation from an earlier solution `from` (at from.eps) to options.eps_end (down, or up
 /// when from.eps is below it), each
 /// step started from the previous one (options.eps_start and the start options are not used).
-/// The log continues from's log; status success only when eps_end was reached.
+/// Where it stalls on the way down (with options.scaled_start, no fuel term), the branch is
+/// followed in T across the fold and the continuation goes on from there
+/// (docs/derivations/pmp_time_energy.md). The log continues from's log; status success only when
+/// eps_end was reached.
 IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
                                       const ocp::TimeEnergyProblem& problem,
                                       const IndirectSolution& from,

@@ -19,8 +19,8 @@ std::string summary_json(const io::ProblemFile& file, const BuiltProblem& built,
 /// t, states, costates (lam_<state>), controls and switching functions (sigma_<control>) at the
 /// mesh nodes, SI units.
 io::CsvTable trajectory_table(const BuiltProblem& built, const SolveOutcome& outcome);
-/// eps, accepted (0/1), final_time, nodes, max_rms_residual, fixed_time (0/1: the fixed-time
-/// start, whose T is the guess) per continuation attempt.
+/// eps, accepted (0/1), final_time, nodes, max_rms_residual, fixed_time (0/1: a fixed-time BVP
+/// of the start or of a fold followed in T, whose T is given) per continuation attempt.
 io::CsvTable continuation_table(const SolveOutcome& outcome);
 
 /// Every file name write_solve_results or the plot script may put in the output directory.
