@@ -224,6 +224,7 @@ TEST(ProblemFile, NanInfinityAndRanges) {
   expect_error(di_with(7, "solver: {balanced_start: 1}"), 7, "solver.balanced_start");
   expect_error(di_with(7, "solver: {hamiltonian_homotopy: yes please}"), 7,
                "solver.hamiltonian_homotopy");
+  expect_error(di_with(7, "solver: {moving_target_start: 0}"), 7, "solver.moving_target_start");
 }
 
 TEST(ProblemFile, UnreachableTolerance) {
