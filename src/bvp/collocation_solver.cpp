@@ -179,8 +179,21 @@ class Collocation {
     // [A | B] = h^2/12 Jm [J_j | J_{j+1}] in one product, then
     // A = -I - h/6 J_j - h/3 Jm - h^2/12 Jm J_j and B = I - h/6 J_{j+1} - h/3 Jm + h^2/12 Jm
     // J_{j+1}.
-    auto AB = rows.leftCols(2 * n);
-    AB.noalias() = h2 * (Jm * J_nodes);
+    // Row by row over Jm's nonzeros: a PMP Jacobian is mostly zeros (kinematic rows, the
+    // costates' transposed blocks, controls that enter few rates), and each nonzero adds one
+    // contiguous row of J_nodes (a dense product spends two thirds of its work on zeros).
+    const int width = 2 * n;
+    for (int r = 0; r < n; ++r) {
+      double* __restrict out = &rows(r, 0);
+      std::fill(out, out + width, 0.0);
+      for (int c = 0; c < n; ++c) {
+        const double v = Jm(r, c);
+        if (v == 0.0) continue;
+        const double* __restrict from = &J_nodes(c, 0);
+        const double scaled = h2 * v;
+        for (int i = 0; i < width; ++i) out[i] += scaled * from[i];
+      }
+    }
     auto A = rows.leftCols(n), B = rows.middleCols(n, n);
     A = -A - (h / 6.0) * J_nodes.leftCols(n) - (h / 3.0) * Jm;
     A.diagonal().array() -= 1.0;
