@@ -2,11 +2,16 @@
 // (0, 0) -> (45, 60) deg) on one core, at three collocation tolerances (steps before eps_end at
 // the default intermediate tolerance 1e-2); counters report the final mesh, the continuation
 // attempts, the Newton iterations of the last BVP and the model evaluations of the whole run.
+// Also a continuation that crosses folds in T (a harmonic oscillator).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
+#include <algorithm>
+#include <string>
+
 #include "mintime/indirect/time_energy_solver.hpp"
+#include "support/double_integrator_dynamics.hpp"
 #include "support/pedro_move.hpp"
 
 namespace {
@@ -86,5 +91,34 @@ BENCHMARK(BM_PedroContinuation)
     ->Arg(5)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
+
+/// The harmonic oscillator x'' = -4 x + u, |u| <= 1, from (3, 1) to rest (eps 10 -> 1e-3,
+/// tolerance 1e-6): its branch of extremals folds at each added half period of saturation, and
+/// the continuation crosses the folds in T. Counters: T, the folds' fixed-time BVPs, final mesh.
+void BM_OscillatorAcrossFolds(benchmark::State& state) {
+  testing::DoubleIntegratorDynamics dynamics(0.0, 4.0);
+  const ocp::TimeEnergyProblem problem{Eigen::Vector2d(3, 1),
+                                       Eigen::Vector2d(0, 0),
+                                       Eigen::VectorXd::Constant(1, -1.0),
+                                       Eigen::VectorXd::Constant(1, 1.0),
+                                       {}};
+  indirect::ContinuationOptions options;
+  options.eps_start = 10.0;
+  options.eps_end = 1e-3;
+  options.collocation.tolerance = 1e-6;
+  indirect::IndirectSolution s;
+  for (auto _ : state) {
+    s = indirect::solve_time_energy(dynamics, problem, options);
+    benchmark::DoNotOptimize(s.states.data());
+  }
+  if (s.status != Status::success) state.SkipWithError(s.message.c_str());
+  state.counters["T_s"] = benchmark::Counter(s.final_time);
+  state.counters["nodes"] = static_cast<double>(s.bvp.mesh.size());
+  state.counters["fold_bvps"] = static_cast<double>(
+      std::count_if(s.log.begin(), s.log.end(), [](const indirect::ContinuationStep& step) {
+        return step.message.find("across a fold in T") != std::string::npos;
+      }));
+}
+BENCHMARK(BM_OscillatorAcrossFolds)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
