@@ -239,6 +239,16 @@ void ContinuationOptions::record(std::vector<ContinuationStep>& log, Continuatio
 
 namespace {
 
+/// The options a fixed-time start and its steps use (solve_minimum_energy's too).
+void validate_step_options(const ContinuationOptions& options) {
+  if (options.max_steps < 1) throw InvalidArgument("ContinuationOptions.max_steps: expected >= 1");
+  if (options.initial_nodes < 3)
+    throw InvalidArgument("ContinuationOptions.initial_nodes: expected >= 3");
+  if (!(options.step_mesh_growth >= 1.0) || options.step_mesh_slack < 0)
+    throw InvalidArgument(
+        "ContinuationOptions: expected step_mesh_growth >= 1 and step_mesh_slack >= 0");
+}
+
 void validate_continuation(const ContinuationOptions& options) {
   check::positive("ContinuationOptions.eps_start", options.eps_start);
   check::positive("ContinuationOptions.eps_end", options.eps_end);
@@ -248,14 +258,9 @@ void validate_continuation(const ContinuationOptions& options) {
     throw InvalidArgument(
         "ContinuationOptions: expected 0 < min_factor <= first_factor <= max_factor < 1");
   check::positive("ContinuationOptions.final_time_guess [s]", options.final_time_guess);
-  if (options.max_steps < 1) throw InvalidArgument("ContinuationOptions.max_steps: expected >= 1");
-  if (options.initial_nodes < 3)
-    throw InvalidArgument("ContinuationOptions.initial_nodes: expected >= 3");
   if (options.final_time_search < 0 || options.final_time_search > 100)
     throw InvalidArgument("ContinuationOptions.final_time_search: expected 0 ... 100");
-  if (!(options.step_mesh_growth >= 1.0) || options.step_mesh_slack < 0)
-    throw InvalidArgument(
-        "ContinuationOptions: expected step_mesh_growth >= 1 and step_mesh_slack >= 0");
+  validate_step_options(options);
 }
 
 /// Physical time, states, costates, controls and switching functions of out.bvp at out.eps.
@@ -321,6 +326,36 @@ double end_hamiltonian(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEne
   return ocp::hamiltonian(end.cost, end.law.u, lam1, end.f);
 }
 
+/// A fixed-time solution as the start of the free-time problem: at eps with T = the fixed time.
+struct FreeTimeStart {
+  double eps = 0.0, T = 0.0;
+  std::vector<double> mesh;
+  Eigen::MatrixXd y;
+  bool scaled = false;  ///< an exact free-time solution; else a fixed-time one (H = H0 != 0)
+};
+
+/// The fixed-time solution s (T, solved at eps) scaled into an exact free-time solution.
+/// H is constant along it, H = c + h0 (c the time weight). Scaling eps and the costates by one
+/// factor k leaves u = clamp(-sigma / eps) and the costate equations unchanged and turns H into
+/// c + k h0: with k = -c / h0 (h0 < 0) the same trajectory is an exact free-time solution at
+/// k eps, T = the fixed time (k < 1 when that T is shorter than the optimum at eps). The
+/// continuation starts there instead of asking Newton to grow the costates by
+/// orders of magnitude. eps = 0 where h0 >= 0 or k is beyond 1e6: too long a T to scale.
+FreeTimeStart scaled_start(ocp::DifferentiableDynamics& dynamics,
+                           const ocp::TimeEnergyProblem& problem, double eps, double T,
+                           const bvp::BvpSolution& s) {
+  const int nx = dynamics.state_dim();
+  const double h0 = end_hamiltonian(dynamics, problem, eps, s.y) - problem.time_weight;
+  const double k = -problem.time_weight / h0;
+  FreeTimeStart start{0.0, T, s.mesh, s.y};
+  if (h0 < 0.0 && k < 1e6) {
+    start.eps = k * eps;
+    start.y.bottomRows(nx) *= k;
+    start.scaled = true;
+  }
+  return start;
+}
+
 /// Where the continuation stalls at a fold of the branch of free-time extremals (T(eps) turns
 /// back) or where T(eps) is so steep that short steps in eps still fail, the branch is followed
 /// in T instead. The stalled solution also solves the fixed-time problem at its T (H = 0, i.e.
@@ -340,19 +375,14 @@ std::optional<IndirectSolution> across_fold(ocp::DifferentiableDynamics& dynamic
                                             std::vector<ContinuationStep>& log) {
   constexpr double kFirstStep = 0.01, kLargestStep = 0.05, kSmallestStep = 1e-4;
   constexpr double kShortestShare = 0.5, kSteep = 5.0;
-  const int nx = dynamics.state_dim();
-  const double eps = stalled.eps, c = problem.time_weight, T_stalled = stalled.final_time;
+  const double eps = stalled.eps, T_stalled = stalled.final_time;
   bvp::CollocationOptions collocation = collocation_at(options, false);
   detail::cap_step_mesh(options, stalled.bvp.mesh.size(), collocation);
   bvp::BvpSolution now = stalled.bvp;
   double T = T_stalled, step = kFirstStep, last_scaled = eps;
   bool last_below = false;  // the last point's eps' was below eps and falling with T
-  // A fixed-time solution with eps' below eps, falling with T: the lowest, or the steep one.
-  struct Point {
-    bvp::BvpSolution fixed;
-    double T, scaled;
-  };
-  std::optional<Point> best;
+  // A scaled fixed-time solution with eps' below eps, falling with T: the lowest, or the steep one.
+  std::optional<FreeTimeStart> best;
   for (int k = 0; k < options.max_steps && step >= kSmallestStep; ++k) {
     const double next = T * (1.0 - step);
     if (next < kShortestShare * T_stalled) break;
@@ -360,8 +390,10 @@ std::optional<IndirectSolution> across_fold(ocp::DifferentiableDynamics& dynamic
         bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, eps, next), now.mesh, now.y,
                        Eigen::VectorXd(0), collocation);
     const bool solved = fixed.status == Status::success;
-    const double h0 = solved ? end_hamiltonian(dynamics, problem, eps, fixed.y) - c : 0.0;
-    const double scaled = h0 < 0.0 ? eps * c / -h0 : std::numeric_limits<double>::infinity();
+    FreeTimeStart candidate =
+        solved ? scaled_start(dynamics, problem, eps, next, fixed) : FreeTimeStart{};
+    const double scaled =
+        candidate.scaled ? candidate.eps : std::numeric_limits<double>::infinity();
     std::ostringstream text;
     text.precision(6);
     text << "across a fold in T (at eps = " << eps;
@@ -383,19 +415,17 @@ std::optional<IndirectSolution> across_fold(ocp::DifferentiableDynamics& dynamic
     last_scaled = scaled;
     last_below = below;
     if (!below) continue;
-    if (steep || !best || scaled < best->scaled) best = Point{now, T, scaled};
+    if (steep || !best || scaled < best->eps) best = std::move(candidate);
     if (steep) break;
   }
   if (!best) return std::nullopt;
-  // An exact free-time solution at (eps', its T) after the scaling: solved as one to confirm it.
-  best->fixed.y.bottomRows(nx) *= best->scaled / eps;
+  // An exact free-time solution at (eps', its T): solved as one to confirm it.
   IndirectSolution out;
-  out.bvp =
-      bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, best->scaled), best->fixed.mesh,
-                     best->fixed.y, Eigen::VectorXd::Constant(1, best->T), collocation);
-  options.record(log, step_of(best->scaled, out.bvp));
+  out.bvp = bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, best->eps), best->mesh,
+                           best->y, Eigen::VectorXd::Constant(1, best->T), collocation);
+  options.record(log, step_of(best->eps, out.bvp));
   if (!log.back().accepted) return std::nullopt;
-  out.eps = best->scaled;
+  out.eps = best->eps;
   out.final_time = out.bvp.p[0];
   return out;
 }
@@ -453,7 +483,6 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
   // out.bvp solved at the final tolerance.
   const bool loose = options.intermediate_tolerance > options.collocation.tolerance;
   bool polished = !loose;
-  // Folds crossed in T (across_fold); each costs a march of fixed-time BVPs.
   // Folds crossed in T (across_fold), each a march of fixed-time BVPs; the scaling it relies on is
   // what scaled_start turns off (a continuation that follows eps literally).
   constexpr int kMaxFolds = 8;
@@ -590,38 +619,6 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
 }
 
 namespace {
-
-/// A fixed-time solution as the start of the free-time problem: at eps with T = the fixed time.
-struct FreeTimeStart {
-  double eps = 0.0, T = 0.0;
-  std::vector<double> mesh;
-  Eigen::MatrixXd y;
-  bool scaled = false;  ///< an exact free-time solution; else a fixed-time one (H = H0 != 0)
-};
-
-/// The fixed-time solution s (T, solved at eps_start) scaled into an exact free-time solution.
-/// H is constant along it, H = c + h0 (c the time weight). Scaling eps and the costates by one
-/// factor k leaves u = clamp(-sigma / eps) and the costate equations unchanged and turns H into
-/// c + k h0: with k = -c / h0 (h0 < 0) the same trajectory is an exact free-time solution at
-/// eps = k eps_start, T = the fixed time (k < 1 when that T is shorter than the optimum at
-/// eps_start). The continuation starts there instead of asking Newton to grow the costates by
-/// orders of magnitude. eps = 0 where h0 >= 0 or k is beyond 1e6: too long a T to scale.
-FreeTimeStart scaled_start(ocp::DifferentiableDynamics& dynamics,
-                           const ocp::TimeEnergyProblem& problem,
-                           const ContinuationOptions& options, double T,
-                           const bvp::BvpSolution& s) {
-  const int nx = dynamics.state_dim();
-  const double h0 =
-      end_hamiltonian(dynamics, problem, options.eps_start, s.y) - problem.time_weight;
-  const double k = -problem.time_weight / h0;
-  FreeTimeStart start{0.0, T, s.mesh, s.y};
-  if (h0 < 0.0 && k < 1e6) {
-    start.eps = k * options.eps_start;
-    start.y.bottomRows(nx) *= k;
-    start.scaled = true;
-  }
-  return start;
-}
 
 /// From a fixed-time solution to the free-time problem where the scaling does not apply (a fuel
 /// term's dead zone |sigma| <= F does not scale with the costates; h0 >= 0; scaled_start off):
@@ -799,7 +796,7 @@ IndirectSolution search_starts_and_continue(ocp::DifferentiableDynamics& dynamic
   // to eps_end: kept in case no T gives one above (rising from near bang-bang is harder).
   std::vector<FreeTimeStart> below_end;
   std::vector<double> straight_line;     // T whose start came from the straight line
-  detail::FixedTimeSolutions converged;  // the fixed-time solutions found, guesses at other T
+  detail::FixedTimeSolutions converged;  // warm: the fixed-time solutions found, guesses at other T
   bool falling = false;                  // start scaled above eps_end
   for (int attempt = 0; attempt <= options.final_time_search; ++attempt) {
     const double T = attempt == 0 ? options.final_time_guess : search.next();
@@ -820,8 +817,8 @@ IndirectSolution search_starts_and_continue(ocp::DifferentiableDynamics& dynamic
     start = FreeTimeStart{options.eps_start, T, fixed.mesh, fixed.y};
     if (!scaling) break;
     if (source == detail::FixedTimeGuess::straight_line) straight_line.push_back(T);
-    converged.emplace_back(T, fixed);
-    FreeTimeStart scaled = scaled_start(dynamics, problem, options, T, fixed);
+    if (warm) converged.emplace_back(T, fixed);
+    FreeTimeStart scaled = scaled_start(dynamics, problem, options.eps_start, T, fixed);
     if (scaled.eps > options.eps_end) {
       start = std::move(scaled);
       falling = true;
@@ -876,7 +873,7 @@ IndirectSolution search_starts_and_continue(ocp::DifferentiableDynamics& dynamic
           dynamics, problem, options, options.eps_start, T, true, collocation_at(options, false),
           "another fixed-time start", log);
       if (fixed.status != Status::success) continue;
-      FreeTimeStart scaled = scaled_start(dynamics, problem, options, T, fixed);
+      FreeTimeStart scaled = scaled_start(dynamics, problem, options.eps_start, T, fixed);
       if (scaled.eps > options.eps_end)
         above_end.push_back(std::move(scaled));
       else if (scaled.eps > 1e-6 * options.eps_end)
@@ -1073,12 +1070,7 @@ IndirectSolution solve_minimum_energy(ocp::DifferentiableDynamics& dynamics,
     throw InvalidArgument(
         "solve_minimum_energy: minimises int u'Wu / 2; the problem's fuel_weights would add "
         "int F |u| (clear them, or use solve_time_energy for a time-fuel cost)");
-  if (options.initial_nodes < 3)
-    throw InvalidArgument("ContinuationOptions.initial_nodes: expected >= 3");
-  if (options.max_steps < 1) throw InvalidArgument("ContinuationOptions.max_steps: expected >= 1");
-  if (!(options.step_mesh_growth >= 1.0) || options.step_mesh_slack < 0)
-    throw InvalidArgument(
-        "ContinuationOptions: expected step_mesh_growth >= 1 and step_mesh_slack >= 0");
+  validate_step_options(options);
   IndirectSolution out;
   out.fixed_time = true;
   out.eps = 1.0;  // J = int (1/2) u'Wu: the time term is a constant T
