@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mintime/bvp/collocation_solver.hpp"
+#include "mintime/indirect/pmp_boundary_value_problem.hpp"
 #include "mintime/ocp/time_energy_problem.hpp"
 
 namespace mintime::indirect {
@@ -109,20 +110,6 @@ struct IndirectSolution {
   bvp::BvpSolution bvp;     ///< the last accepted BVP solution (scaled time s in [0, 1])
   bool fixed_time = false;  ///< T given (solve_minimum_energy): H is constant, not zero
 };
-
-/// Pontryagin's conditions of a TimeEnergyProblem as a BVP in s = t / T in [0, 1]:
-///   y = (x, lam), dy/ds = T (f(x, u*), -fx' lam), u* = argmin H, x(0) = x0, x(1) = xf, H(1) = 0.
-/// With fixed_time > 0 the final time is that value instead (no parameter, no H(1) = 0): the
-/// minimum-energy problem used to start the continuation from zero costates. With free time,
-/// end_hamiltonian replaces the 0 of H(1) = 0 (the homotopy from a fixed-time solution).
-bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics,
-                                           const ocp::TimeEnergyProblem& problem, double eps,
-                                           double fixed_time = 0.0, double end_hamiltonian = 0.0);
-
-/// d/d(log eps) of pmp_boundary_value_problem's right-hand side and boundary conditions (free
-/// final time) at fixed (y, T), for bvp::solution_derivative: the tangent predictor.
-std::pair<bvp::RhsDerivative, bvp::BoundaryDerivative> pmp_log_eps_derivative(
-    ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergyProblem& problem, double eps);
 
 /// Energy-perturbation continuation eps_start -> eps_end (paper 001), each step started from the
 /// previous solution. No costate guess is needed: the first step solves the fixed-time
