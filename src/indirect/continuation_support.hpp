@@ -1,0 +1,65 @@
+#pragma once
+
+// What the time-energy continuation and the routes that start it share: option checks, the
+// acceptance of a free-time step, its log entry, the solution read off a BVP, and the scaling of a
+// fixed-time solution into an exact free-time one (docs/derivations/pmp_time_energy.md).
+
+#include <vector>
+
+#include "mintime/bvp/collocation_solver.hpp"
+#include "mintime/indirect/time_energy_solver.hpp"
+#include "mintime/ocp/dynamics_interface.hpp"
+#include "mintime/ocp/time_energy_problem.hpp"
+
+namespace mintime::indirect::detail {
+
+/// The options a fixed-time start and its steps use (solve_minimum_energy's too).
+void validate_step_options(const ContinuationOptions& options);
+
+/// Those and the continuation's own: eps range, step factors, T guess and search.
+void validate_continuation(const ContinuationOptions& options);
+
+/// Physical time, states, costates, controls and switching functions of out.bvp at out.eps.
+void fill_from_bvp(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergyProblem& problem,
+                   IndirectSolution& out);
+
+/// The collocation options of a step: the final one at options.collocation's tolerance, those
+/// before it at the intermediate tolerance.
+bvp::CollocationOptions collocation_at(const ContinuationOptions& options, bool last);
+
+/// A free-time PMP solution: converged, with T > 0.
+bool accepted(const bvp::BvpSolution& s);
+
+/// The status of a BVP that was not accepted (T <= 0 counts as not converged).
+Status failure_status(const bvp::BvpSolution& s);
+
+/// The log entry of a free-time BVP at eps.
+ContinuationStep step_of(double eps, const bvp::BvpSolution& s);
+
+/// True (and `out` the answer T = 0) when the target equals the start.
+bool trivial_transfer(const ocp::TimeEnergyProblem& problem, IndirectSolution& out);
+
+/// H at the last node of a PMP solution y (2 nx rows) at eps; constant along a fixed-time one.
+double end_hamiltonian(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergyProblem& problem,
+                       double eps, const Eigen::MatrixXd& y);
+
+/// A fixed-time solution as the start of the free-time problem: at eps with T = the fixed time.
+struct FreeTimeStart {
+  double eps = 0.0, T = 0.0;
+  std::vector<double> mesh;
+  Eigen::MatrixXd y;
+  bool scaled = false;  ///< an exact free-time solution; else a fixed-time one (H = H0 != 0)
+};
+
+/// The fixed-time solution s (T, solved at eps) scaled into an exact free-time solution.
+/// H is constant along it, H = c + h0 (c the time weight). Scaling eps and the costates by one
+/// factor k leaves u = clamp(-sigma / eps) and the costate equations unchanged and turns H into
+/// c + k h0: with k = -c / h0 (h0 < 0) the same trajectory is an exact free-time solution at
+/// k eps, T = the fixed time (k < 1 when that T is shorter than the optimum at eps). The
+/// continuation starts there instead of asking Newton to grow the costates by
+/// orders of magnitude. eps = 0 where h0 >= 0 or k is beyond 1e6: too long a T to scale.
+FreeTimeStart scaled_start(ocp::DifferentiableDynamics& dynamics,
+                           const ocp::TimeEnergyProblem& problem, double eps, double T,
+                           const bvp::BvpSolution& s);
+
+}  // namespace mintime::indirect::detail
