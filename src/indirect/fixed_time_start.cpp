@@ -85,10 +85,14 @@ ContinuationStep fixed_time_step(double eps, double T, const bvp::BvpSolution& s
           true};
 }
 
+double step_mesh_growth(const ContinuationOptions& options, bool same_tolerance) {
+  return same_tolerance ? std::sqrt(options.step_mesh_growth) : options.step_mesh_growth;
+}
+
 bool cap_step_mesh(const ContinuationOptions& options, std::size_t mesh_size,
-                   bvp::CollocationOptions& collocation) {
-  const double budget =
-      options.step_mesh_growth * static_cast<double>(mesh_size) + options.step_mesh_slack;
+                   bvp::CollocationOptions& collocation, bool same_tolerance) {
+  const double budget = step_mesh_growth(options, same_tolerance) * static_cast<double>(mesh_size) +
+                        options.step_mesh_slack;
   if (!(budget < collocation.max_nodes)) return false;
   collocation.max_nodes = static_cast<int>(budget);
   return true;
@@ -187,7 +191,8 @@ bvp::BvpSolution fixed_time_by_moving_target(ocp::DifferentiableDynamics& dynami
         // Newton's smallest steps rather than a stop: from the last target the next one is often
         // reached only through them.
         step.stop_without_descent = false;
-        cap_step_mesh(options, guess.mesh.size(), step);
+        // The first step starts from the holding motion, not from a solution at this tolerance.
+        cap_step_mesh(options, guess.mesh.size(), step, moved_yet);
         bvp::BvpSolution solved =
             solve_fixed_time(dynamics, moved, eps, T, guess.mesh, guess.y, step);
         std::ostringstream text;

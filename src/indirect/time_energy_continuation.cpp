@@ -45,7 +45,8 @@ std::optional<IndirectSolution> across_fold(ocp::DifferentiableDynamics& dynamic
   constexpr double kShortestShare = 0.5, kSteep = 5.0;
   const double eps = stalled.eps, T_stalled = stalled.final_time;
   bvp::CollocationOptions collocation = collocation_at(options, false);
-  detail::cap_step_mesh(options, stalled.bvp.mesh.size(), collocation);
+  // One budget for the whole march, from the stalled mesh: its later steps are far along T.
+  detail::cap_step_mesh(options, stalled.bvp.mesh.size(), collocation, false);
   bvp::BvpSolution now = stalled.bvp;
   double T = T_stalled, step = kFirstStep, last_scaled = eps;
   bool last_below = false;  // the last point's eps' was below eps and falling with T
@@ -189,14 +190,19 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
     collocation.keep_linearisation = options.predictor == Predictor::tangent;
     // A step whose mesh outgrows its budget is failing; refinement would spend the whole node
     // cap on it before the step is shortened anyway.
-    const bool budgeted = detail::cap_step_mesh(options, out.bvp.mesh.size(), collocation);
+    const double start_tolerance =
+        polished ? options.collocation.tolerance : collocation_at(options, false).tolerance;
+    const bool same_tolerance = !(collocation.tolerance < start_tolerance);
+    const bool budgeted =
+        detail::cap_step_mesh(options, out.bvp.mesh.size(), collocation, same_tolerance);
     bvp::BvpSolution s = bvp::solve_bvp(P, out.bvp.mesh, y_guess, p_guess, collocation);
     ContinuationStep attempt = step_of(eps, s);
     last_attempt = attempt.message;
     if (s.status == Status::mesh_limit && budgeted) {
       std::ostringstream why;
-      why << " (the step's budget: " << options.step_mesh_growth << " times its starting mesh of "
-          << out.bvp.mesh.size() << " nodes plus " << options.step_mesh_slack << ")";
+      why << " (the step's budget: " << detail::step_mesh_growth(options, same_tolerance)
+          << " times its starting mesh of " << out.bvp.mesh.size() << " nodes plus "
+          << options.step_mesh_slack << ")";
       attempt.message += why.str();
     }
     if (attempt.accepted && options.max_time_rise >= 0.0 && !problem.has_fuel() &&

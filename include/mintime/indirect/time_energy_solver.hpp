@@ -78,7 +78,10 @@ struct ContinuationOptions {
   /// step_mesh_slack (within collocation.max_nodes). A step whose refinement outgrows it is
   /// failing (a fold, or a layer the next eps does not have) and is retried shorter instead of
   /// spending the node cap first. From the intermediate tolerance to the final one a mesh grows
-  /// up to about ten times. Not applied to the re-solve of a stalled step at the final tolerance.
+  /// up to about ten times; a step at the tolerance its start was solved at (the steps before
+  /// eps_end, those of a moving target after its first) gets the square root of this growth
+  /// (converged ones grow by at most 2.6 times). Not applied to the re-solve of a stalled step at
+  /// the final tolerance.
   double step_mesh_growth = 16.0;
   int step_mesh_slack = 200;
   /// When the continuation with the problem's weights W fails: solve again with input-balanced
