@@ -44,9 +44,14 @@ std::optional<IndirectSolution> across_fold(ocp::DifferentiableDynamics& dynamic
   constexpr double kFirstStep = 0.01, kLargestStep = 0.05, kSmallestStep = 1e-4;
   constexpr double kShortestShare = 0.5, kSteep = 5.0;
   const double eps = stalled.eps, T_stalled = stalled.final_time;
-  bvp::CollocationOptions collocation = collocation_at(options, false);
-  // One budget for the whole march, from the stalled mesh: its later steps are far along T.
-  detail::cap_step_mesh(options, stalled.bvp.mesh.size(), collocation, false);
+  const bvp::CollocationOptions collocation = collocation_at(options, false);
+  // Each BVP starts from a solution at this tolerance (or the stalled one, at a tighter one):
+  // the small node budget of a step at the same tolerance, from the mesh it starts on.
+  const auto budgeted = [&](const std::vector<double>& mesh) {
+    bvp::CollocationOptions c = collocation;
+    detail::cap_step_mesh(options, mesh.size(), c, true);
+    return c;
+  };
   bvp::BvpSolution now = stalled.bvp;
   double T = T_stalled, step = kFirstStep, last_scaled = eps;
   bool last_below = false;  // the last point's eps' was below eps and falling with T
@@ -57,7 +62,7 @@ std::optional<IndirectSolution> across_fold(ocp::DifferentiableDynamics& dynamic
     if (next < kShortestShare * T_stalled) break;
     bvp::BvpSolution fixed =
         bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, eps, next), now.mesh, now.y,
-                       Eigen::VectorXd(0), collocation);
+                       Eigen::VectorXd(0), budgeted(now.mesh));
     const bool solved = fixed.status == Status::success;
     FreeTimeStart candidate =
         solved ? scaled_start(dynamics, problem, eps, next, fixed) : FreeTimeStart{};
@@ -91,7 +96,7 @@ std::optional<IndirectSolution> across_fold(ocp::DifferentiableDynamics& dynamic
   // An exact free-time solution at (eps', its T): solved as one to confirm it.
   IndirectSolution out;
   out.bvp = bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, best->eps), best->mesh,
-                           best->y, Eigen::VectorXd::Constant(1, best->T), collocation);
+                           best->y, Eigen::VectorXd::Constant(1, best->T), budgeted(best->mesh));
   options.record(log, step_of(best->eps, out.bvp));
   if (!log.back().accepted) return std::nullopt;
   out.eps = best->eps;
