@@ -32,6 +32,8 @@ mintime_test(test_continuation_start LABEL unit
              SOURCES indirect/test_continuation_start.cpp indirect/test_weight_continuation.cpp
                      indirect/test_fixed_time_start.cpp
              LIBS mintime::indirect mintime::models)
+# The continuation steps' node budget is private to the solver: its test sees src/.
+target_include_directories(test_continuation_start PRIVATE ${PROJECT_SOURCE_DIR}/src)
 mintime_test(test_continuation_start_slow LABEL slow
              SOURCES indirect/slow/test_puma_continuation.cpp LIBS mintime::indirect mintime::models)
 file(GLOB models_tests CONFIGURE_DEPENDS models/test_*.cpp)

@@ -11,6 +11,7 @@
 #include <limits>
 #include <numbers>
 
+#include "indirect/fixed_time_start.hpp"
 #include "mintime/core/error.hpp"
 #include "mintime/indirect/solution_checks.hpp"
 #include "mintime/indirect/time_energy_solver.hpp"
@@ -154,6 +155,24 @@ TEST(FixedTimeStart, ContinuationCrossesFoldsInTToTheMinimumTime) {
   EXPECT_GE(s.final_time, minimum - 1e-9);
   EXPECT_NEAR(s.final_time, minimum, 1e-5);
   testing::expect_checks_pass(dynamics, problem, s);
+}
+
+// A step to a tighter tolerance may grow its mesh step_mesh_growth times (plus the slack), one at
+// the tolerance its start was solved at only the square root of that; never past max_nodes.
+TEST(FixedTimeStart, StepMeshBudgetDependsOnTheToleranceChange) {
+  ContinuationOptions options;
+  options.step_mesh_growth = 9.0;
+  options.step_mesh_slack = 50;
+  bvp::CollocationOptions tighter, same;
+  tighter.max_nodes = same.max_nodes = 5000;
+  EXPECT_TRUE(detail::cap_step_mesh(options, 100, tighter, false));
+  EXPECT_EQ(tighter.max_nodes, 950);
+  EXPECT_TRUE(detail::cap_step_mesh(options, 100, same, true));
+  EXPECT_EQ(same.max_nodes, 350);
+  bvp::CollocationOptions small;
+  small.max_nodes = 300;
+  EXPECT_FALSE(detail::cap_step_mesh(options, 100, small, true));
+  EXPECT_EQ(small.max_nodes, 300);
 }
 
 }  // namespace
