@@ -1,6 +1,7 @@
 #include "continuation_support.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "mintime/core/error.hpp"
 #include "pmp_point.hpp"
@@ -100,6 +101,20 @@ FreeTimeStart scaled_start(ocp::DifferentiableDynamics& dynamics,
     start.scaled = true;
   }
   return start;
+}
+
+double node_budget_growth(const ContinuationOptions& options, bool same_tolerance) {
+  return same_tolerance ? std::sqrt(options.step_mesh_growth) : options.step_mesh_growth;
+}
+
+bool cap_step_mesh(const ContinuationOptions& options, std::size_t mesh_size,
+                   bvp::CollocationOptions& collocation, bool same_tolerance) {
+  const double budget =
+      node_budget_growth(options, same_tolerance) * static_cast<double>(mesh_size) +
+      options.step_mesh_slack;
+  if (!(budget < collocation.max_nodes)) return false;
+  collocation.max_nodes = static_cast<int>(budget);
+  return true;
 }
 
 }  // namespace mintime::indirect::detail

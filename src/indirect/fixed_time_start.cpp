@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 
+#include "continuation_support.hpp"
 #include "homotopy_steps.hpp"
 #include "mintime/core/error.hpp"
 #include "mintime/ode/dense_integrator.hpp"
@@ -83,19 +84,6 @@ ContinuationStep fixed_time_step(double eps, double T, const bvp::BvpSolution& s
           s.max_rms_residual,
           message,
           true};
-}
-
-double step_mesh_growth(const ContinuationOptions& options, bool same_tolerance) {
-  return same_tolerance ? std::sqrt(options.step_mesh_growth) : options.step_mesh_growth;
-}
-
-bool cap_step_mesh(const ContinuationOptions& options, std::size_t mesh_size,
-                   bvp::CollocationOptions& collocation, bool same_tolerance) {
-  const double budget = step_mesh_growth(options, same_tolerance) * static_cast<double>(mesh_size) +
-                        options.step_mesh_slack;
-  if (!(budget < collocation.max_nodes)) return false;
-  collocation.max_nodes = static_cast<int>(budget);
-  return true;
 }
 
 namespace {

@@ -44,20 +44,6 @@ enum class FixedTimeGuess {
 ContinuationStep fixed_time_step(double eps, double T, const bvp::BvpSolution& s,
                                  const std::string& message);
 
-/// The growth factor of a continuation step's node budget: options.step_mesh_growth for a step
-/// to a tighter tolerance than its start was solved at, its square root for a step at the same
-/// (or a looser) tolerance, from a solution at that tolerance: steps of that kind that converge
-/// grow their meshes by at most 2.6 times (134 moving-target and 80 eps steps on 28 problems),
-/// and a failing one would otherwise refine up to 16 times its mesh before it is shortened.
-double step_mesh_growth(const ContinuationOptions& options, bool same_tolerance);
-
-/// Caps collocation.max_nodes at a continuation step's node budget for a start on mesh_size
-/// nodes (step_mesh_growth(options, same_tolerance) times it plus step_mesh_slack): a step whose
-/// mesh outgrows that is failing, and refinement would spend the whole node cap on it. True when
-/// it capped.
-bool cap_step_mesh(const ContinuationOptions& options, std::size_t mesh_size,
-                   bvp::CollocationOptions& collocation, bool same_tolerance);
-
 /// Converged fixed-time solutions at one eps, with their T (in the order found).
 using FixedTimeSolutions = std::vector<std::pair<double, bvp::BvpSolution>>;
 

@@ -205,7 +205,7 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
     last_attempt = attempt.message;
     if (s.status == Status::mesh_limit && budgeted) {
       std::ostringstream why;
-      why << " (the step's budget: " << detail::step_mesh_growth(options, same_tolerance)
+      why << " (the step's budget: " << detail::node_budget_growth(options, same_tolerance)
           << " times its starting mesh of " << out.bvp.mesh.size() << " nodes plus "
           << options.step_mesh_slack << ")";
       attempt.message += why.str();

@@ -11,7 +11,7 @@
 #include <limits>
 #include <numbers>
 
-#include "indirect/fixed_time_start.hpp"
+#include "indirect/continuation_support.hpp"
 #include "mintime/core/error.hpp"
 #include "mintime/indirect/solution_checks.hpp"
 #include "mintime/indirect/time_energy_solver.hpp"
