@@ -14,7 +14,15 @@
 
 namespace mintime::indirect {
 
-using namespace detail;
+using detail::accepted;
+using detail::collocation_at;
+using detail::failure_status;
+using detail::fill_from_bvp;
+using detail::FreeTimeStart;
+using detail::scaled_start;
+using detail::step_of;
+using detail::trivial_transfer;
+using detail::validate_continuation;
 
 void ContinuationOptions::record(std::vector<ContinuationStep>& log, ContinuationStep step) const {
   step.message = step_label + step.message;

@@ -15,7 +15,16 @@
 
 namespace mintime::indirect {
 
-using namespace detail;
+using detail::collocation_at;
+using detail::end_hamiltonian;
+using detail::failure_status;
+using detail::fill_from_bvp;
+using detail::FreeTimeStart;
+using detail::scaled_start;
+using detail::step_of;
+using detail::trivial_transfer;
+using detail::validate_continuation;
+using detail::validate_step_options;
 
 namespace {
 
