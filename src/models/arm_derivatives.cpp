@@ -56,12 +56,19 @@ struct ArmDerivatives::Impl {
   /// Index in z = (x, u) of the variable that enters R linearly for joint j.
   int linear_index(int j) const { return model.linear_in_current() ? 2 * n() + j : nx() + j; }
 
-  /// data.cholesky <- chol(M_eff(q)) by the closed form; false when not positive definite.
+  /// data.cholesky <- chol(M_eff(q)) by the closed form, and configuration at q; false when not
+  /// positive definite. Kept from the last call at the same q, as ArmDynamics does.
   bool factor_planar_mass(const Eigen::Vector2d& q) {
+    const void* const closed_form = &*planar;  // not the recursive algorithms' factor
+    if (data.factored_by == closed_form && Eigen::Vector2d(data.factored_q) == q)
+      return data.factor_ok;
     configuration = planar->at(q);
     data.M = planar->mass_matrix(configuration);
     for (int j = 0; j < 2; ++j) data.M(j, j) += model.joint_rotor_inertia(j);
-    return data.cholesky.compute(data.M);
+    data.factor_ok = data.cholesky.compute(data.M);
+    data.factored_q = q;
+    data.factored_by = closed_form;
+    return data.factor_ok;
   }
 
   /// M_eff(q) factorised in data, with no bias forces.

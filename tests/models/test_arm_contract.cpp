@@ -152,6 +152,44 @@ TEST_P(ArmContract, AdjointEqualsTheTransposedJacobianTimesLam) {
   }
 }
 
+// M_eff(q)'s factor is kept from call to call at the same q: calls that alternate between
+// configurations, and between states with one q and different velocities, give bit for bit what
+// a fresh instance gives at each state.
+TEST_P(ArmContract, KeptMassFactorNeverGoesStale) {
+  const ArmDynamics& model = GetParam().model;
+  ArmDerivatives kept(model);
+  ArmDynamics::Data data(model);
+  std::mt19937 rng(kSeed + 4);
+  const int n = model.dof(), nx = model.state_dim(), nu = model.control_dim();
+  const Eigen::VectorXd u = testing::random_vector(nu, 5.0, rng);
+  const Eigen::VectorXd lam = testing::random_vector(nx, 1.0, rng);
+  const Eigen::VectorXd a = random_state(model, rng), b = random_state(model, rng);
+  Eigen::VectorXd other_rates = a;  // a's q, b's rates
+  other_rates.tail(nx - n) = b.tail(nx - n);
+  const Eigen::VectorXd& c = other_rates;
+  for (const Eigen::VectorXd* x : {&a, &b, &a, &c, &a, &a, &b, &c}) {
+    Eigen::VectorXd f1, f2, adjoint1, adjoint2, rate1, rate2;
+    Eigen::MatrixXd B1, B2;
+    kept.input_matrix(*x, B1);
+    ArmDerivatives(model).input_matrix(*x, B2);
+    EXPECT_EQ((B1 - B2).norm(), 0.0);
+    kept.value_and_adjoint(*x, u, lam, f1, adjoint1);
+    ArmDerivatives(model).value_and_adjoint(*x, u, lam, f2, adjoint2);
+    EXPECT_EQ((f1 - f2).norm(), 0.0);
+    EXPECT_EQ((adjoint1 - adjoint2).norm(), 0.0);
+    model.dynamics(data, *x, u, rate1);
+    ArmDynamics::Data fresh_data(model);
+    model.dynamics(fresh_data, *x, u, rate2);
+    EXPECT_EQ((rate1 - rate2).norm(), 0.0);
+    // M_eff(q_b)^-1 e_1 after the state's dynamics, against a new Data's.
+    Eigen::VectorXd column = Eigen::VectorXd::Unit(n, 0), fresh_column = column;
+    model.factor_effective_mass(data, b.head(n)).solve_in_place(column);
+    ArmDynamics::Data other(model);
+    model.factor_effective_mass(other, b.head(n)).solve_in_place(fresh_column);
+    EXPECT_EQ((column - fresh_column).norm(), 0.0);
+  }
+}
+
 // The closed form of planar two-link arms against the spatial recursions (two exact methods):
 // every output of every call, several states, wherever the closed form is in use.
 class ClosedFormContract : public ::testing::TestWithParam<testing::NamedArm> {};

@@ -3,6 +3,7 @@
 // State-space models of a serial arm for the solvers: x' = f(x, u) with torque or motor-voltage
 // inputs, generic in the scalar so that derivatives come from automatic differentiation.
 
+#include <type_traits>
 #include <vector>
 
 #include "mintime/core/error.hpp"
@@ -48,6 +49,12 @@ class ArmDynamicsTpl {
     MatrixX M;
     SmallCholesky<S> cholesky;
     VectorX q, dq, ddq, zero, tau, rhs;  // scratch, sized once
+    /// The model and q that M and cholesky belong to (double only: an AD scalar's value can
+    /// repeat with other derivatives). A solver asks for f and B = M^-1 G at the same point, and
+    /// M(q) costs a composite-rigid-body pass and a factorisation each time.
+    const void* factored_by = nullptr;
+    VectorX factored_q;
+    bool factor_ok = false;
   };
 
   ArmDynamicsTpl(SerialChainTpl<S> chain, std::vector<DcMotor> motors, ArmStateForm form,
@@ -222,7 +229,7 @@ class ArmDynamicsTpl {
   /// need no bias forces; check ok() on the result.
   const SmallCholesky<S>& factor_effective_mass(Data& data, const VectorX& q) const {
     update_kinematics(chain_, data.chain, q);
-    compute_effective_mass_factor(data);
+    compute_effective_mass_factor(data, q);
     return data.cholesky;
   }
 
@@ -264,18 +271,27 @@ class ArmDynamicsTpl {
   /// data.rhs <- M_eff(q)^-1 data.rhs (NaN when M_eff is not positive definite). Every caller has
   /// just run a Newton-Euler pass at data.q, so the joint transforms are reused, not recomputed.
   void solve_effective(Data& data) const {
-    if (!compute_effective_mass_factor(data)) {
+    if (!compute_effective_mass_factor(data, data.q)) {
       data.rhs.setConstant(S(std::numeric_limits<double>::quiet_NaN()));
       return;
     }
     data.cholesky.solve_in_place(data.rhs);
   }
-  /// data.cholesky <- chol(M(q) + diag(J)), with the joint transforms of q already in data.
-  bool compute_effective_mass_factor(Data& data) const {
+  /// data.cholesky <- chol(M(q) + diag(J)), with the joint transforms of q already in data; kept
+  /// from the last call when that was at the same q.
+  bool compute_effective_mass_factor(Data& data, const VectorX& q) const {
+    constexpr bool cacheable = std::is_same_v<S, double>;
+    if constexpr (cacheable)
+      if (data.factored_by == this && data.factored_q == q) return data.factor_ok;
     detail::composite_rigid_body_pass(chain_, data.chain);
     data.M = data.chain.M;
     for (int j = 0; j < dof(); ++j) data.M(j, j) += S(joint_rotor_inertia(j));
-    return data.cholesky.compute(data.M);
+    data.factor_ok = data.cholesky.compute(data.M);
+    if constexpr (cacheable) {
+      data.factored_q = q;
+      data.factored_by = this;
+    }
+    return data.factor_ok;
   }
 
   SerialChainTpl<S> chain_;
