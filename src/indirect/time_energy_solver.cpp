@@ -341,8 +341,8 @@ void append_log(std::vector<ContinuationStep>& earlier, const IndirectSolution& 
 /// failed: the continuation with `balanced` weights to eps_end, then the weights changed to the
 /// problem's there (continue_in_weights); where that stalls (a fold in the weights, typical where
 /// eps_end still weighs energy heavily), the balanced continuation goes on to kLowerEps eps_end,
-/// where the controls are near bang-bang and the weights matter little, changes them there and
-/// rises back to eps_end with the problem's weights.
+/// where the controls are near bang-bang and the weights matter little, changes them there (both
+/// at the intermediate tolerance) and rises back to eps_end with the problem's weights.
 IndirectSolution through_balanced_weights(ocp::DifferentiableDynamics& dynamics,
                                           const ocp::TimeEnergyProblem& problem,
                                           const ContinuationOptions& options,
@@ -388,16 +388,22 @@ IndirectSolution through_balanced_weights(ocp::DifferentiableDynamics& dynamics,
                    " and changed to the problem's at eps_end, " + why_balanced;
     return out;
   }
+  // The detour below eps_end only has to start the rise back, as the steps before eps_end do: at
+  // their tolerance, folds are crossed on meshes a fraction of the final tolerance's.
+  ContinuationOptions detour = options;
+  if (options.intermediate_tolerance > 0.0)
+    detour.collocation.tolerance =
+        std::max(options.collocation.tolerance, options.intermediate_tolerance);
   ContinuationOptions lower = labelled;
   lower.eps_end = kLowerEps * options.eps_end;
+  lower.collocation = detour.collocation;
   std::ostringstream through;
   through.precision(4);
   through << out.message << "; on to eps = " << lower.eps_end << " instead: ";
   const IndirectSolution deeper = continue_time_energy(dynamics, balanced_problem, first, lower);
   append_log(log, deeper, 0);
   if (deeper.status != Status::success) return failed(through.str() + deeper.message);
-  const IndirectSolution changed =
-      continue_in_weights(dynamics, problem, deeper, balanced, options);
+  const IndirectSolution changed = continue_in_weights(dynamics, problem, deeper, balanced, detour);
   append_log(log, changed, deeper.log.size());
   if (changed.status != Status::success) return failed(through.str() + changed.message);
   IndirectSolution from = changed;
