@@ -54,26 +54,48 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
       double* __restrict lx = &J(nx, c);
       double* __restrict xl = &J(0, nx + c);
       double* __restrict ll = &J(nx, nx + c);
-      for (int r = 0; r < nx; ++r) xx[r] = xl[r] = lx[r] = ll[r] = 0.0;
+      // The sums over the controls start at the first one that moves (D_j != 0): a saturated
+      // control adds only zeros, and at small eps most of them are saturated most of the time.
+      bool started = false;
       for (int j = 0; j < nu; ++j) {
+        if (D[j] == 0.0) continue;
         const double a = D[j] * H(nx + j, c);  // du_j/dx_c = (D Hux)(j, c)
         const double b = D[j] * fu(c, j);      // du_j/dlam_c = (D fu')(j, c)
         const double* __restrict fu_j = &fu(0, j);
         const double* __restrict Hxu_j = &H(0, nx + j);
-        for (int r = 0; r < nx; ++r) {
-          xx[r] += fu_j[r] * a;
-          xl[r] += fu_j[r] * b;
-          lx[r] += Hxu_j[r] * a;
-          ll[r] += Hxu_j[r] * b;
+        if (started) {
+          for (int r = 0; r < nx; ++r) {
+            xx[r] += fu_j[r] * a;
+            xl[r] += fu_j[r] * b;
+            lx[r] += Hxu_j[r] * a;
+            ll[r] += Hxu_j[r] * b;
+          }
+        } else {
+          for (int r = 0; r < nx; ++r) {
+            xx[r] = fu_j[r] * a;
+            xl[r] = fu_j[r] * b;
+            lx[r] = Hxu_j[r] * a;
+            ll[r] = Hxu_j[r] * b;
+          }
+          started = true;
         }
       }
       const double* __restrict fx_c = &fx(0, c);
       const double* __restrict Hxx_c = &H(0, c);
-      for (int r = 0; r < nx; ++r) {
-        xx[r] = T * (fx_c[r] + xx[r]);
-        xl[r] = T * xl[r];
-        lx[r] = T * (-Hxx_c[r] - lx[r]);
-        ll[r] = T * (-fx(c, r) - ll[r]);
+      if (started) {
+        for (int r = 0; r < nx; ++r) {
+          xx[r] = T * (fx_c[r] + xx[r]);
+          xl[r] = T * xl[r];
+          lx[r] = T * (-Hxx_c[r] - lx[r]);
+          ll[r] = T * (-fx(c, r) - ll[r]);
+        }
+      } else {
+        for (int r = 0; r < nx; ++r) {
+          xx[r] = T * fx_c[r];
+          xl[r] = 0.0;
+          lx[r] = -T * Hxx_c[r];
+          ll[r] = -T * fx(c, r);
+        }
       }
     }
     if (free_time) {
