@@ -186,8 +186,11 @@ class Collocation {
     // J_{j+1}.
     // Row by row over Jm's nonzeros: a PMP Jacobian is mostly zeros (kinematic rows, the
     // costates' transposed blocks, controls that enter few rates), and each nonzero adds one
-    // contiguous row of J_nodes (a dense product spends two thirds of its work on zeros).
+    // contiguous row of J_nodes (a dense product spends two thirds of its work on zeros). The
+    // other terms follow on the same row, in plain loops: Eigen's run-time-sized block
+    // expressions cost more in set-up than in arithmetic here.
     const int width = 2 * n;
+    const double sixth = h / 6.0, third = h / 3.0;
     for (int r = 0; r < n; ++r) {
       double* __restrict out = &rows(r, 0);
       std::fill(out, out + width, 0.0);
@@ -198,12 +201,16 @@ class Collocation {
         const double scaled = h2 * v;
         for (int i = 0; i < width; ++i) out[i] += scaled * from[i];
       }
+      const double* __restrict left = &J_nodes(r, 0);
+      const double* __restrict right = left + n;
+      for (int c = 0; c < n; ++c) {
+        const double mid = third * Jm(r, c);
+        out[c] = -out[c] - sixth * left[c] - mid;
+        out[n + c] = out[n + c] + (-sixth * right[c] - mid);
+      }
+      out[r] -= 1.0;
+      out[n + r] += 1.0;
     }
-    auto A = rows.leftCols(n), B = rows.middleCols(n, n);
-    A = -A - (h / 6.0) * J_nodes.leftCols(n) - (h / 3.0) * Jm;
-    A.diagonal().array() -= 1.0;
-    B += (-h / 6.0) * J_nodes.rightCols(n) - (h / 3.0) * Jm;
-    B.diagonal().array() += 1.0;
     // C = -h/6 (Jp_j + 4 Jpm + Jp_{j+1}) + h^2/12 Jm (Jp_{j+1} - Jp_j)
     auto C = rows.rightCols(k);
     const auto Jp_left = Jp_nodes.leftCols(k), Jp_right = Jp_nodes.rightCols(k);
