@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mintime/core/illinois.hpp"
+
 namespace mintime::bvp::detail {
 namespace {
 
@@ -27,30 +29,18 @@ class SwitchingRoots {
     roots.clear();
     const double h = seg.length(), gap = 1e-2 * h;
     for (int c = 0; c < P.switching_dim; ++c) {
-      double a = seg.t0, b = seg.t1, ga = g(c, i), gb = g(c, i + 1);
-      if (!(ga * gb < 0.0)) continue;
-      int side = 0;
-      for (int it = 0; it < 30 && b - a > 1e-6 * h; ++it) {
-        const double x = (a * gb - b * ga) / (gb - ga);
+      IllinoisBracket bracket{seg.t0, seg.t1, g(c, i), g(c, i + 1)};
+      if (!(bracket.ga * bracket.gb < 0.0)) continue;
+      for (int it = 0; it < 30 && bracket.b - bracket.a > 1e-6 * h; ++it) {
+        const double x = bracket.next();
         P.switching(x, seg.value(x, y.col(i), f.col(i), y.col(i + 1), f.col(i + 1)), p, gx);
-        const double gc = gx[c];
-        if (gc == 0.0) {
-          a = b = x;
+        if (gx[c] == 0.0) {
+          bracket.a = bracket.b = x;
           break;
         }
-        if (gc * ga < 0.0) {
-          b = x;
-          gb = gc;
-          if (side == -1) ga *= 0.5;
-          side = -1;
-        } else {
-          a = x;
-          ga = gc;
-          if (side == 1) gb *= 0.5;
-          side = 1;
-        }
+        bracket.narrow(x, gx[c]);
       }
-      const double root = 0.5 * (a + b);
+      const double root = 0.5 * (bracket.a + bracket.b);
       // The root and two close neighbours: the next Newton solve moves the kink a little, and it
       // should stay inside a short interval.
       for (double x : {root - 0.05 * h, root, root + 0.05 * h})

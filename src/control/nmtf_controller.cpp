@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "mintime/core/error.hpp"
+#include "mintime/core/illinois.hpp"
 
 namespace mintime::control {
 namespace {
@@ -187,9 +188,9 @@ double NmtfController::synchronise(int i, double wanted, double time_at_nominal)
     step *= 8.0;
   }
   // Illinois inside the bracket; a bracket narrower than 1e-9 holds a jump, not a root.
-  int side = 0;
-  while (evaluations < budget && std::abs(b - a) > 1e-9) {
-    const double m = (a * fb - b * fa) / (fb - fa);
+  IllinoisBracket bracket{a, b, fa, fb};
+  while (evaluations < budget && std::abs(bracket.b - bracket.a) > 1e-9) {
+    const double m = bracket.next();
     const double fm = f(m);
     ++evaluations;
     if (std::abs(fm) < best_f) {
@@ -197,17 +198,7 @@ double NmtfController::synchronise(int i, double wanted, double time_at_nominal)
       best_f = std::abs(fm);
     }
     if (best_f <= tolerance) break;
-    if ((fm > 0.0) == (fb > 0.0)) {
-      b = m;
-      fb = fm;
-      if (side == -1) fa *= 0.5;
-      side = -1;
-    } else {
-      a = m;
-      fa = fm;
-      if (side == 1) fb *= 0.5;
-      side = 1;
-    }
+    bracket.narrow(m, fm);
   }
   return best;
 }
