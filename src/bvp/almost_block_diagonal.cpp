@@ -4,27 +4,75 @@
 #include <cmath>
 #include <utility>
 
+#include "fixed_length.hpp"
+
 namespace mintime::bvp::detail {
 namespace {
 
-/// row -= l pivot over n entries; the rows never overlap (restrict lets the loop vectorise).
-void subtract_multiple(double* __restrict row, const double* __restrict pivot, double l, int n) {
-  for (int i = 0; i < n; ++i) row[i] -= l * pivot[i];
+/// Gaussian elimination with row partial pivoting of columns 0..n-1 of the window (`rows` rows of
+/// `width` doubles, padding included), the multipliers going to `multipliers` (rows x n, swapped
+/// with the rows) instead of into the eliminated columns. That frees each row update to run over
+/// the whole row: the columns left of the pivot get rounding residue nobody reads, and the
+/// columns right of it the same operations in the same order as an update of the tail alone,
+/// but in a loop of fixed length. False on a zero pivot.
+template <int Width>
+MINTIME_VECTOR_CLONES bool eliminate(double* __restrict data, double* __restrict multipliers,
+                                     int* perm, int rows, int n, int width_at_run_time) {
+  const int width = Length<Width>::of(width_at_run_time);
+  for (int c = 0; c < n; ++c) {
+    int pivot = c;
+    for (int r = c + 1; r < rows; ++r)
+      if (std::abs(data[r * width + c]) > std::abs(data[pivot * width + c])) pivot = r;
+    double* const pivot_row = data + c * width;
+    if (pivot != c) {
+      std::swap_ranges(pivot_row, pivot_row + width, data + pivot * width);
+      std::swap_ranges(multipliers + c * n, multipliers + c * n + c, multipliers + pivot * n);
+      std::swap(perm[c], perm[pivot]);
+    }
+    const double diagonal = pivot_row[c];
+    if (!(std::abs(diagonal) > 0.0)) return false;
+    for (int r = c + 1; r < rows; ++r) {
+      double* __restrict const row = data + r * width;
+      const double l = row[c] / diagonal;
+      multipliers[r * n + c] = l;
+      for (int i = 0; i < width; ++i) row[i] -= l * pivot_row[i];
+    }
+  }
+  return true;
 }
 
-/// Four rows at once, each pivot entry loaded once for all four: the update is bound by loads and
-/// stores, and this saves a quarter of them (2.25 instead of 3 an update).
-void subtract_multiples(double* __restrict r0, double* __restrict r1, double* __restrict r2,
-                        double* __restrict r3, const double* __restrict pivot, const double* l,
-                        int n) {
-  const double l0 = l[0], l1 = l[1], l2 = l[2], l3 = l[3];
-  for (int i = 0; i < n; ++i) {
-    const double v = pivot[i];
-    r0[i] -= l0 * v;
-    r1[i] -= l1 * v;
-    r2[i] -= l2 * v;
-    r3[i] -= l3 * v;
+using Eliminate = bool (*)(double*, double*, int*, int, int, int);
+
+/// The instantiation for a padded width, or the run-time one.
+Eliminate elimination_for(int width) {
+  switch (width) {
+    case 8:
+      return eliminate<8>;
+    case 12:
+      return eliminate<12>;
+    case 16:
+      return eliminate<16>;
+    case 20:
+      return eliminate<20>;
+    case 24:
+      return eliminate<24>;
+    case 28:
+      return eliminate<28>;
+    case 32:
+      return eliminate<32>;
+    case 36:
+      return eliminate<36>;
+    case 40:
+      return eliminate<40>;
+    default:
+      return eliminate<0>;
   }
+}
+
+/// Rows padded to a multiple of four doubles (zeros that stay zero): one vector length of the
+/// widest common registers, and an instantiated width for every state dimension up to 19.
+int padded(int width) {
+  return (width + 3) / 4 * 4;
 }
 
 }  // namespace
@@ -52,7 +100,10 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, in
   carry_multipliers_.resize(m_ - 1);
   permutation_.resize(static_cast<std::size_t>(m_ - 1) * window_rows);
   RowMajorMatrix& W = window_;
-  W.resize(window_rows, width);
+  const int stride = padded(width);
+  W.setZero(window_rows, stride);
+  multipliers_.resize(window_rows, n);
+  eliminate_ = elimination_for(stride);
   // Carry rows: columns [y_j | p]; they start as the left boundary rows.
   Eigen::MatrixXd carry(left_, n + k);
   for (int i = 0; i < left_; ++i) {
@@ -62,48 +113,18 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, in
   for (int j = 0; j + 1 < m_; ++j) {
     W.topLeftCorner(left_, n) = carry.leftCols(n);
     W.block(0, n, left_, n).setZero();
-    W.topRightCorner(left_, k) = carry.rightCols(k);
-    interval_rows(j, W.bottomRows(n));
+    W.topLeftCorner(left_, width).rightCols(k) = carry.rightCols(k);
+    W.rightCols(stride - width).setZero();  // no stale padding, even after a NaN
+    interval_rows(j, W.bottomRows(n).leftCols(width));
     int* const perm = permutation_.data() + static_cast<std::size_t>(j) * window_rows;
     for (int r = 0; r < window_rows; ++r) perm[r] = r;
-    // Plain loops over the rows' storage: the rows are short (2n + k), and Eigen's per-row
-    // expressions cost more in set-up than in arithmetic there.
-    double* const data = W.data();
-    for (int c = 0; c < n; ++c) {
-      int pivot = c;
-      for (int r = c + 1; r < window_rows; ++r)
-        if (std::abs(data[r * width + c]) > std::abs(data[pivot * width + c])) pivot = r;
-      double* const pivot_row = data + c * width;
-      if (pivot != c) {
-        std::swap_ranges(pivot_row, pivot_row + width, data + pivot * width);
-        std::swap(perm[c], perm[pivot]);
-      }
-      const double diagonal = pivot_row[c];
-      if (!(std::abs(diagonal) > 0.0)) return Outcome::singular;
-      const int rest = width - c - 1;
-      int r = c + 1;
-      for (; r + 4 <= window_rows; r += 4) {
-        double l[4];
-        double* row[4];
-        for (int i = 0; i < 4; ++i) {
-          row[i] = data + (r + i) * width;
-          l[i] = row[i][c] / diagonal;
-          row[i][c] = l[i];
-        }
-        subtract_multiples(row[0] + c + 1, row[1] + c + 1, row[2] + c + 1, row[3] + c + 1,
-                           pivot_row + c + 1, l, rest);
-      }
-      for (; r < window_rows; ++r) {
-        double* const row = data + r * width;
-        const double l = row[c] / diagonal;
-        row[c] = l;
-        subtract_multiple(row + c + 1, pivot_row + c + 1, l, rest);
-      }
-    }
-    pivot_rows_[j] = W.topRows(n);
-    carry_multipliers_[j] = W.bottomLeftCorner(left_, n);
+    if (!eliminate_(W.data(), multipliers_.data(), perm, window_rows, n, stride))
+      return Outcome::singular;
+    pivot_rows_[j] = W.topRows(n).leftCols(width);
+    for (int r = 1; r < n; ++r) pivot_rows_[j].row(r).head(r) = multipliers_.row(r).head(r);
+    carry_multipliers_[j] = multipliers_.bottomRows(left_);
     carry.leftCols(n) = W.bottomRows(left_).middleCols(n, n);
-    carry.rightCols(k) = W.bottomRows(left_).rightCols(k);
+    carry.rightCols(k) = W.bottomRows(left_).middleCols(2 * n, k);
   }
   last_.resize(n + k, n + k);
   last_.topRows(left_) = carry;

@@ -48,7 +48,9 @@ class AlmostBlockDiagonalLu {
   // multipliers below the diagonal and U) and the multipliers of the left_ rows carried on; the
   // rest of those rows moves to the next window. Only those are kept: the factors' memory is what
   // a first solve pays for page by page.
-  RowMajorMatrix window_;
+  RowMajorMatrix window_;       // rows padded (with zeros) for fixed-length row updates
+  RowMajorMatrix multipliers_;  // the window rows' multipliers, window rows x n
+  bool (*eliminate_)(double*, double*, int*, int, int, int) = nullptr;
   std::vector<RowMajorMatrix> pivot_rows_;         // n x (2n + k) per stage
   std::vector<RowMajorMatrix> carry_multipliers_;  // left_ x n per stage
   std::vector<int> permutation_;                   // left_ + n per stage: the rows' order

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "almost_block_diagonal.hpp"
+#include "interval_blocks.hpp"
 #include "mesh_refinement.hpp"
 #include "mintime/core/error.hpp"
 #include "mintime/core/hermite.hpp"
@@ -99,7 +100,8 @@ class Collocation {
         t(mesh),
         n(problem.state_dim),
         k(problem.parameter_dim),
-        m(static_cast<int>(mesh.size())) {}
+        m(static_cast<int>(mesh.size())),
+        interval_blocks(detail::interval_blocks_for(n)) {}
 
   /// After the mesh (the vector given to the constructor) has changed.
   void remesh() { m = static_cast<int>(t.size()); }
@@ -181,36 +183,7 @@ class Collocation {
     const double h = t[j + 1] - t[j], h2 = h * h / 12.0;
     rhs_jacobian_at(P, t[j] + 0.5 * h, y_mid.col(j), p, J_scratch, Jpm);
     Jm = J_scratch;
-    // [A | B] = h^2/12 Jm [J_j | J_{j+1}] in one product, then
-    // A = -I - h/6 J_j - h/3 Jm - h^2/12 Jm J_j and B = I - h/6 J_{j+1} - h/3 Jm + h^2/12 Jm
-    // J_{j+1}.
-    // Row by row over Jm's nonzeros: a PMP Jacobian is mostly zeros (kinematic rows, the
-    // costates' transposed blocks, controls that enter few rates), and each nonzero adds one
-    // contiguous row of J_nodes (a dense product spends two thirds of its work on zeros). The
-    // other terms follow on the same row, in plain loops: Eigen's run-time-sized block
-    // expressions cost more in set-up than in arithmetic here.
-    const int width = 2 * n;
-    const double sixth = h / 6.0, third = h / 3.0;
-    for (int r = 0; r < n; ++r) {
-      double* __restrict out = &rows(r, 0);
-      std::fill(out, out + width, 0.0);
-      for (int c = 0; c < n; ++c) {
-        const double v = Jm(r, c);
-        if (v == 0.0) continue;
-        const double* __restrict from = &J_nodes(c, 0);
-        const double scaled = h2 * v;
-        for (int i = 0; i < width; ++i) out[i] += scaled * from[i];
-      }
-      const double* __restrict left = &J_nodes(r, 0);
-      const double* __restrict right = left + n;
-      for (int c = 0; c < n; ++c) {
-        const double mid = third * Jm(r, c);
-        out[c] = -out[c] - sixth * left[c] - mid;
-        out[n + c] = out[n + c] + (-sixth * right[c] - mid);
-      }
-      out[r] -= 1.0;
-      out[n + r] += 1.0;
-    }
+    interval_blocks(n, h, Jm.data(), J_nodes.data(), rows.data(), rows.outerStride());
     // C = -h/6 (Jp_j + 4 Jpm + Jp_{j+1}) + h^2/12 Jm (Jp_{j+1} - Jp_j)
     auto C = rows.rightCols(k);
     const auto Jp_left = Jp_nodes.leftCols(k), Jp_right = Jp_nodes.rightCols(k);
@@ -315,7 +288,8 @@ class Collocation {
   detail::RowMajorMatrix J_nodes, Jm;
   Eigen::MatrixXd J_scratch, Jp_nodes, Jpm;
   int left_node = -2;
-  const Eigen::MatrixXd* at_y = nullptr;  // begin_jacobian()'s point
+  detail::IntervalBlocks interval_blocks;  // [A | B] from the three Jacobians
+  const Eigen::MatrixXd* at_y = nullptr;   // begin_jacobian()'s point
   const Eigen::VectorXd* at_p = nullptr;
   Eigen::MatrixXd Ba, Bb, Bp;                  // the boundary rows
   Eigen::VectorXd point_y, point_dy, point_f;  // the cubic and f at one quadrature point

@@ -50,7 +50,8 @@ Eigen::MatrixXd dense(const CollocationBlocks& b) {
 }
 
 // Collocation-like blocks (A ~ -I, B ~ I plus random parts of the size h J), separated boundary
-// rows in scrambled order, with a parameter; random right-hand sides (seed printed).
+// rows in scrambled order, with a parameter; random right-hand sides (seed printed). The sizes
+// cover row lengths with an unrolled elimination (padded 8 to 40) and without (4, and past 40).
 TEST(AlmostBlockDiagonalLu, EqualsADenseLuOnRandomSeparatedSystems) {
   const unsigned seed = 20261213;
   std::mt19937 rng(seed);
@@ -58,8 +59,10 @@ TEST(AlmostBlockDiagonalLu, EqualsADenseLuOnRandomSeparatedSystems) {
   const auto random = [&](int r, int c) {
     return Eigen::MatrixXd::NullaryExpr(r, c, [&] { return normal(rng); });
   };
-  for (int trial = 0; trial < 20; ++trial) {
-    const int n = 2 + trial % 5, k = trial % 2, m = 3 + trial, left = 1 + trial % n;
+  const int large[] = {9, 12, 12, 13, 19, 23, 24};
+  for (int trial = 0; trial < 27; ++trial) {
+    const int n = trial < 20 ? 2 + trial % 5 : large[trial - 20];
+    const int k = trial % 2, m = 3 + trial % 20, left = 1 + trial % n;
     CollocationBlocks b;
     b.n = n;
     b.k = k;
