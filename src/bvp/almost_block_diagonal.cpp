@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <utility>
 
 #include "fixed_length.hpp"
@@ -12,9 +13,10 @@ namespace {
 /// Gaussian elimination with row partial pivoting of columns 0..n-1 of the window (`rows` rows of
 /// `width` doubles, padding included), the multipliers going to `multipliers` (rows x n, swapped
 /// with the rows) instead of into the eliminated columns. That frees each row update to run over
-/// the whole row: the columns left of the pivot get rounding residue nobody reads, and the
-/// columns right of it the same operations in the same order as an update of the tail alone,
-/// but in a loop of fixed length. False on a zero pivot.
+/// the whole row, in a loop of fixed length: the columns right of the pivot get the same
+/// operations in the same order as an update of the tail alone, those left of it subtract
+/// multiples of the exact zeros the pivot row has there, and the pivot's own column is set to an
+/// exact zero. So U comes out with exact zeros left of its diagonal. False on a zero pivot.
 template <int Width>
 MINTIME_VECTOR_CLONES bool eliminate(double* __restrict data, double* __restrict multipliers,
                                      int* perm, int rows, int n, int width_at_run_time) {
@@ -36,6 +38,7 @@ MINTIME_VECTOR_CLONES bool eliminate(double* __restrict data, double* __restrict
       const double l = row[c] / diagonal;
       multipliers[r * n + c] = l;
       for (int i = 0; i < width; ++i) row[i] -= l * pivot_row[i];
+      row[c] = 0.0;
     }
   }
   return true;
@@ -75,6 +78,110 @@ int padded(int width) {
   return (width + 3) / 4 * 4;
 }
 
+/// sum a[i] b[i] over i < length, in four interleaved partial sums held in one vector (strict
+/// IEEE order forbids the compiler to split a single sum, so the split is written out).
+inline double dot(const double* __restrict a, const double* __restrict b, int length) {
+  typedef double Four __attribute__((vector_size(32)));
+  Four part = {0.0, 0.0, 0.0, 0.0}, x, y;
+  int i = 0;
+  for (; i + 4 <= length; i += 4) {
+    std::memcpy(&x, a + i, sizeof x);
+    std::memcpy(&y, b + i, sizeof y);
+    part += x * y;
+  }
+  double sum = (part[0] + part[1]) + (part[2] + part[3]);
+  for (; i < length; ++i) sum += a[i] * b[i];
+  return sum;
+}
+
+/// Forward substitution through one stage: v (the rows' values, in pivot order) minus the
+/// multipliers times the pivot rows' values, row after row. Whole rows of n: the multipliers are
+/// zero from the diagonal on, and the values not yet substituted are finite.
+template <int N>
+MINTIME_VECTOR_CLONES void forward_stage(const double* __restrict multipliers, double* __restrict v,
+                                         int rows, int n_at_run_time) {
+  const int n = Length<N>::of(n_at_run_time);
+  for (int r = 1; r < rows; ++r) v[r] -= dot(multipliers + r * n, v, n);
+}
+
+/// Back substitution through one stage: u = (y_j, y_{j+1}, p, padding), y_j solved from the last
+/// pivot row up into entries that hold finite values of the stage before. Whole rows of
+/// `stride`: U is exactly zero left of its diagonal, and u[r] is zeroed before its own row.
+template <int Stride>
+MINTIME_VECTOR_CLONES void back_stage(const double* __restrict pivots, double* __restrict u,
+                                      const double* __restrict rhs, int n, int stride_at_run_time) {
+  const int stride = Length<Stride>::of(stride_at_run_time);
+  for (int r = n - 1; r >= 0; --r) {
+    const double* __restrict const row = pivots + r * stride;
+    u[r] = 0.0;
+    u[r] = (rhs[r] - dot(row, u, stride)) / row[r];
+  }
+}
+
+using Forward = void (*)(const double*, double*, int, int);
+using Back = void (*)(const double*, double*, const double*, int, int);
+
+Forward forward_for(int n) {
+  switch (n) {
+    case 2:
+      return forward_stage<2>;
+    case 4:
+      return forward_stage<4>;
+    case 6:
+      return forward_stage<6>;
+    case 8:
+      return forward_stage<8>;
+    case 10:
+      return forward_stage<10>;
+    case 12:
+      return forward_stage<12>;
+    case 14:
+      return forward_stage<14>;
+    case 16:
+      return forward_stage<16>;
+    case 18:
+      return forward_stage<18>;
+    case 20:
+      return forward_stage<20>;
+    default:
+      return forward_stage<0>;
+  }
+}
+
+Back back_for(int stride) {
+  switch (stride) {
+    case 8:
+      return back_stage<8>;
+    case 12:
+      return back_stage<12>;
+    case 16:
+      return back_stage<16>;
+    case 20:
+      return back_stage<20>;
+    case 24:
+      return back_stage<24>;
+    case 28:
+      return back_stage<28>;
+    case 32:
+      return back_stage<32>;
+    case 36:
+      return back_stage<36>;
+    case 40:
+      return back_stage<40>;
+    default:
+      return back_stage<0>;
+  }
+}
+
+/// v resized to `size`, growing its capacity by half again: meshes grow pass by pass, and fresh
+/// pages cost more than the arithmetic on them.
+template <typename T>
+T* sized(std::vector<T>& v, std::size_t size) {
+  if (v.capacity() < size) v.reserve(size + size / 2);
+  v.resize(size);
+  return v.data();
+}
+
 }  // namespace
 
 AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, int m,
@@ -95,34 +202,37 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, in
   }
   left_ = static_cast<int>(left_rows_.size());
   if (left_ > n || m_ < 2) return Outcome::not_separated;
-  const int window_rows = left_ + n;
-  pivot_rows_.resize(m_ - 1);
-  carry_multipliers_.resize(m_ - 1);
-  permutation_.resize(static_cast<std::size_t>(m_ - 1) * window_rows);
+  const int window_rows = left_ + n, stride = padded(width);
+  stride_ = stride;
+  const std::size_t stages = static_cast<std::size_t>(m_ - 1);
+  double* const pivots = sized(pivot_rows_, stages * n * stride);
+  double* const multipliers = sized(multipliers_, stages * window_rows * n);
+  int* const permutation = sized(permutation_, stages * window_rows);
+  std::fill(multipliers, multipliers + stages * window_rows * n, 0.0);
   RowMajorMatrix& W = window_;
-  const int stride = padded(width);
   W.setZero(window_rows, stride);
-  multipliers_.resize(window_rows, n);
   eliminate_ = elimination_for(stride);
+  forward_ = forward_for(n);
+  back_ = back_for(stride);
   // Carry rows: columns [y_j | p]; they start as the left boundary rows.
   Eigen::MatrixXd carry(left_, n + k);
   for (int i = 0; i < left_; ++i) {
     carry.row(i).head(n) = Ba.row(left_rows_[i]);
     carry.row(i).tail(k) = Bp.row(left_rows_[i]);
   }
-  for (int j = 0; j + 1 < m_; ++j) {
+  for (std::size_t j = 0; j < stages; ++j) {
     W.topLeftCorner(left_, n) = carry.leftCols(n);
     W.block(0, n, left_, n).setZero();
     W.topLeftCorner(left_, width).rightCols(k) = carry.rightCols(k);
     W.rightCols(stride - width).setZero();  // no stale padding, even after a NaN
-    interval_rows(j, W.bottomRows(n).leftCols(width));
-    int* const perm = permutation_.data() + static_cast<std::size_t>(j) * window_rows;
+    interval_rows(static_cast<int>(j), W.bottomRows(n).leftCols(width));
+    int* const perm = permutation + j * window_rows;
     for (int r = 0; r < window_rows; ++r) perm[r] = r;
-    if (!eliminate_(W.data(), multipliers_.data(), perm, window_rows, n, stride))
+    double* const stage_multipliers = multipliers + j * window_rows * n;
+    if (!eliminate_(W.data(), stage_multipliers, perm, window_rows, n, stride))
       return Outcome::singular;
-    pivot_rows_[j] = W.topRows(n).leftCols(width);
-    for (int r = 1; r < n; ++r) pivot_rows_[j].row(r).head(r) = multipliers_.row(r).head(r);
-    carry_multipliers_[j] = multipliers_.bottomRows(left_);
+    double* const stage_pivots = pivots + j * n * stride;
+    std::copy(W.data(), W.data() + n * stride, stage_pivots);
     carry.leftCols(n) = W.bottomRows(left_).middleCols(n, n);
     carry.rightCols(k) = W.bottomRows(left_).middleCols(2 * n, k);
   }
@@ -135,8 +245,8 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, in
   last_lu_.compute(last_);
   // An exact zero pivot can come with a finite rcond estimate (dependent left boundary rows).
   const double rcond = last_lu_.rcond();
-  const bool pivots = (last_lu_.matrixLU().diagonal().array() != 0.0).all();
-  return pivots && std::isfinite(rcond) && rcond > 1e-15 ? Outcome::factorised : Outcome::singular;
+  const bool nonzero = (last_lu_.matrixLU().diagonal().array() != 0.0).all();
+  return nonzero && std::isfinite(rcond) && rcond > 1e-15 ? Outcome::factorised : Outcome::singular;
 }
 
 void AlmostBlockDiagonalLu::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) const {
@@ -149,14 +259,12 @@ void AlmostBlockDiagonalLu::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x
   for (int i = 0; i < left_; ++i) carry[i] = rhs[bc_row + left_rows_[i]];
   // Forward: the pivot rows' right-hand sides go into x's y_j slots until back substitution.
   for (int j = 0; j + 1 < m; ++j) {
-    const RowMajorMatrix &U = pivot_rows_[j], &L = carry_multipliers_[j];
     window.head(left_) = carry;
     window.tail(n) = rhs.segment(j * n, n);
     const int* const perm = permutation_.data() + static_cast<std::size_t>(j) * window_rows;
     for (int r = 0; r < window_rows; ++r) permuted[r] = window[perm[r]];
-    // Row by row (the multipliers of a row are contiguous): x_r -= L(r, 0:r) x(0:r).
-    for (int r = 1; r < n; ++r) permuted[r] -= U.row(r).head(r).dot(permuted.head(r));
-    for (int r = 0; r < left_; ++r) permuted[n + r] -= L.row(r).dot(permuted.head(n));
+    forward_(multipliers_.data() + static_cast<std::size_t>(j) * window_rows * n, permuted.data(),
+             window_rows, n);
     x.segment(j * n, n) = permuted.head(n);
     carry = permuted.tail(left_);
   }
@@ -169,18 +277,17 @@ void AlmostBlockDiagonalLu::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x
   end = last_lu_.solve(last);
   x.segment((m - 1) * n, n) = end.head(n);
   x.tail(k) = end.tail(k);
-  // Back: u = (y_j, y_{j+1}, p) in the window's column order; pivot row r gives y_j[r] from the
-  // contiguous rest of its row, u[r+1:], one dot product per row.
-  Eigen::VectorXd& u = back_;
-  u.resize(2 * n + k);
-  u.tail(k) = x.tail(k);
+  // Back: u = (y_j, y_{j+1}, p, padding) in the window's column order, y_j solved in place (over
+  // the finite values of the stage before: zeros to start).
+  Eigen::VectorXd& u = back_rhs_;
+  u.setZero(stride_);
+  u.segment(2 * n, k) = x.tail(k);
+  Eigen::VectorXd& pivot_rhs = window;  // free again: x's y_j slot is overwritten below
   for (int j = m - 2; j >= 0; --j) {
-    const RowMajorMatrix& W = pivot_rows_[j];
     u.segment(n, n) = x.segment((j + 1) * n, n);
-    for (int r = n - 1; r >= 0; --r) {
-      const int rest = 2 * n + k - r - 1;
-      u[r] = (x[j * n + r] - W.row(r).tail(rest).dot(u.tail(rest))) / W(r, r);
-    }
+    pivot_rhs.head(n) = x.segment(j * n, n);
+    back_(pivot_rows_.data() + static_cast<std::size_t>(j) * n * stride_, u.data(),
+          pivot_rhs.data(), n, stride_);
     x.segment(j * n, n) = u.head(n);
   }
 }

@@ -41,23 +41,25 @@ class AlmostBlockDiagonalLu {
   void solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) const;
 
  private:
-  int n_ = 0, k_ = 0, m_ = 0, left_ = 0;
+  int n_ = 0, k_ = 0, m_ = 0, left_ = 0, stride_ = 0;
   std::vector<int> left_rows_, right_rows_;  // boundary rows by kind
   // Stage j eliminates y_j in a window of left_ + n rows, columns [y_j | y_{j+1} | p] (row-major:
-  // elimination works on rows). Of the eliminated window the solve needs the n pivot rows (their
-  // multipliers below the diagonal and U) and the multipliers of the left_ rows carried on; the
-  // rest of those rows moves to the next window. Only those are kept: the factors' memory is what
-  // a first solve pays for page by page.
-  RowMajorMatrix window_;       // rows padded (with zeros) for fixed-length row updates
-  RowMajorMatrix multipliers_;  // the window rows' multipliers, window rows x n
+  // elimination works on rows, each padded with zeros to stride_ doubles for fixed-length loops).
+  // Of the eliminated window the solve needs the n pivot rows (U, exact zeros left of the
+  // diagonal) and every row's multipliers; the rest of the carried rows moves to the next window.
+  // Only those are kept, in flat arrays whose capacity is kept from one factorisation to the next:
+  // the factors' memory is what a first solve pays for page by page.
+  RowMajorMatrix window_;
+  std::vector<double> pivot_rows_;   // n x stride_ per stage
+  std::vector<double> multipliers_;  // (left_ + n) x n per stage, zero right of the diagonal
+  std::vector<int> permutation_;     // left_ + n per stage: the rows' order
   bool (*eliminate_)(double*, double*, int*, int, int, int) = nullptr;
-  std::vector<RowMajorMatrix> pivot_rows_;         // n x (2n + k) per stage
-  std::vector<RowMajorMatrix> carry_multipliers_;  // left_ x n per stage
-  std::vector<int> permutation_;                   // left_ + n per stage: the rows' order
-  Eigen::MatrixXd last_;                           // final (n + k) square system in (y_{m-1}, p)
+  void (*forward_)(const double*, double*, int, int) = nullptr;
+  void (*back_)(const double*, double*, const double*, int, int) = nullptr;
+  Eigen::MatrixXd last_;  // final (n + k) square system in (y_{m-1}, p)
   Eigen::PartialPivLU<Eigen::MatrixXd> last_lu_;
   // solve()'s scratch (a Newton iteration solves several times with one factorisation).
-  mutable Eigen::VectorXd carry_, window_rhs_, permuted_, back_, last_rhs_, last_solution_;
+  mutable Eigen::VectorXd carry_, window_rhs_, permuted_, back_rhs_, last_rhs_, last_solution_;
 };
 
 }  // namespace mintime::bvp::detail
