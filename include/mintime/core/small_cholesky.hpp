@@ -20,17 +20,47 @@ class SmallCholesky {
 
   /// Factorises A = L L'; false if A is not (numerically) positive definite.
   bool compute(const MatrixX& A) {
-    using std::sqrt;
     const Eigen::Index n = A.rows();
-    L_.resize(n, n);
-    ok_ = true;
+    if (L_.rows() != n || L_.cols() != n) L_.resize(n, n);
+    switch (n) {  // the arms' usual sizes unrolled: the same operations in the same order
+      case 2:
+        return ok_ = factorise<2>(A, n);
+      case 3:
+        return ok_ = factorise<3>(A, n);
+      default:
+        return ok_ = factorise<0>(A, n);
+    }
+  }
+  bool ok() const { return ok_; }
+
+  /// Solves A x = b in place (b becomes x).
+  void solve_in_place(VectorX& b) const {
+    switch (L_.rows()) {
+      case 2:
+        return substitute<2>(b.data(), 2);
+      case 3:
+        return substitute<3>(b.data(), 3);
+      default:
+        return substitute<0>(b.data(), L_.rows());
+    }
+  }
+
+ private:
+  /// n, or N where N > 0: loops of a compile-time length unroll, without the index arithmetic
+  /// of the general loop (a cost comparable to the arithmetic at these sizes).
+  template <int N>
+  static Eigen::Index length(Eigen::Index n) {
+    return N > 0 ? N : n;
+  }
+
+  template <int N>
+  bool factorise(const MatrixX& A, Eigen::Index n_at_run_time) {
+    using std::sqrt;
+    const Eigen::Index n = length<N>(n_at_run_time);
     for (Eigen::Index j = 0; j < n; ++j) {
       S d = A(j, j);
       for (Eigen::Index k = 0; k < j; ++k) d -= L_(j, k) * L_(j, k);
-      if (!(value_of(d) > 0.0)) {
-        ok_ = false;
-        return false;
-      }
+      if (!(value_of(d) > 0.0)) return false;
       L_(j, j) = sqrt(d);
       for (Eigen::Index i = j + 1; i < n; ++i) {
         S s = A(i, j);
@@ -40,11 +70,10 @@ class SmallCholesky {
     }
     return true;
   }
-  bool ok() const { return ok_; }
 
-  /// Solves A x = b in place (b becomes x).
-  void solve_in_place(VectorX& b) const {
-    const Eigen::Index n = L_.rows();
+  template <int N>
+  void substitute(S* b, Eigen::Index n_at_run_time) const {
+    const Eigen::Index n = length<N>(n_at_run_time);
     for (Eigen::Index i = 0; i < n; ++i) {
       for (Eigen::Index k = 0; k < i; ++k) b[i] -= L_(i, k) * b[k];
       b[i] /= L_(i, i);
@@ -55,7 +84,6 @@ class SmallCholesky {
     }
   }
 
- private:
   static double value_of(double x) { return x; }
   template <class T>
   static double value_of(const T& x) {

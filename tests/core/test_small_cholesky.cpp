@@ -1,0 +1,42 @@
+// The small Cholesky factorisation (unrolled for n = 2, 3, looped otherwise) against Eigen's LLT.
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <random>
+
+#include "mintime/core/small_cholesky.hpp"
+
+namespace mintime {
+namespace {
+
+TEST(SmallCholesky, SolvesLikeEigensLltForEverySize) {
+  const unsigned seed = 20261220;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> normal;
+  for (int n = 1; n <= 6; ++n) {
+    const Eigen::MatrixXd G = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return normal(rng); });
+    const Eigen::MatrixXd A = G * G.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
+    const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(n, [&] { return normal(rng); });
+    SmallCholesky<double> factor;
+    ASSERT_TRUE(factor.compute(A)) << "n " << n;
+    EXPECT_TRUE(factor.ok());
+    Eigen::VectorXd x = b;
+    factor.solve_in_place(x);
+    const Eigen::VectorXd reference = A.llt().solve(b);
+    EXPECT_LT((x - reference).norm(), 1e-12 * (1.0 + reference.norm())) << "n " << n;
+  }
+}
+
+TEST(SmallCholesky, RefusesMatricesThatAreNotPositiveDefinite) {
+  for (int n = 1; n <= 5; ++n) {
+    Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n);
+    A(n - 1, n - 1) = -1.0;  // the last pivot fails, after the others succeeded
+    SmallCholesky<double> factor;
+    EXPECT_FALSE(factor.compute(A)) << "n " << n;
+    EXPECT_FALSE(factor.ok());
+    EXPECT_TRUE(factor.compute(Eigen::MatrixXd::Identity(n, n)));  // and recovers
+  }
+}
+
+}  // namespace
+}  // namespace mintime
