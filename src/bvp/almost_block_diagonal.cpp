@@ -94,31 +94,35 @@ inline double dot(const double* __restrict a, const double* __restrict b, int le
   return sum;
 }
 
-/// Forward substitution through one stage: v (the rows' values, in pivot order) minus the
-/// multipliers times the pivot rows' values, row after row. Whole rows of n: the multipliers are
-/// zero from the diagonal on, and the values not yet substituted are finite.
+/// Forward substitution through one stage: v = the window's values in pivot order. The pivot
+/// rows' multipliers are packed left of U's diagonal, so y (their result, zero on entry) is
+/// solved row after row with whole rows of n: each row's U part meets entries of y still zero.
+/// Then the carried rows' values, v[n..rows), lose their multipliers (n each) times y.
 template <int N>
-MINTIME_VECTOR_CLONES void forward_stage(const double* __restrict multipliers, double* __restrict v,
-                                         int rows, int n_at_run_time) {
+MINTIME_VECTOR_CLONES void forward_stage(const double* __restrict pivots, long stride,
+                                         const double* __restrict carried, double* __restrict v,
+                                         double* __restrict y, int rows, int n_at_run_time) {
   const int n = Length<N>::of(n_at_run_time);
-  for (int r = 1; r < rows; ++r) v[r] -= dot(multipliers + r * n, v, n);
+  for (int r = 0; r < n; ++r) y[r] = 0.0;
+  for (int r = 0; r < n; ++r) y[r] = v[r] - dot(pivots + r * stride, y, n);
+  for (int r = n; r < rows; ++r) v[r] -= dot(carried + (r - n) * n, y, n);
 }
 
-/// Back substitution through one stage: u = (y_j, y_{j+1}, p, padding), y_j solved from the last
-/// pivot row up into entries that hold finite values of the stage before. Whole rows of
-/// `stride`: U is exactly zero left of its diagonal, and u[r] is zeroed before its own row.
+/// Back substitution through one stage: u = (y_j, y_{j+1}, p, padding), y_j (zero on entry)
+/// solved from the last pivot row up. Whole rows of `stride`: left of U's diagonal the packed
+/// multipliers meet entries of y_j still zero.
 template <int Stride>
 MINTIME_VECTOR_CLONES void back_stage(const double* __restrict pivots, double* __restrict u,
                                       const double* __restrict rhs, int n, int stride_at_run_time) {
   const int stride = Length<Stride>::of(stride_at_run_time);
+  for (int r = 0; r < n; ++r) u[r] = 0.0;
   for (int r = n - 1; r >= 0; --r) {
     const double* __restrict const row = pivots + r * stride;
-    u[r] = 0.0;
     u[r] = (rhs[r] - dot(row, u, stride)) / row[r];
   }
 }
 
-using Forward = void (*)(const double*, double*, int, int);
+using Forward = void (*)(const double*, long, const double*, double*, double*, int, int);
 using Back = void (*)(const double*, double*, const double*, int, int);
 
 Forward forward_for(int n) {
@@ -173,16 +177,63 @@ Back back_for(int stride) {
   }
 }
 
-/// v resized to `size`, growing its capacity by half again: meshes grow pass by pass, and fresh
-/// pages cost more than the arithmetic on them.
-template <typename T>
-T* sized(std::vector<T>& v, std::size_t size) {
-  if (v.capacity() < size) v.reserve(size + size / 2);
-  v.resize(size);
-  return v.data();
-}
+}  // namespace
+
+namespace {
+
+/// Chunks given back by StageBlocks, by size, for the next factorisation on this thread; at most
+/// kPoolDoubles in all (a few meshes of a few thousand nodes), the rest freed.
+struct ChunkPool {
+  static constexpr std::size_t kPoolDoubles = std::size_t{1} << 23;  // 64 MiB
+  std::vector<std::pair<std::size_t, std::unique_ptr<double[]>>> chunks;
+  std::size_t doubles = 0;
+};
+thread_local ChunkPool chunk_pool;
 
 }  // namespace
+
+void StageBlocks::release() {
+  for (auto& chunk : chunks_) {
+    const std::size_t size = kPerChunk * block_;
+    if (chunk_pool.doubles + size > ChunkPool::kPoolDoubles) break;
+    chunk_pool.chunks.emplace_back(size, std::move(chunk));
+    chunk_pool.doubles += size;
+  }
+  chunks_.clear();
+}
+
+StageBlocks& StageBlocks::operator=(StageBlocks&& other) noexcept {
+  if (this != &other) {
+    release();
+    block_ = other.block_;
+    chunks_ = std::move(other.chunks_);
+  }
+  return *this;
+}
+
+StageBlocks::~StageBlocks() {
+  release();
+}
+
+void StageBlocks::reserve(std::size_t stages, std::size_t block) {
+  if (block != block_) {
+    release();
+    block_ = block;
+  }
+  const std::size_t chunks = (stages + kPerChunk - 1) / kPerChunk, size = kPerChunk * block;
+  while (chunks_.size() < chunks) {
+    auto& pool = chunk_pool.chunks;
+    const auto reused = std::find_if(pool.rbegin(), pool.rend(),
+                                     [size](const auto& chunk) { return chunk.first == size; });
+    if (reused == pool.rend()) {
+      chunks_.push_back(std::make_unique_for_overwrite<double[]>(size));
+      continue;
+    }
+    chunks_.push_back(std::move(reused->second));
+    chunk_pool.doubles -= size;
+    pool.erase(std::next(reused).base());
+  }
+}
 
 AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, int m,
                                                                 const Eigen::MatrixXd& Ba,
@@ -205,10 +256,11 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, in
   const int window_rows = left_ + n, stride = padded(width);
   stride_ = stride;
   const std::size_t stages = static_cast<std::size_t>(m_ - 1);
-  double* const pivots = sized(pivot_rows_, stages * n * stride);
-  double* const multipliers = sized(multipliers_, stages * window_rows * n);
-  int* const permutation = sized(permutation_, stages * window_rows);
-  std::fill(multipliers, multipliers + stages * window_rows * n, 0.0);
+  pivot_rows_.reserve(stages, static_cast<std::size_t>(n) * stride);
+  carry_multipliers_.reserve(stages, static_cast<std::size_t>(left_) * n);
+  multipliers_.resize(window_rows, n);
+  permutation_.resize(stages * window_rows);
+  int* const permutation = permutation_.data();
   RowMajorMatrix& W = window_;
   W.setZero(window_rows, stride);
   eliminate_ = elimination_for(stride);
@@ -228,11 +280,17 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, in
     interval_rows(static_cast<int>(j), W.bottomRows(n).leftCols(width));
     int* const perm = permutation + j * window_rows;
     for (int r = 0; r < window_rows; ++r) perm[r] = r;
-    double* const stage_multipliers = multipliers + j * window_rows * n;
-    if (!eliminate_(W.data(), stage_multipliers, perm, window_rows, n, stride))
+    if (!eliminate_(W.data(), multipliers_.data(), perm, window_rows, n, stride))
       return Outcome::singular;
-    double* const stage_pivots = pivots + j * n * stride;
+    // The pivot rows with their multipliers packed left of the diagonal (where U is zero), and
+    // the carried rows' multipliers.
+    double* const stage_pivots = pivot_rows_[j];
     std::copy(W.data(), W.data() + n * stride, stage_pivots);
+    for (int r = 1; r < n; ++r)
+      std::copy(multipliers_.data() + r * n, multipliers_.data() + r * n + r,
+                stage_pivots + r * stride);
+    std::copy(multipliers_.data() + n * n, multipliers_.data() + window_rows * n,
+              carry_multipliers_[j]);
     carry.leftCols(n) = W.bottomRows(left_).middleCols(n, n);
     carry.rightCols(k) = W.bottomRows(left_).middleCols(2 * n, k);
   }
@@ -263,9 +321,8 @@ void AlmostBlockDiagonalLu::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x
     window.tail(n) = rhs.segment(j * n, n);
     const int* const perm = permutation_.data() + static_cast<std::size_t>(j) * window_rows;
     for (int r = 0; r < window_rows; ++r) permuted[r] = window[perm[r]];
-    forward_(multipliers_.data() + static_cast<std::size_t>(j) * window_rows * n, permuted.data(),
+    forward_(pivot_rows_[j], stride_, carry_multipliers_[j], permuted.data(), x.data() + j * n,
              window_rows, n);
-    x.segment(j * n, n) = permuted.head(n);
     carry = permuted.tail(left_);
   }
   Eigen::VectorXd& last = last_rhs_;
@@ -286,8 +343,7 @@ void AlmostBlockDiagonalLu::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x
   for (int j = m - 2; j >= 0; --j) {
     u.segment(n, n) = x.segment((j + 1) * n, n);
     pivot_rhs.head(n) = x.segment(j * n, n);
-    back_(pivot_rows_.data() + static_cast<std::size_t>(j) * n * stride_, u.data(),
-          pivot_rhs.data(), n, stride_);
+    back_(pivot_rows_[j], u.data(), pivot_rhs.data(), n, stride_);
     x.segment(j * n, n) = u.head(n);
   }
 }

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace mintime::bvp::detail {
@@ -24,6 +25,34 @@ using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eig
 /// y_j, y_{j+1} and p), into `rows`. Called for j = 0, 1, ..., m - 2 in that order, so that a
 /// caller can keep only the Jacobians of two neighbouring nodes.
 using IntervalRows = std::function<void(int j, Eigen::Ref<RowMajorMatrix> rows)>;
+
+/// Equal blocks of doubles, one per stage, in chunks of 16 stages: a finer mesh adds chunks
+/// without moving (or touching again) the stages already stored. Released chunks go to a
+/// per-thread pool that the next factorisation takes them from: a continuation runs one solve
+/// after another, and pages already faulted in cost nothing, while fresh ones cost more than the
+/// arithmetic done on them.
+class StageBlocks {
+ public:
+  StageBlocks() = default;
+  StageBlocks(StageBlocks&&) noexcept = default;
+  StageBlocks& operator=(StageBlocks&& other) noexcept;
+  ~StageBlocks();
+
+  /// Room for `stages` blocks of `block` doubles (the contents are left undefined).
+  void reserve(std::size_t stages, std::size_t block);
+  double* operator[](std::size_t stage) {
+    return chunks_[stage / kPerChunk].get() + stage % kPerChunk * block_;
+  }
+  const double* operator[](std::size_t stage) const {
+    return chunks_[stage / kPerChunk].get() + stage % kPerChunk * block_;
+  }
+
+ private:
+  void release();
+  static constexpr std::size_t kPerChunk = 16;
+  std::size_t block_ = 0;
+  std::vector<std::unique_ptr<double[]>> chunks_;
+};
 
 class AlmostBlockDiagonalLu {
  public:
@@ -45,16 +74,17 @@ class AlmostBlockDiagonalLu {
   std::vector<int> left_rows_, right_rows_;  // boundary rows by kind
   // Stage j eliminates y_j in a window of left_ + n rows, columns [y_j | y_{j+1} | p] (row-major:
   // elimination works on rows, each padded with zeros to stride_ doubles for fixed-length loops).
-  // Of the eliminated window the solve needs the n pivot rows (U, exact zeros left of the
-  // diagonal) and every row's multipliers; the rest of the carried rows moves to the next window.
-  // Only those are kept, in flat arrays whose capacity is kept from one factorisation to the next:
-  // the factors' memory is what a first solve pays for page by page.
+  // Of the eliminated window the solve needs the n pivot rows (U, and their multipliers packed
+  // left of its diagonal) and the carried rows' multipliers; the rest of the carried rows moves
+  // to the next window. Only those are kept: the factors' memory is what a first solve pays for
+  // page by page.
   RowMajorMatrix window_;
-  std::vector<double> pivot_rows_;   // n x stride_ per stage
-  std::vector<double> multipliers_;  // (left_ + n) x n per stage, zero right of the diagonal
-  std::vector<int> permutation_;     // left_ + n per stage: the rows' order
+  RowMajorMatrix multipliers_;     // the window's, (left_ + n) x n, during its elimination
+  StageBlocks pivot_rows_;         // n x stride_ per stage
+  StageBlocks carry_multipliers_;  // left_ x n per stage
+  std::vector<int> permutation_;   // left_ + n per stage: the rows' order
   bool (*eliminate_)(double*, double*, int*, int, int, int) = nullptr;
-  void (*forward_)(const double*, double*, int, int) = nullptr;
+  void (*forward_)(const double*, long, const double*, double*, double*, int, int) = nullptr;
   void (*back_)(const double*, double*, const double*, int, int) = nullptr;
   Eigen::MatrixXd last_;  // final (n + k) square system in (y_{m-1}, p)
   Eigen::PartialPivLU<Eigen::MatrixXd> last_lu_;

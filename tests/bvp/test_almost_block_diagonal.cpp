@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "bvp/almost_block_diagonal.hpp"
@@ -49,57 +50,103 @@ Eigen::MatrixXd dense(const CollocationBlocks& b) {
   return J;
 }
 
-// Collocation-like blocks (A ~ -I, B ~ I plus random parts of the size h J), separated boundary
-// rows in scrambled order, with a parameter; random right-hand sides (seed printed). The sizes
-// cover row lengths with an unrolled elimination (padded 8 to 40) and without (4, and past 40).
-TEST(AlmostBlockDiagonalLu, EqualsADenseLuOnRandomSeparatedSystems) {
-  const unsigned seed = 20261213;
-  std::mt19937 rng(seed);
+// Collocation-like blocks (A ~ -I, B ~ I plus random parts of the size h J), `left` separated
+// left boundary rows among the others in scrambled order.
+CollocationBlocks random_system(std::mt19937& rng, int n, int k, int m, int left) {
   std::normal_distribution<double> normal;
   const auto random = [&](int r, int c) {
     return Eigen::MatrixXd::NullaryExpr(r, c, [&] { return normal(rng); });
   };
+  CollocationBlocks b;
+  b.n = n;
+  b.k = k;
+  b.m = m;
+  const double h = 0.5;  // large enough that pivoting matters
+  for (int i = 0; i + 1 < m; ++i) {
+    b.A.push_back(-Eigen::MatrixXd::Identity(n, n) + h * random(n, n));
+    b.B.push_back(Eigen::MatrixXd::Identity(n, n) + h * random(n, n));
+    b.C.push_back(random(n, k));
+  }
+  b.Ba.setZero(n + k, n);
+  b.Bb.setZero(n + k, n);
+  b.Bp.setZero(n + k, k);
+  std::vector<int> order(n + k);
+  for (int r = 0; r < n + k; ++r) order[r] = r;
+  std::shuffle(order.begin(), order.end(), rng);
+  for (int r = 0; r < n + k; ++r) {
+    const int row = order[r];
+    if (r < left) {
+      b.Ba.row(row) = random(1, n);
+    } else {
+      b.Bb.row(row) = random(1, n);
+      b.Bp.row(row) = random(1, k);
+    }
+  }
+  return b;
+}
+
+/// Factorises b with lu and checks a solve against a dense LU of the same matrix.
+void expect_solves_like_dense_lu(detail::AlmostBlockDiagonalLu& lu, const CollocationBlocks& b,
+                                 std::mt19937& rng, const std::string& label) {
+  ASSERT_EQ(factorize(lu, b), detail::AlmostBlockDiagonalLu::Outcome::factorised) << label;
+  std::normal_distribution<double> normal;
+  const int size = b.n * b.m + b.k;
+  const Eigen::MatrixXd J = dense(b);
+  const Eigen::VectorXd rhs = Eigen::VectorXd::NullaryExpr(size, [&] { return normal(rng); });
+  Eigen::VectorXd x;
+  lu.solve(rhs, x);
+  const Eigen::VectorXd reference = J.partialPivLu().solve(rhs);
+  EXPECT_LT((x - reference).norm(), 1e-9 * (1.0 + reference.norm())) << label;
+  EXPECT_LT((J * x - rhs).norm(), 1e-9 * (1.0 + rhs.norm())) << label;
+}
+
+// Random right-hand sides (seed printed). The sizes cover row lengths with an unrolled
+// elimination (padded 8 to 40) and without (4, and past 40).
+TEST(AlmostBlockDiagonalLu, EqualsADenseLuOnRandomSeparatedSystems) {
+  const unsigned seed = 20261213;
+  std::mt19937 rng(seed);
   const int large[] = {9, 12, 12, 13, 19, 23, 24};
   for (int trial = 0; trial < 27; ++trial) {
     const int n = trial < 20 ? 2 + trial % 5 : large[trial - 20];
     const int k = trial % 2, m = 3 + trial % 20, left = 1 + trial % n;
-    CollocationBlocks b;
-    b.n = n;
-    b.k = k;
-    b.m = m;
-    const double h = 0.5;  // large enough that pivoting matters
-    for (int i = 0; i + 1 < m; ++i) {
-      b.A.push_back(-Eigen::MatrixXd::Identity(n, n) + h * random(n, n));
-      b.B.push_back(Eigen::MatrixXd::Identity(n, n) + h * random(n, n));
-      b.C.push_back(random(n, k));
-    }
-    b.Ba.setZero(n + k, n);
-    b.Bb.setZero(n + k, n);
-    b.Bp.setZero(n + k, k);
-    std::vector<int> order(n + k);  // left and right rows in scrambled order
-    for (int r = 0; r < n + k; ++r) order[r] = r;
-    std::shuffle(order.begin(), order.end(), rng);
-    for (int r = 0; r < n + k; ++r) {
-      const int row = order[r];
-      if (r < left) {
-        b.Ba.row(row) = random(1, n);
-      } else {
-        b.Bb.row(row) = random(1, n);
-        b.Bp.row(row) = random(1, k);
-      }
-    }
     detail::AlmostBlockDiagonalLu lu;
-    ASSERT_EQ(factorize(lu, b), detail::AlmostBlockDiagonalLu::Outcome::factorised)
-        << "seed " << seed << " trial " << trial;
-    const Eigen::MatrixXd J = dense(b);
-    const Eigen::VectorXd rhs = random(n * m + k, 1);
-    Eigen::VectorXd x;
-    lu.solve(rhs, x);
-    const Eigen::VectorXd reference = J.partialPivLu().solve(rhs);
-    EXPECT_LT((x - reference).norm(), 1e-9 * (1.0 + reference.norm()))
-        << "seed " << seed << " trial " << trial;
-    EXPECT_LT((J * x - rhs).norm(), 1e-9 * (1.0 + rhs.norm()));
+    expect_solves_like_dense_lu(lu, random_system(rng, n, k, m, left), rng,
+                                "seed " + std::to_string(seed) + " trial " + std::to_string(trial));
   }
+}
+
+// The factors' storage grows in chunks of stages and is handed back and forth through a pool:
+// one object factorising meshes that grow and shrink, with other objects' storage released in
+// between, must solve each system like a dense LU.
+TEST(AlmostBlockDiagonalLu, OneObjectServesMeshesThatGrowAndShrink) {
+  std::mt19937 rng(20261220);
+  detail::AlmostBlockDiagonalLu lu;
+  for (int m : {5, 40, 3, 70, 17, 33}) {
+    {  // another factorisation's storage, released to the pool before the next one
+      detail::AlmostBlockDiagonalLu other;
+      expect_solves_like_dense_lu(other, random_system(rng, 6, 1, m + 3, 3), rng, "other");
+    }
+    expect_solves_like_dense_lu(lu, random_system(rng, 6, 1, m, 3), rng, "m " + std::to_string(m));
+  }
+}
+
+TEST(StageBlocks, StagesDoNotOverlapAndReleasedChunksAreReused) {
+  std::vector<const double*> chunk_starts;  // stages 0, 16, 32: one chunk each
+  {
+    detail::StageBlocks blocks;
+    blocks.reserve(40, 7);
+    for (std::size_t j = 0; j < 40; ++j)
+      for (int i = 0; i < 7; ++i) blocks[j][i] = 100.0 * j + i;
+    for (std::size_t j = 0; j < 40; ++j)
+      for (int i = 0; i < 7; ++i) ASSERT_EQ(blocks[j][i], 100.0 * j + i);
+    for (std::size_t j : {0, 16, 32}) chunk_starts.push_back(blocks[j]);
+  }
+  // Were the chunks freed, malloc would hand them to these allocations of the same size.
+  std::vector<std::unique_ptr<double[]>> unrelated;
+  for (int i = 0; i < 3; ++i) unrelated.push_back(std::make_unique<double[]>(16 * 7));
+  detail::StageBlocks again;
+  again.reserve(16, 7);  // one chunk of the same size: taken back from the pool
+  EXPECT_NE(std::find(chunk_starts.begin(), chunk_starts.end(), again[0]), chunk_starts.end());
 }
 
 TEST(AlmostBlockDiagonalLu, RefusesCoupledBoundaryRowsAndSingularMatrices) {
