@@ -94,36 +94,43 @@ inline double dot(const double* __restrict a, const double* __restrict b, int le
   return sum;
 }
 
-/// Forward substitution through one stage: v = the window's values in pivot order. The pivot
-/// rows' multipliers are packed left of U's diagonal, so y (their result, zero on entry) is
-/// solved row after row with whole rows of n: each row's U part meets entries of y still zero.
-/// Then the carried rows' values, v[n..rows), lose their multipliers (n each) times y.
+/// Forward substitution through one stage: v = the window's values in pivot order. Column by
+/// column over the pivot rows' multipliers (packed left of U's diagonal): each y_c, once known,
+/// updates the rows below it, so the chain from one row to the next is a single multiply and
+/// subtract (a dot product per row would put its whole reduction on that chain). Then the
+/// carried rows' values, v[n..rows), lose their multipliers (n each) times y, independently.
 template <int N>
 MINTIME_VECTOR_CLONES void forward_stage(const double* __restrict pivots, long stride,
                                          const double* __restrict carried, double* __restrict v,
                                          double* __restrict y, int rows, int n_at_run_time) {
   const int n = Length<N>::of(n_at_run_time);
-  for (int r = 0; r < n; ++r) y[r] = 0.0;
-  for (int r = 0; r < n; ++r) y[r] = v[r] - dot(pivots + r * stride, y, n);
+  for (int c = 0; c < n; ++c) {
+    const double yc = v[c];
+    y[c] = yc;
+    for (int r = c + 1; r < n; ++r) v[r] -= pivots[r * stride + c] * yc;
+  }
   for (int r = n; r < rows; ++r) v[r] -= dot(carried + (r - n) * n, y, n);
 }
 
-/// Back substitution through one stage: u = (y_j, y_{j+1}, p, padding), y_j (zero on entry)
-/// solved from the last pivot row up. Whole rows of `stride`: left of U's diagonal the packed
-/// multipliers meet entries of y_j still zero.
-template <int Stride>
-MINTIME_VECTOR_CLONES void back_stage(const double* __restrict pivots, double* __restrict u,
-                                      const double* __restrict rhs, int n, int stride_at_run_time) {
-  const int stride = Length<Stride>::of(stride_at_run_time);
-  for (int r = 0; r < n; ++r) u[r] = 0.0;
-  for (int r = n - 1; r >= 0; --r) {
-    const double* __restrict const row = pivots + r * stride;
-    u[r] = (rhs[r] - dot(row, u, stride)) / row[r];
+/// Back substitution through one stage: u = (y_j, y_{j+1}, p, padding), y_j solved. First every
+/// pivot row's rhs minus its part in (y_{j+1}, p), independent dot products; then column by
+/// column from the last pivot row up, each solved y_j[r] updating the rows above it.
+template <int N>
+MINTIME_VECTOR_CLONES void back_stage(const double* __restrict pivots, long stride,
+                                      double* __restrict u, const double* __restrict rhs,
+                                      int n_at_run_time) {
+  const int n = Length<N>::of(n_at_run_time);
+  const int rest = static_cast<int>(stride) - n;
+  for (int r = 0; r < n; ++r) u[r] = rhs[r] - dot(pivots + r * stride + n, u + n, rest);
+  for (int c = n - 1; c >= 0; --c) {
+    const double uc = u[c] / pivots[c * stride + c];
+    u[c] = uc;
+    for (int r = 0; r < c; ++r) u[r] -= pivots[r * stride + c] * uc;
   }
 }
 
 using Forward = void (*)(const double*, long, const double*, double*, double*, int, int);
-using Back = void (*)(const double*, double*, const double*, int, int);
+using Back = void (*)(const double*, long, double*, const double*, int);
 
 Forward forward_for(int n) {
   switch (n) {
@@ -152,26 +159,28 @@ Forward forward_for(int n) {
   }
 }
 
-Back back_for(int stride) {
-  switch (stride) {
+Back back_for(int n) {
+  switch (n) {
+    case 2:
+      return back_stage<2>;
+    case 4:
+      return back_stage<4>;
+    case 6:
+      return back_stage<6>;
     case 8:
       return back_stage<8>;
+    case 10:
+      return back_stage<10>;
     case 12:
       return back_stage<12>;
+    case 14:
+      return back_stage<14>;
     case 16:
       return back_stage<16>;
+    case 18:
+      return back_stage<18>;
     case 20:
       return back_stage<20>;
-    case 24:
-      return back_stage<24>;
-    case 28:
-      return back_stage<28>;
-    case 32:
-      return back_stage<32>;
-    case 36:
-      return back_stage<36>;
-    case 40:
-      return back_stage<40>;
     default:
       return back_stage<0>;
   }
@@ -265,7 +274,7 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, in
   W.setZero(window_rows, stride);
   eliminate_ = elimination_for(stride);
   forward_ = forward_for(n);
-  back_ = back_for(stride);
+  back_ = back_for(n);
   // Carry rows: columns [y_j | p]; they start as the left boundary rows.
   Eigen::MatrixXd carry(left_, n + k);
   for (int i = 0; i < left_; ++i) {
@@ -343,7 +352,7 @@ void AlmostBlockDiagonalLu::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x
   for (int j = m - 2; j >= 0; --j) {
     u.segment(n, n) = x.segment((j + 1) * n, n);
     pivot_rhs.head(n) = x.segment(j * n, n);
-    back_(pivot_rows_[j], u.data(), pivot_rhs.data(), n, stride_);
+    back_(pivot_rows_[j], stride_, u.data(), pivot_rhs.data(), n);
     x.segment(j * n, n) = u.head(n);
   }
 }

@@ -85,7 +85,7 @@ class AlmostBlockDiagonalLu {
   std::vector<int> permutation_;   // left_ + n per stage: the rows' order
   bool (*eliminate_)(double*, double*, int*, int, int, int) = nullptr;
   void (*forward_)(const double*, long, const double*, double*, double*, int, int) = nullptr;
-  void (*back_)(const double*, double*, const double*, int, int) = nullptr;
+  void (*back_)(const double*, long, double*, const double*, int) = nullptr;
   Eigen::MatrixXd last_;  // final (n + k) square system in (y_{m-1}, p)
   Eigen::PartialPivLU<Eigen::MatrixXd> last_lu_;
   // solve()'s scratch (a Newton iteration solves several times with one factorisation).
