@@ -46,31 +46,12 @@ MINTIME_VECTOR_CLONES bool eliminate(double* __restrict data, double* __restrict
 
 using Eliminate = bool (*)(double*, double*, int*, int, int, int);
 
-/// The instantiation for a padded width, or the run-time one.
-Eliminate elimination_for(int width) {
-  switch (width) {
-    case 8:
-      return eliminate<8>;
-    case 12:
-      return eliminate<12>;
-    case 16:
-      return eliminate<16>;
-    case 20:
-      return eliminate<20>;
-    case 24:
-      return eliminate<24>;
-    case 28:
-      return eliminate<28>;
-    case 32:
-      return eliminate<32>;
-    case 36:
-      return eliminate<36>;
-    case 40:
-      return eliminate<40>;
-    default:
-      return eliminate<0>;
+struct Eliminations {
+  template <int Width>
+  static Eliminate at() {
+    return eliminate<Width>;
   }
-}
+};
 
 /// Rows padded to a multiple of four doubles (zeros that stay zero): one vector length of the
 /// widest common registers, and an instantiated width for every state dimension up to 19.
@@ -132,59 +113,19 @@ MINTIME_VECTOR_CLONES void back_stage(const double* __restrict pivots, long stri
 using Forward = void (*)(const double*, long, const double*, double*, double*, int, int);
 using Back = void (*)(const double*, long, double*, const double*, int);
 
-Forward forward_for(int n) {
-  switch (n) {
-    case 2:
-      return forward_stage<2>;
-    case 4:
-      return forward_stage<4>;
-    case 6:
-      return forward_stage<6>;
-    case 8:
-      return forward_stage<8>;
-    case 10:
-      return forward_stage<10>;
-    case 12:
-      return forward_stage<12>;
-    case 14:
-      return forward_stage<14>;
-    case 16:
-      return forward_stage<16>;
-    case 18:
-      return forward_stage<18>;
-    case 20:
-      return forward_stage<20>;
-    default:
-      return forward_stage<0>;
+struct ForwardStages {
+  template <int N>
+  static Forward at() {
+    return forward_stage<N>;
   }
-}
+};
 
-Back back_for(int n) {
-  switch (n) {
-    case 2:
-      return back_stage<2>;
-    case 4:
-      return back_stage<4>;
-    case 6:
-      return back_stage<6>;
-    case 8:
-      return back_stage<8>;
-    case 10:
-      return back_stage<10>;
-    case 12:
-      return back_stage<12>;
-    case 14:
-      return back_stage<14>;
-    case 16:
-      return back_stage<16>;
-    case 18:
-      return back_stage<18>;
-    case 20:
-      return back_stage<20>;
-    default:
-      return back_stage<0>;
+struct BackStages {
+  template <int N>
+  static Back at() {
+    return back_stage<N>;
   }
-}
+};
 
 }  // namespace
 
@@ -272,9 +213,9 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, in
   int* const permutation = permutation_.data();
   RowMajorMatrix& W = window_;
   W.setZero(window_rows, stride);
-  eliminate_ = elimination_for(stride);
-  forward_ = forward_for(n);
-  back_ = back_for(n);
+  eliminate_ = instantiation_for<Eliminations>(stride, RowLengths{});
+  forward_ = instantiation_for<ForwardStages>(n, StateDimensions{});
+  back_ = instantiation_for<BackStages>(n, StateDimensions{});
   // Carry rows: columns [y_j | p]; they start as the left boundary rows.
   Eigen::MatrixXd carry(left_, n + k);
   for (int i = 0; i < left_; ++i) {

@@ -7,6 +7,8 @@
 // function multi-versioning): the binary still runs on any x86-64, and AVX2 without FMA rounds
 // exactly as SSE2 does, so results do not depend on the machine.
 
+#include <utility>
+
 namespace mintime::bvp::detail {
 
 /// Fixed > 0: that length whatever the run-time value; Fixed = 0: the run-time value.
@@ -18,6 +20,19 @@ template <>
 struct Length<0> {
   static int of(int length) { return length; }
 };
+
+/// The state dimensions and padded row lengths the kernels are instantiated for.
+using StateDimensions = std::integer_sequence<int, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20>;
+using RowLengths = std::integer_sequence<int, 8, 12, 16, 20, 24, 28, 32, 36, 40>;
+
+/// Family::at<L>() for the L of Lengths equal to `length`, else Family::at<0>() (the run-time
+/// sized instantiation).
+template <class Family, int... Lengths>
+auto instantiation_for(int length, std::integer_sequence<int, Lengths...>) {
+  auto kernel = Family::template at<0>();
+  ((length == Lengths ? (kernel = Family::template at<Lengths>(), true) : false) || ...);
+  return kernel;
+}
 
 }  // namespace mintime::bvp::detail
 

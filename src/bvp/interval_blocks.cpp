@@ -44,33 +44,17 @@ MINTIME_VECTOR_CLONES void interval_blocks(int n_at_run_time, double h, const do
   }
 }
 
+struct IntervalKernels {
+  template <int N>
+  static IntervalBlocks at() {
+    return interval_blocks<N>;
+  }
+};
+
 }  // namespace
 
 IntervalBlocks interval_blocks_for(int n) {
-  switch (n) {
-    case 2:
-      return interval_blocks<2>;
-    case 4:
-      return interval_blocks<4>;
-    case 6:
-      return interval_blocks<6>;
-    case 8:
-      return interval_blocks<8>;
-    case 10:
-      return interval_blocks<10>;
-    case 12:
-      return interval_blocks<12>;
-    case 14:
-      return interval_blocks<14>;
-    case 16:
-      return interval_blocks<16>;
-    case 18:
-      return interval_blocks<18>;
-    case 20:
-      return interval_blocks<20>;
-    default:
-      return interval_blocks<0>;
-  }
+  return instantiation_for<IntervalKernels>(n, StateDimensions{});
 }
 
 }  // namespace mintime::bvp::detail
