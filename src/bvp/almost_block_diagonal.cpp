@@ -23,8 +23,14 @@ MINTIME_VECTOR_CLONES bool eliminate(double* __restrict data, double* __restrict
   const int width = Length<Width>::of(width_at_run_time);
   for (int c = 0; c < n; ++c) {
     int pivot = c;
-    for (int r = c + 1; r < rows; ++r)
-      if (std::abs(data[r * width + c]) > std::abs(data[pivot * width + c])) pivot = r;
+    double largest = std::abs(data[c * width + c]);
+    for (int r = c + 1; r < rows; ++r) {
+      const double size = std::abs(data[r * width + c]);
+      if (size > largest) {
+        largest = size;
+        pivot = r;
+      }
+    }
     double* const pivot_row = data + c * width;
     if (pivot != c) {
       std::swap_ranges(pivot_row, pivot_row + width, data + pivot * width);
