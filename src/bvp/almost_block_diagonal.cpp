@@ -133,16 +133,16 @@ struct BackStages {
   }
 };
 
-}  // namespace
-
-namespace {
-
 /// Chunks given back by StageBlocks, by size, for the next factorisation on this thread; at most
 /// kPoolDoubles in all (a few meshes of a few thousand nodes), the rest freed.
+/// (A factorisation destroyed after the pool, at thread exit, frees its chunks instead.)
+thread_local bool chunk_pool_alive = false;
 struct ChunkPool {
   static constexpr std::size_t kPoolDoubles = std::size_t{1} << 23;  // 64 MiB
   std::vector<std::pair<std::size_t, std::unique_ptr<double[]>>> chunks;
   std::size_t doubles = 0;
+  ChunkPool() { chunk_pool_alive = true; }
+  ~ChunkPool() { chunk_pool_alive = false; }
 };
 thread_local ChunkPool chunk_pool;
 
@@ -150,6 +150,7 @@ thread_local ChunkPool chunk_pool;
 
 void StageBlocks::release() {
   for (auto& chunk : chunks_) {
+    if (!chunk_pool_alive) break;
     const std::size_t size = kPerChunk * block_;
     if (chunk_pool.doubles + size > ChunkPool::kPoolDoubles) break;
     chunk_pool.chunks.emplace_back(size, std::move(chunk));
