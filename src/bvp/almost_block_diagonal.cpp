@@ -291,16 +291,14 @@ void AlmostBlockDiagonalLu::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x
   end = last_lu_.solve(last);
   x.segment((m - 1) * n, n) = end.head(n);
   x.tail(k) = end.tail(k);
-  // Back: u = (y_j, y_{j+1}, p, padding) in the window's column order, y_j solved in place (over
-  // the finite values of the stage before: zeros to start).
+  // Back: u = (y_j, y_{j+1}, p, padding) in the window's column order; y_j from the pivot rows'
+  // right-hand sides, which the forward pass left in x's y_j slot.
   Eigen::VectorXd& u = back_rhs_;
   u.setZero(stride_);
   u.segment(2 * n, k) = x.tail(k);
-  Eigen::VectorXd& pivot_rhs = window;  // free again: x's y_j slot is overwritten below
   for (int j = m - 2; j >= 0; --j) {
     u.segment(n, n) = x.segment((j + 1) * n, n);
-    pivot_rhs.head(n) = x.segment(j * n, n);
-    back_(pivot_rows_[j], stride_, u.data(), pivot_rhs.data(), n);
+    back_(pivot_rows_[j], stride_, u.data(), x.data() + j * n, n);
     x.segment(j * n, n) = u.head(n);
   }
 }
