@@ -20,7 +20,7 @@ namespace {
 template <int Width>
 MINTIME_VECTOR_CLONES bool eliminate(double* __restrict data, double* __restrict multipliers,
                                      int* perm, int rows, int n, int width_at_run_time) {
-  const int width = Length<Width>::of(width_at_run_time);
+  const int width = FixedLength<Width>::of(width_at_run_time);
   for (int c = 0; c < n; ++c) {
     int pivot = c;
     double largest = std::abs(data[c * width + c]);
@@ -90,7 +90,7 @@ template <int N>
 MINTIME_VECTOR_CLONES void forward_stage(const double* __restrict pivots, long stride,
                                          const double* __restrict carried, double* __restrict v,
                                          double* __restrict y, int rows, int n_at_run_time) {
-  const int n = Length<N>::of(n_at_run_time);
+  const int n = FixedLength<N>::of(n_at_run_time);
   for (int c = 0; c < n; ++c) {
     const double yc = v[c];
     y[c] = yc;
@@ -106,7 +106,7 @@ template <int N>
 MINTIME_VECTOR_CLONES void back_stage(const double* __restrict pivots, long stride,
                                       double* __restrict u, const double* __restrict rhs,
                                       int n_at_run_time) {
-  const int n = Length<N>::of(n_at_run_time);
+  const int n = FixedLength<N>::of(n_at_run_time);
   const int rest = static_cast<int>(stride) - n;
   for (int r = 0; r < n; ++r) u[r] = rhs[r] - dot(pivots + r * stride + n, u + n, rest);
   for (int c = n - 1; c >= 0; --c) {

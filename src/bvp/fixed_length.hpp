@@ -1,25 +1,16 @@
 #pragma once
 
-// Compile-time lengths for the collocation's small dense kernels. Loops over a length known to
-// the compiler unroll into straight vector code (and keep short rows in registers); the same
-// kernel source, instantiated for the common sizes, serves every other size at run time.
+// The sizes the collocation's small dense kernels are instantiated for (FixedLength: loops that
+// unroll into straight vector code and keep short rows in registers), and the pick among them.
 // MINTIME_VECTOR_CLONES gives a kernel an AVX2 clone chosen when the program loads (GCC's
 // function multi-versioning): the binary still runs on any x86-64, and AVX2 without FMA rounds
 // exactly as SSE2 does, so results do not depend on the machine.
 
 #include <utility>
 
-namespace mintime::bvp::detail {
+#include "mintime/core/fixed_length.hpp"
 
-/// Fixed > 0: that length whatever the run-time value; Fixed = 0: the run-time value.
-template <int Fixed>
-struct Length {
-  static constexpr int of(int) { return Fixed; }
-};
-template <>
-struct Length<0> {
-  static int of(int length) { return length; }
-};
+namespace mintime::bvp::detail {
 
 /// The state dimensions and padded row lengths the kernels are instantiated for.
 using StateDimensions = std::integer_sequence<int, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20>;

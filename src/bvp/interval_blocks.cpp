@@ -16,7 +16,7 @@ template <int N>
 MINTIME_VECTOR_CLONES void interval_blocks(int n_at_run_time, double h, const double* __restrict jm,
                                            const double* __restrict nodes, double* __restrict rows,
                                            long stride) {
-  const int n = Length<N>::of(n_at_run_time);
+  const int n = FixedLength<N>::of(n_at_run_time);
   const int width = 2 * n;
   const double h2 = h * h / 12.0, sixth = h / 6.0, third = h / 3.0;
   for (int r = 0; r < n; ++r) {

@@ -3,6 +3,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "mintime/core/fixed_length.hpp"
+
 namespace mintime {
 
 /// Cholesky factorisation and solve for small dense SPD matrices, generic in the scalar.
@@ -46,17 +48,10 @@ class SmallCholesky {
   }
 
  private:
-  /// n, or N where N > 0: loops of a compile-time length unroll, without the index arithmetic
-  /// of the general loop (a cost comparable to the arithmetic at these sizes).
-  template <int N>
-  static Eigen::Index length(Eigen::Index n) {
-    return N > 0 ? N : n;
-  }
-
   template <int N>
   bool factorise(const MatrixX& A, Eigen::Index n_at_run_time) {
     using std::sqrt;
-    const Eigen::Index n = length<N>(n_at_run_time);
+    const Eigen::Index n = FixedLength<N>::of(static_cast<int>(n_at_run_time));
     for (Eigen::Index j = 0; j < n; ++j) {
       S d = A(j, j);
       for (Eigen::Index k = 0; k < j; ++k) d -= L_(j, k) * L_(j, k);
@@ -73,7 +68,7 @@ class SmallCholesky {
 
   template <int N>
   void substitute(S* b, Eigen::Index n_at_run_time) const {
-    const Eigen::Index n = length<N>(n_at_run_time);
+    const Eigen::Index n = FixedLength<N>::of(static_cast<int>(n_at_run_time));
     for (Eigen::Index i = 0; i < n; ++i) {
       for (Eigen::Index k = 0; k < i; ++k) b[i] -= L_(i, k) * b[k];
       b[i] /= L_(i, i);
