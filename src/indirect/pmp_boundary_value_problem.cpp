@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "mintime/core/error.hpp"
+#include "pmp_jacobian.hpp"
 #include "pmp_point.hpp"
 
 namespace mintime::indirect {
@@ -34,70 +35,13 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
     dy.head(nx) = T * point->f;
     dy.tail(nx) = -T * point->adjoint;
   };
-  P.rhs_jacobian = [point, nx, nu, final_time, free_time](
+  P.rhs_jacobian = [point, nx, final_time, free_time](
                        double, bvp::ConstVectorRef y, bvp::ConstVectorRef p,
                        Eigen::Ref<Eigen::MatrixXd> J, Eigen::Ref<Eigen::MatrixXd> Jp) {
     point->x = y.head(nx);
     point->lam = y.tail(nx);
     point->evaluate(point->x, point->lam, true);
-    // With u = u*(sigma), sigma = fu' lam and du/dsigma = D diagonal:
-    //   d(T f)/dx = T (fx + fu D Hux),      d(T f)/dlam = T fu D fu',
-    //   d(-T fx' lam)/dx = -T (Hxx + Hxu D Hux),  d(-T fx' lam)/dlam = -T (fx' + Hxu D fu')
-    // (H the Hessian of lam' f over (x, u), Hxu = Hux'). Column by column: each of the four
-    // blocks' column c sums nu contiguous columns of fu and Hxu, over raw column pointers (Eigen's
-    // run-time-sized expressions cost more in set-up than in arithmetic at these sizes).
-    const Eigen::MatrixXd &H = point->H, &fx = point->fx, &fu = point->fu;
-    const Eigen::VectorXd& D = point->law.du_dsigma;
-    const double T = final_time(p);
-    for (int c = 0; c < nx; ++c) {
-      double* __restrict xx = &J(0, c);
-      double* __restrict lx = &J(nx, c);
-      double* __restrict xl = &J(0, nx + c);
-      double* __restrict ll = &J(nx, nx + c);
-      // The sums over the controls start at the first one that moves (D_j != 0): a saturated
-      // control adds only zeros, and at small eps most of them are saturated most of the time.
-      bool started = false;
-      for (int j = 0; j < nu; ++j) {
-        if (D[j] == 0.0) continue;
-        const double a = D[j] * H(nx + j, c);  // du_j/dx_c = (D Hux)(j, c)
-        const double b = D[j] * fu(c, j);      // du_j/dlam_c = (D fu')(j, c)
-        const double* __restrict fu_j = &fu(0, j);
-        const double* __restrict Hxu_j = &H(0, nx + j);
-        if (started) {
-          for (int r = 0; r < nx; ++r) {
-            xx[r] += fu_j[r] * a;
-            xl[r] += fu_j[r] * b;
-            lx[r] += Hxu_j[r] * a;
-            ll[r] += Hxu_j[r] * b;
-          }
-        } else {
-          for (int r = 0; r < nx; ++r) {
-            xx[r] = fu_j[r] * a;
-            xl[r] = fu_j[r] * b;
-            lx[r] = Hxu_j[r] * a;
-            ll[r] = Hxu_j[r] * b;
-          }
-          started = true;
-        }
-      }
-      const double* __restrict fx_c = &fx(0, c);
-      const double* __restrict Hxx_c = &H(0, c);
-      if (started) {
-        for (int r = 0; r < nx; ++r) {
-          xx[r] = T * (fx_c[r] + xx[r]);
-          xl[r] = T * xl[r];
-          lx[r] = T * (-Hxx_c[r] - lx[r]);
-          ll[r] = T * (-fx(c, r) - ll[r]);
-        }
-      } else {
-        for (int r = 0; r < nx; ++r) {
-          xx[r] = T * fx_c[r];
-          xl[r] = 0.0;
-          lx[r] = -T * Hxx_c[r];
-          ll[r] = -T * fx(c, r);
-        }
-      }
-    }
+    detail::pmp_jacobian(final_time(p), point->fx, point->fu, point->H, point->law.du_dsigma, J);
     if (free_time) {
       Jp.col(0).head(nx) = point->f;
       Jp.col(0).tail(nx) = -point->adjoint;
