@@ -9,6 +9,50 @@
 #include "planar_two_link.hpp"
 
 namespace mintime::models {
+namespace {
+
+/// hessian = -P' W P with P = dw/dz = [E; A], E = [I 0] picking m out of z (nm of the nz
+/// variables). R_nl is linear in a, so W's a-a block is zero and P' W P = E' W_mm E + E' W_ma A +
+/// (E' W_ma A)'; W is symmetric up to rounding, its two (m, a) blocks are averaged (in W). Sizes
+/// fixed at compile time where NM > 0 (planar two-link arms: Eigen's fixed-size code, without the
+/// run-time-sized expressions' set-up, which costs more than their arithmetic at these sizes),
+/// the same operations in the same order at every size.
+template <int NM, int N, int NZ>
+void lagrangian_hessian(Eigen::MatrixXd& W_storage, const Eigen::MatrixXd& A_storage,
+                        Eigen::MatrixXd& WA_storage, Eigen::MatrixXd& hessian_storage, int nm,
+                        int n, int nz) {
+  constexpr int kW = NM > 0 ? NM + N : Eigen::Dynamic;
+  constexpr int kM = NM > 0 ? NM : Eigen::Dynamic, kN = NM > 0 ? N : Eigen::Dynamic;
+  constexpr int kZ = NM > 0 ? NZ : Eigen::Dynamic;
+  Eigen::Map<Eigen::Matrix<double, kW, kW>> W(W_storage.data(), nm + n, nm + n);
+  const Eigen::Map<const Eigen::Matrix<double, kN, kZ>> A(A_storage.data(), n, nz);
+  WA_storage.resize(nm, nz);
+  Eigen::Map<Eigen::Matrix<double, kM, kZ>> WA(WA_storage.data(), nm, nz);
+  hessian_storage.resize(nz, nz);
+  Eigen::Map<Eigen::Matrix<double, kZ, kZ>> hessian(hessian_storage.data(), nz, nz);
+  W.topRightCorner(nm, n) = 0.5 * (W.topRightCorner(nm, n) + W.bottomLeftCorner(n, nm).transpose());
+  hessian.setZero();
+  hessian.topLeftCorner(nm, nm) =
+      -0.5 * (W.topLeftCorner(nm, nm) + W.topLeftCorner(nm, nm).transpose());
+  WA.noalias() = W.topRightCorner(nm, n).lazyProduct(A);
+  hessian.topRows(nm) -= WA;
+  hessian.leftCols(nm) -= WA.transpose();
+}
+
+using LagrangianHessian = void (*)(Eigen::MatrixXd&, const Eigen::MatrixXd&, Eigen::MatrixXd&,
+                                   Eigen::MatrixXd&, int, int, int);
+
+/// The kernel for (nm, n, nz) with its arguments bound; the planar two-link sizes (torque and
+/// static forms: nz = 6, current form: nz = 8) fixed, every other at run time.
+auto lagrangian_hessian_for(int nm, int n, int nz) {
+  LagrangianHessian kernel = lagrangian_hessian<0, 0, 0>;
+  if (nm == 4 && n == 2 && nz == 6) kernel = lagrangian_hessian<4, 2, 6>;
+  if (nm == 4 && n == 2 && nz == 8) kernel = lagrangian_hessian<4, 2, 8>;
+  return [kernel, nm, n, nz](Eigen::MatrixXd& W, const Eigen::MatrixXd& A, Eigen::MatrixXd& WA,
+                             Eigen::MatrixXd& hessian) { kernel(W, A, WA, hessian, nm, n, nz); };
+}
+
+}  // namespace
 
 struct ArmDerivatives::Impl {
   ArmDynamics model;
@@ -323,18 +367,7 @@ void ArmDerivatives::second_order(const Eigen::VectorXd& x, const Eigen::VectorX
     // R_nl = ID + terms linear in (dq, a); jacobians() left the tangents of ID at (q, dq, a).
     m.inverse_dynamics_hessian_at_tangent();
   }
-  // hessian = -P' W P with P = dw/dz = [E; A], E = [I 0] picking m out of z. R_nl is linear in a,
-  // so W's a-a block is zero and P' W P = E' W_mm E + E' W_ma A + (E' W_ma A)'; W is symmetric
-  // up to rounding, its two (m, a) blocks are averaged.
-  m.W.topRightCorner(nm, n) =
-      0.5 * (m.W.topRightCorner(nm, n) + m.W.bottomLeftCorner(n, nm).transpose());
-  hessian.resize(nz, nz);
-  hessian.setZero();
-  hessian.topLeftCorner(nm, nm) =
-      -0.5 * (m.W.topLeftCorner(nm, nm) + m.W.topLeftCorner(nm, nm).transpose());
-  m.WA.noalias() = m.W.topRightCorner(nm, n) * m.A;
-  hessian.topRows(nm) -= m.WA;
-  hessian.leftCols(nm) -= m.WA.transpose();
+  lagrangian_hessian_for(nm, n, nz)(m.W, m.A, m.WA, hessian);
 }
 
 }  // namespace mintime::models
