@@ -23,7 +23,9 @@ file(GLOB bvp_tests CONFIGURE_DEPENDS bvp/test_*.cpp)
 mintime_test(test_bvp LABEL unit SOURCES ${bvp_tests} LIBS mintime::bvp)
 # The block LU is private to the solver: its test sees src/.
 target_include_directories(test_bvp PRIVATE ${PROJECT_SOURCE_DIR}/src)
-mintime_test(test_indirect LABEL unit SOURCES indirect/test_time_energy_solver.cpp LIBS mintime::indirect)
+mintime_test(test_indirect LABEL unit
+             SOURCES indirect/test_time_energy_solver.cpp indirect/test_pmp_jacobian.cpp
+             LIBS mintime::indirect mintime::models)
 # The continuations' secant guess is private to the solver: its test sees src/.
 target_include_directories(test_indirect PRIVATE ${PROJECT_SOURCE_DIR}/src)
 mintime_test(test_indirect_pedro LABEL slow SOURCES indirect/test_pedro_arm_indirect.cpp
