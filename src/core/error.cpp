@@ -43,12 +43,10 @@ void ordered(std::string_view field, double lower, double upper) {
   }
 }
 
-void size(std::string_view field, long expected, long actual) {
-  if (expected != actual) {
-    std::ostringstream message;
-    message << field << ": expected size " << expected << ", got " << actual;
-    throw InvalidArgument(message.str());
-  }
+void size_mismatch(std::string_view field, long expected, long actual) {
+  std::ostringstream message;
+  message << field << ": expected size " << expected << ", got " << actual;
+  throw InvalidArgument(message.str());
 }
 
 }  // namespace mintime::check

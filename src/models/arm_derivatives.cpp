@@ -71,8 +71,14 @@ struct ArmDerivatives::Impl {
   Eigen::VectorXd mu;                 // M_eff^-1 lam_a
   Eigen::VectorXd residual_gradient;  // d(mu' R_nl)/dm, jerk form
   Eigen::MatrixXd W, WA;              // Hessian of mu' R_nl over (m, a); its (m, a) block times A
+  Eigen::MatrixXd current_input;      // B = df/du of the current form: constant, diag(1 / L)
 
   Impl(ArmDynamics m, Kernel kernel) : model(std::move(m)), data(model), gain(model.input_gain()) {
+    if (model.linear_in_current()) {
+      current_input.setZero(nx(), nu());
+      for (int j = 0; j < n(); ++j)
+        current_input(2 * n() + j, j) = 1.0 / model.motors()[j].inductance;
+    }
     if (model.form() == ArmStateForm::voltage_jerk)
       jerk.emplace(model);
     else if (kernel == Kernel::automatic)
@@ -315,11 +321,11 @@ void ArmDerivatives::input_matrix(const Eigen::VectorXd& x, Eigen::MatrixXd& fu)
   Impl& m = *impl_;
   check::size("ArmDerivatives x", m.nx(), x.size());
   const int n = m.n();
-  fu.setZero(m.nx(), m.nu());
   if (m.model.linear_in_current()) {
-    for (int j = 0; j < n; ++j) fu(2 * n + j, j) = 1.0 / m.model.motors()[j].inductance;
+    fu = m.current_input;
     return;
   }
+  fu.setZero(m.nx(), m.nu());
   // B = M_eff(q)^-1 diag(gain) depends on q alone: no bias forces, so no Newton-Euler pass.
   m.data.q = x.head(n);
   const auto& factor = m.factor_effective_mass(m.data.q);

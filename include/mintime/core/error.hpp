@@ -33,8 +33,13 @@ void non_negative(std::string_view field, double value);
 void non_zero(std::string_view field, double value);
 /// lower < upper, both finite.
 void ordered(std::string_view field, double lower, double upper);
-/// A container or vector size must equal `expected`.
-void size(std::string_view field, long expected, long actual);
+/// Throws the InvalidArgument of size() for a size that differs from `expected`.
+[[noreturn]] void size_mismatch(std::string_view field, long expected, long actual);
+/// A container or vector size must equal `expected`. Inline: models check sizes on every
+/// evaluation, and the comparison costs less than the call.
+inline void size(std::string_view field, long expected, long actual) {
+  if (expected != actual) size_mismatch(field, expected, actual);
+}
 
 }  // namespace check
 }  // namespace mintime
