@@ -2,7 +2,8 @@
 // (0, 0) -> (45, 60) deg) on one core, at three collocation tolerances (steps before eps_end at
 // the default intermediate tolerance 1e-2); counters report the final mesh, the continuation
 // attempts, the Newton iterations of the last BVP and the model evaluations of the whole run.
-// Also a continuation that crosses folds in T (a harmonic oscillator).
+// Also a continuation that crosses folds in T (a harmonic oscillator), and the two PMP
+// evaluations the continuation repeats at every node and midpoint (its rhs and rhs Jacobian).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <string>
 
+#include "mintime/indirect/pmp_boundary_value_problem.hpp"
 #include "mintime/indirect/time_energy_solver.hpp"
 #include "support/double_integrator_dynamics.hpp"
 #include "support/pedro_move.hpp"
@@ -120,5 +122,37 @@ void BM_OscillatorAcrossFolds(benchmark::State& state) {
       }));
 }
 BENCHMARK(BM_OscillatorAcrossFolds)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+/// A point of paper 001's continuation near eps_end: one control free, one saturated.
+struct PedroPmpPoint {
+  ocp::DynamicsAdapter<models::ArmDerivatives> dynamics = testing::pedro_dynamics();
+  bvp::BvpProblem P = indirect::pmp_boundary_value_problem(dynamics, testing::pedro_move(), 0.01);
+  Eigen::VectorXd y =
+      (Eigen::VectorXd(12) << 0.3, 0.5, 1.2, -0.8, 4.0, -2.0, 0.2, -0.1, 0.05, 0.02, 3e-4, -0.3)
+          .finished();
+  Eigen::VectorXd p = Eigen::VectorXd::Constant(1, 0.87);
+};
+
+void BM_PedroPmpRhs(benchmark::State& state) {
+  PedroPmpPoint point;
+  Eigen::VectorXd dy(12);
+  for (auto _ : state) {
+    point.P.rhs(0.5, point.y, point.p, dy);
+    benchmark::DoNotOptimize(dy.data());
+  }
+}
+BENCHMARK(BM_PedroPmpRhs);
+
+void BM_PedroPmpJacobian(benchmark::State& state) {
+  PedroPmpPoint point;
+  Eigen::MatrixXd J(12, 12), Jp(12, 1);
+  for (auto _ : state) {
+    J.setZero();  // as the collocation solver hands it over
+    Jp.setZero();
+    point.P.rhs_jacobian(0.5, point.y, point.p, J, Jp);
+    benchmark::DoNotOptimize(J.data());
+  }
+}
+BENCHMARK(BM_PedroPmpJacobian);
 
 }  // namespace
