@@ -214,14 +214,8 @@ struct ArmDerivatives::Impl {
       return;
     }
     // Only dR/dm and the linear columns are nonzero; the rest of A stays zero.
-    column.resize(n);
-    const auto solve = [&](int c) {
-      column = A.col(c);
-      factor.solve_in_place(column);
-      A.col(c) = column;
-    };
-    for (int c = 0; c < nm; ++c) solve(c);
-    for (int r = 0; r < n; ++r) solve(linear_index(r));
+    for (int c = 0; c < nm; ++c) factor.solve_in_place(&A(0, c));
+    for (int r = 0; r < n; ++r) factor.solve_in_place(&A(0, linear_index(r)));
   }
 };
 
@@ -261,9 +255,13 @@ void ArmDerivatives::jacobians(const Eigen::VectorXd& x, const Eigen::VectorXd& 
   // Kinematic rows: dq/dt = dq (and d(dq)/dt = ddq in the jerk form).
   const int a_row = m.a_row();
   for (int i = 0; i < a_row; ++i) fx(i, i + n) = 1.0;
-  // The implicit block: a is the acceleration (rows n..2n) or the jerk (rows 2n..3n).
-  fx.middleRows(a_row, n) = m.A.leftCols(nx);
-  fu.middleRows(a_row, n) = m.A.rightCols(m.nu());
+  // The implicit block: a is the acceleration (rows n..2n) or the jerk (rows 2n..3n). Element by
+  // element: run-time-sized block copies cost more in set-up than the few values they move.
+  for (int c = 0; c < nx + m.nu(); ++c) {
+    double* const to = c < nx ? &fx(a_row, c) : &fu(a_row, c - nx);
+    const double* const from = &m.A(0, c);
+    for (int r = 0; r < n; ++r) to[r] = from[r];
+  }
   if (m.model.form() == ArmStateForm::voltage_current) {
     for (int j = 0; j < n; ++j) {
       std::tie(fx(2 * n + j, n + j), fx(2 * n + j, 2 * n + j)) = m.current_rates(j);

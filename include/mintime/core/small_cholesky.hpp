@@ -36,14 +36,16 @@ class SmallCholesky {
   bool ok() const { return ok_; }
 
   /// Solves A x = b in place (b becomes x).
-  void solve_in_place(VectorX& b) const {
+  void solve_in_place(VectorX& b) const { solve_in_place(b.data()); }
+  /// The same on n contiguous values (a column of a column-major matrix).
+  void solve_in_place(S* b) const {
     switch (L_.rows()) {
       case 2:
-        return substitute<2>(b.data(), 2);
+        return substitute<2>(b, 2);
       case 3:
-        return substitute<3>(b.data(), 3);
+        return substitute<3>(b, 3);
       default:
-        return substitute<0>(b.data(), L_.rows());
+        return substitute<0>(b, L_.rows());
     }
   }
 
