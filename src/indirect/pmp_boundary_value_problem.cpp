@@ -28,8 +28,7 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
   };
   P.rhs = [point, nx, final_time](double, bvp::ConstVectorRef y, bvp::ConstVectorRef p,
                                   Eigen::Ref<Eigen::VectorXd> dy) {
-    point->x = y.head(nx);
-    point->lam = y.tail(nx);
+    point->split(y);
     point->evaluate(point->x, point->lam);
     const double T = final_time(p);
     dy.head(nx) = T * point->f;
@@ -38,8 +37,7 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
   P.rhs_jacobian = [point, nx, final_time, free_time](
                        double, bvp::ConstVectorRef y, bvp::ConstVectorRef p,
                        Eigen::Ref<Eigen::MatrixXd> J, Eigen::Ref<Eigen::MatrixXd> Jp) {
-    point->x = y.head(nx);
-    point->lam = y.tail(nx);
+    point->split(y);
     point->evaluate(point->x, point->lam, true);
     detail::pmp_jacobian(final_time(p), point->fx, point->fu, point->H, point->law.du_dsigma, J);
     if (free_time) {
@@ -53,8 +51,7 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
   P.switching_dim = (fuel ? 4 : 2) * nu;
   P.switching = [point, nx, nu, fuel](double, bvp::ConstVectorRef y, bvp::ConstVectorRef,
                                       Eigen::Ref<Eigen::VectorXd> g) {
-    point->x = y.head(nx);
-    point->lam = y.tail(nx);
+    point->split(y);
     point->switching_at(point->x, point->lam);
     const ocp::RunningCost& c = point->cost;
     for (int j = 0; j < nu; ++j) {
@@ -120,8 +117,7 @@ std::pair<bvp::RhsDerivative, bvp::BoundaryDerivative> pmp_log_eps_derivative(
   auto moved = std::make_shared<std::pair<Eigen::VectorXd, Eigen::VectorXd>>();  // f, fx' lam
   bvp::RhsDerivative rhs = [point, moved, nx](double, bvp::ConstVectorRef y, bvp::ConstVectorRef p,
                                               Eigen::Ref<Eigen::VectorXd> g) {
-    point->x = y.head(nx);
-    point->lam = y.tail(nx);
+    point->split(y);
     point->evaluate(point->x, point->lam);
     const Eigen::VectorXd du =
         (point->law.du_dsigma.array() != 0.0).select(-point->law.u, 0.0 * point->law.u);

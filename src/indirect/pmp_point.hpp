@@ -5,6 +5,7 @@
 // problem and the solvers that read controls and H off its solutions.
 
 #include <Eigen/Core>
+#include <algorithm>
 
 #include "mintime/ocp/dynamics_interface.hpp"
 #include "mintime/ocp/time_energy_problem.hpp"
@@ -19,6 +20,15 @@ class PmpPoint {
         nx(dynamics.state_dim()),
         nu(dynamics.control_dim()),
         cost(problem, nu, eps) {}
+
+  /// x and lam <- the halves of y = (x, lam). A plain copy: Eigen's run-time-sized segment
+  /// assignment costs more in set-up than the few values it moves, at every node and midpoint.
+  void split(const Eigen::Ref<const Eigen::VectorXd>& y) {
+    x.resize(nx);
+    lam.resize(nx);
+    std::copy(y.data(), y.data() + nx, x.data());
+    std::copy(y.data() + nx, y.data() + 2 * nx, lam.data());
+  }
 
   /// fu and sigma = fu' lam at (x, lam).
   void switching_at(const Eigen::VectorXd& x, const Eigen::VectorXd& lam) {
