@@ -1,7 +1,7 @@
 #pragma once
 
 // The sizes the collocation's small dense kernels are instantiated for (FixedLength: loops that
-// unroll into straight vector code and keep short rows in registers), and the pick among them.
+// unroll into straight vector code and keep short rows in registers; instantiation_for picks one).
 // MINTIME_VECTOR_CLONES gives a kernel an AVX2 clone chosen when the program loads (GCC's
 // function multi-versioning): the binary still runs on any x86-64, and AVX2 without FMA rounds
 // exactly as SSE2 does, so results do not depend on the machine.
@@ -15,15 +15,6 @@ namespace mintime::bvp::detail {
 /// The state dimensions and padded row lengths the kernels are instantiated for.
 using StateDimensions = std::integer_sequence<int, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20>;
 using RowLengths = std::integer_sequence<int, 8, 12, 16, 20, 24, 28, 32, 36, 40>;
-
-/// Family::at<L>() for the L of Lengths equal to `length`, else Family::at<0>() (the run-time
-/// sized instantiation).
-template <class Family, int... Lengths>
-auto instantiation_for(int length, std::integer_sequence<int, Lengths...>) {
-  auto kernel = Family::template at<0>();
-  ((length == Lengths ? (kernel = Family::template at<Lengths>(), true) : false) || ...);
-  return kernel;
-}
 
 }  // namespace mintime::bvp::detail
 

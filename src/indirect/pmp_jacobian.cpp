@@ -50,14 +50,17 @@ void assemble(int nx_at_run_time, int nu, double T, const double* fx, long fx_st
 using Assembly = void (*)(int, int, double, const double*, long, const double*, long, const double*,
                           long, const double*, double*, long);
 
-/// The state dimensions of the built-in models (arms in the torque, static and current forms up
-/// to six joints, the flexible arm): their loops unrolled; any other at run time.
-template <int... NX>
-Assembly assembly_for(int nx, std::integer_sequence<int, NX...>) {
-  Assembly kernel = assemble<0>;
-  ((nx == NX ? (kernel = assemble<NX>, true) : false) || ...);
-  return kernel;
-}
+struct Assemblies {
+  template <int NX>
+  static Assembly at() {
+    return assemble<NX>;
+  }
+};
+
+/// The state dimensions of the usual models, unrolled: arms of 1 to 6 joints in the torque and
+/// static forms (2 n), of 1, 2, 3 and 6 joints in the current and jerk forms (3 n); any other at
+/// run time.
+using StateDimensions = std::integer_sequence<int, 2, 3, 4, 6, 8, 9, 10, 12, 18>;
 
 }  // namespace
 
@@ -65,8 +68,7 @@ void pmp_jacobian(double T, const Eigen::MatrixXd& fx, const Eigen::MatrixXd& fu
                   const Eigen::MatrixXd& H, const Eigen::VectorXd& D,
                   Eigen::Ref<Eigen::MatrixXd> J) {
   const int nx = static_cast<int>(fx.rows()), nu = static_cast<int>(fu.cols());
-  const Assembly kernel =
-      assembly_for(nx, std::integer_sequence<int, 2, 3, 4, 6, 8, 9, 10, 12, 18>{});
+  const Assembly kernel = instantiation_for<Assemblies>(nx, StateDimensions{});
   kernel(nx, nu, T, fx.data(), fx.outerStride(), fu.data(), fu.outerStride(), H.data(),
          H.outerStride(), D.data(), J.data(), J.outerStride());
 }

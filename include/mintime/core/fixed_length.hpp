@@ -1,5 +1,7 @@
 #pragma once
 
+#include <utility>
+
 namespace mintime {
 
 /// A loop length known to the compiler where an instantiation asks for one (Fixed > 0), so that
@@ -13,5 +15,14 @@ template <>
 struct FixedLength<0> {
   static int of(int length) { return length; }
 };
+
+/// Family::at<L>() for the L of Lengths equal to `length`, else Family::at<0>() (the run-time
+/// sized instantiation): how a kernel written once over FixedLength is picked for a problem.
+template <class Family, int... Lengths>
+auto instantiation_for(int length, std::integer_sequence<int, Lengths...>) {
+  auto kernel = Family::template at<0>();
+  ((length == Lengths ? (kernel = Family::template at<Lengths>(), true) : false) || ...);
+  return kernel;
+}
 
 }  // namespace mintime
