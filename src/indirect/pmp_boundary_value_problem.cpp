@@ -34,12 +34,12 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
     dy.head(nx) = T * point->f;
     dy.tail(nx) = -T * point->adjoint;
   };
-  P.rhs_jacobian = [point, nx, final_time, free_time](
+  P.rhs_jacobian = [point, nx, final_time, free_time, jacobian = detail::PmpJacobian(nx)](
                        double, bvp::ConstVectorRef y, bvp::ConstVectorRef p,
                        Eigen::Ref<Eigen::MatrixXd> J, Eigen::Ref<Eigen::MatrixXd> Jp) {
     point->split(y);
     point->evaluate(point->x, point->lam, true);
-    detail::pmp_jacobian(final_time(p), point->fx, point->fu, point->H, point->law.du_dsigma, J);
+    jacobian(final_time(p), point->fx, point->fu, point->H, point->law.du_dsigma, J);
     if (free_time) {
       Jp.col(0).head(nx) = point->f;
       Jp.col(0).tail(nx) = -point->adjoint;

@@ -47,12 +47,9 @@ void assemble(int nx_at_run_time, int nu, double T, const double* fx, long fx_st
   }
 }
 
-using Assembly = void (*)(int, int, double, const double*, long, const double*, long, const double*,
-                          long, const double*, double*, long);
-
 struct Assemblies {
   template <int NX>
-  static Assembly at() {
+  static PmpJacobian::Kernel at() {
     return assemble<NX>;
   }
 };
@@ -64,13 +61,14 @@ using StateDimensions = std::integer_sequence<int, 2, 3, 4, 6, 8, 9, 10, 12, 18>
 
 }  // namespace
 
-void pmp_jacobian(double T, const Eigen::MatrixXd& fx, const Eigen::MatrixXd& fu,
-                  const Eigen::MatrixXd& H, const Eigen::VectorXd& D,
-                  Eigen::Ref<Eigen::MatrixXd> J) {
-  const int nx = static_cast<int>(fx.rows()), nu = static_cast<int>(fu.cols());
-  const Assembly kernel = instantiation_for<Assemblies>(nx, StateDimensions{});
-  kernel(nx, nu, T, fx.data(), fx.outerStride(), fu.data(), fu.outerStride(), H.data(),
-         H.outerStride(), D.data(), J.data(), J.outerStride());
+PmpJacobian::PmpJacobian(int state_dim)
+    : nx_(state_dim), kernel_(instantiation_for<Assemblies>(state_dim, StateDimensions{})) {}
+
+void PmpJacobian::operator()(double T, const Eigen::MatrixXd& fx, const Eigen::MatrixXd& fu,
+                             const Eigen::MatrixXd& H, const Eigen::VectorXd& D,
+                             Eigen::Ref<Eigen::MatrixXd> J) const {
+  kernel_(nx_, static_cast<int>(fu.cols()), T, fx.data(), fx.outerStride(), fu.data(),
+          fu.outerStride(), H.data(), H.outerStride(), D.data(), J.data(), J.outerStride());
 }
 
 }  // namespace mintime::indirect::detail

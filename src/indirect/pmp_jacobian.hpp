@@ -11,9 +11,21 @@ namespace mintime::indirect::detail {
 ///   d(T f)/dx = T (fx + fu D Hux),      d(T f)/dlam = T fu D fu',
 ///   d(-T fx' lam)/dx = -T (Hxx + Hxu D Hux),  d(-T fx' lam)/dlam = -T (fx' + Hxu D fu')
 /// (H the Hessian of lam' f over (x, u), Hxu = Hux'). Controls with D_j = 0 (saturated) add
-/// nothing and are skipped: at small eps most of them are saturated most of the time.
-void pmp_jacobian(double T, const Eigen::MatrixXd& fx, const Eigen::MatrixXd& fu,
+/// nothing and are skipped: at small eps most of them are saturated most of the time. The
+/// kernel for the state dimension is picked once, on construction.
+class PmpJacobian {
+ public:
+  explicit PmpJacobian(int state_dim);
+  void operator()(double T, const Eigen::MatrixXd& fx, const Eigen::MatrixXd& fu,
                   const Eigen::MatrixXd& H, const Eigen::VectorXd& D,
-                  Eigen::Ref<Eigen::MatrixXd> J);
+                  Eigen::Ref<Eigen::MatrixXd> J) const;
+
+  using Kernel = void (*)(int, int, double, const double*, long, const double*, long, const double*,
+                          long, const double*, double*, long);
+
+ private:
+  int nx_;
+  Kernel kernel_;
+};
 
 }  // namespace mintime::indirect::detail

@@ -42,14 +42,12 @@ void lagrangian_hessian(Eigen::MatrixXd& W_storage, const Eigen::MatrixXd& A_sto
 using LagrangianHessian = void (*)(Eigen::MatrixXd&, const Eigen::MatrixXd&, Eigen::MatrixXd&,
                                    Eigen::MatrixXd&, int, int, int);
 
-/// The kernel for (nm, n, nz) with its arguments bound; the planar two-link sizes (torque and
-/// static forms: nz = 6, current form: nz = 8) fixed, every other at run time.
-auto lagrangian_hessian_for(int nm, int n, int nz) {
-  LagrangianHessian kernel = lagrangian_hessian<0, 0, 0>;
-  if (nm == 4 && n == 2 && nz == 6) kernel = lagrangian_hessian<4, 2, 6>;
-  if (nm == 4 && n == 2 && nz == 8) kernel = lagrangian_hessian<4, 2, 8>;
-  return [kernel, nm, n, nz](Eigen::MatrixXd& W, const Eigen::MatrixXd& A, Eigen::MatrixXd& WA,
-                             Eigen::MatrixXd& hessian) { kernel(W, A, WA, hessian, nm, n, nz); };
+/// The kernel for (nm, n, nz): the planar two-link sizes (torque and static forms: nz = 6,
+/// current form: nz = 8) fixed, every other at run time.
+LagrangianHessian lagrangian_hessian_for(int nm, int n, int nz) {
+  if (nm == 4 && n == 2 && nz == 6) return lagrangian_hessian<4, 2, 6>;
+  if (nm == 4 && n == 2 && nz == 8) return lagrangian_hessian<4, 2, 8>;
+  return lagrangian_hessian<0, 0, 0>;
 }
 
 }  // namespace
@@ -72,6 +70,7 @@ struct ArmDerivatives::Impl {
   Eigen::VectorXd residual_gradient;  // d(mu' R_nl)/dm, jerk form
   Eigen::MatrixXd W, WA;              // Hessian of mu' R_nl over (m, a); its (m, a) block times A
   Eigen::MatrixXd current_input;      // B = df/du of the current form: constant, diag(1 / L)
+  LagrangianHessian lagrangian_hessian = lagrangian_hessian_for(nm(), n(), nx() + nu());
 
   Impl(ArmDynamics m, Kernel kernel) : model(std::move(m)), data(model), gain(model.input_gain()) {
     if (model.linear_in_current()) {
@@ -371,7 +370,7 @@ void ArmDerivatives::second_order(const Eigen::VectorXd& x, const Eigen::VectorX
     // R_nl = ID + terms linear in (dq, a); jacobians() left the tangents of ID at (q, dq, a).
     m.inverse_dynamics_hessian_at_tangent();
   }
-  lagrangian_hessian_for(nm, n, nz)(m.W, m.A, m.WA, hessian);
+  m.lagrangian_hessian(m.W, m.A, m.WA, hessian, nm, n, nz);
 }
 
 }  // namespace mintime::models
