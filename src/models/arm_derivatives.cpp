@@ -6,6 +6,7 @@
 
 #include "jerk_residual_derivatives.hpp"
 #include "mintime/models/inverse_dynamics_derivatives.hpp"
+#include "planar_arm_derivatives.hpp"
 #include "planar_two_link.hpp"
 
 namespace mintime::models {
@@ -14,7 +15,7 @@ namespace {
 /// hessian = -P' W P with P = dw/dz = [E; A], E = [I 0] picking m out of z (nm of the nz
 /// variables). R_nl is linear in a, so W's a-a block is zero and P' W P = E' W_mm E + E' W_ma A +
 /// (E' W_ma A)'; W is symmetric up to rounding, its two (m, a) blocks are averaged (in W). Sizes
-/// fixed at compile time where NM > 0 (planar two-link arms: Eigen's fixed-size code, without the
+/// fixed at compile time where NM > 0 (two-joint arms: Eigen's fixed-size code, without the
 /// run-time-sized expressions' set-up, which costs more than their arithmetic at these sizes),
 /// the same operations in the same order at every size.
 template <int NM, int N, int NZ>
@@ -42,8 +43,8 @@ void lagrangian_hessian(Eigen::MatrixXd& W_storage, const Eigen::MatrixXd& A_sto
 using LagrangianHessian = void (*)(Eigen::MatrixXd&, const Eigen::MatrixXd&, Eigen::MatrixXd&,
                                    Eigen::MatrixXd&, int, int, int);
 
-/// The kernel for (nm, n, nz): the planar two-link sizes (torque and static forms: nz = 6,
-/// current form: nz = 8) fixed, every other at run time.
+/// The kernel for (nm, n, nz): the two-joint sizes (torque and static forms: nz = 6, current
+/// form: nz = 8) fixed, every other at run time.
 LagrangianHessian lagrangian_hessian_for(int nm, int n, int nz) {
   if (nm == 4 && n == 2 && nz == 6) return lagrangian_hessian<4, 2, 6>;
   if (nm == 4 && n == 2 && nz == 8) return lagrangian_hessian<4, 2, 8>;
@@ -59,8 +60,7 @@ struct ArmDerivatives::Impl {
   InverseDynamicsAdjoints<double> adjoints;
   Eigen::VectorXd g_q, g_dq, g_ddq;  // its gradient
   std::optional<detail::JerkResidualDerivatives> jerk;
-  std::optional<detail::PlanarTwoLink> planar;         // the closed form, where it applies
-  detail::PlanarTwoLink::Configuration configuration;  // at data.q, after evaluate()
+  std::optional<detail::PlanarArmDerivatives> planar;  // the closed form, where it applies
   Eigen::MatrixXd Dq, Ddq;  // d ID / d q, d ID / d dq (Dq: dR_nl/dm in the jerk form)
   Eigen::VectorXd gain;     // B
   Eigen::MatrixXd A;        // da/dz, n x (nx + nu)
@@ -78,10 +78,12 @@ struct ArmDerivatives::Impl {
       for (int j = 0; j < n(); ++j)
         current_input(2 * n() + j, j) = 1.0 / model.motors()[j].inductance;
     }
-    if (model.form() == ArmStateForm::voltage_jerk)
+    if (model.form() == ArmStateForm::voltage_jerk) {
       jerk.emplace(model);
-    else if (kernel == Kernel::automatic)
-      planar = detail::PlanarTwoLink::identify(model.chain());
+    } else if (kernel == Kernel::automatic) {
+      if (auto closed = detail::PlanarTwoLink::identify(model.chain()))
+        planar.emplace(model, *closed);
+    }
   }
 
   int n() const { return model.dof(); }
@@ -105,59 +107,13 @@ struct ArmDerivatives::Impl {
   /// Index in z = (x, u) of the variable that enters R linearly for joint j.
   int linear_index(int j) const { return model.linear_in_current() ? 2 * n() + j : nx() + j; }
 
-  /// data.cholesky <- chol(M_eff(q)) by the closed form, and configuration at q; false when not
-  /// positive definite. Kept from the last call at the same q, as ArmDynamics does.
-  bool factor_planar_mass(const Eigen::Vector2d& q) {
-    const void* const closed_form = &*planar;  // not the recursive algorithms' factor
-    if (data.factored_by == closed_form && Eigen::Vector2d(data.factored_q) == q)
-      return data.factor_ok;
-    configuration = planar->at(q);
-    data.M = planar->mass_matrix(configuration);
-    for (int j = 0; j < 2; ++j) data.M(j, j) += model.joint_rotor_inertia(j);
-    data.factor_ok = data.cholesky.compute(data.M);
-    data.factored_q = q;
-    data.factored_by = closed_form;
-    return data.factor_ok;
-  }
-
-  /// M_eff(q) factorised in data, with no bias forces.
-  const SmallCholesky<double>& factor_effective_mass(const Eigen::VectorXd& q) {
-    if (!planar) return model.factor_effective_mass(data, q);
-    factor_planar_mass(q);
-    return data.cholesky;
-  }
-
   /// f at (x, u) into out, with data.q, data.dq set and M_eff factorised in data.
   void evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& out) {
-    if (!planar) {
-      model.dynamics(data, x, u, out);
-      return;
-    }
-    check::size("ArmDerivatives x", nx(), x.size());
-    check::size("ArmDerivatives u", nu(), u.size());
-    out.resize(nx());
-    data.q = x.head(2);
-    data.dq = x.segment(2, 2);
-    out.head(2) = data.dq;
-    model.drive_torques(x, u, data.tau, out);
-    if (!factor_planar_mass(data.q)) {
-      out.segment(2, 2).setConstant(std::numeric_limits<double>::quiet_NaN());
-      return;
-    }
-    data.rhs = data.tau - planar->inverse_dynamics(configuration, data.dq, Eigen::Vector2d::Zero());
-    data.cholesky.solve_in_place(data.rhs);
-    out.segment(2, 2) = data.rhs;
+    model.dynamics(data, x, u, out);
   }
 
   /// Dq = dID/dq and Ddq = dID/d dq at (data.q, data.dq, a), after evaluate().
   void inverse_dynamics_tangent() {
-    if (planar) {
-      Eigen::Matrix2d dq_part, ddq_part;
-      planar->tangent(configuration, data.dq, a, dq_part, ddq_part);
-      Dq = dq_part;
-      Ddq = ddq_part;
-      return;
-    }
     // The tangent recursion, on the joint transforms and Newton-Euler values at ddq = 0 that
     // dynamics() left in data, moved to ddq = a.
     detail::add_acceleration_terms(model.chain(), data.chain, a);
@@ -167,13 +123,6 @@ struct ArmDerivatives::Impl {
 
   /// g_q, g_dq = d(mu' ID)/dq, d(mu' ID)/d dq at (data.q, data.dq, a), after evaluate().
   void inverse_dynamics_gradient() {
-    if (planar) {
-      Eigen::Matrix2d dq_part, ddq_part;
-      planar->tangent(configuration, data.dq, a, dq_part, ddq_part);
-      g_q = dq_part.transpose() * Eigen::Vector2d(mu);
-      g_dq = ddq_part.transpose() * Eigen::Vector2d(mu);
-      return;
-    }
     detail::add_acceleration_terms(model.chain(), data.chain, a);
     detail::inverse_dynamics_gradient_pass(model.chain(), data.chain, adjoints, data.dq, mu, g_q,
                                            g_dq, g_ddq, true);
@@ -181,10 +130,6 @@ struct ArmDerivatives::Impl {
 
   /// W = the Hessian of mu' ID over (q, dq, a), after inverse_dynamics_tangent().
   void inverse_dynamics_hessian_at_tangent() {
-    if (planar) {
-      planar->hessian(configuration, data.dq, a, mu, W);
-      return;
-    }
     models::inverse_dynamics_hessian(model.chain(), data.chain, tangents, adjoints, data.dq, mu, W);
   }
 
@@ -238,12 +183,14 @@ int ArmDerivatives::control_dim() const {
 }
 
 void ArmDerivatives::value(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f) {
+  if (impl_->planar) return impl_->planar->value(x, u, f);
   impl_->evaluate(x, u, f);
 }
 
 void ArmDerivatives::jacobians(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                                Eigen::VectorXd& f, Eigen::MatrixXd& fx, Eigen::MatrixXd& fu) {
   Impl& m = *impl_;
+  if (m.planar) return m.planar->jacobians(x, u, f, fx, fu);
   check::size("ArmDerivatives x", m.nx(), x.size());
   check::size("ArmDerivatives u", m.nu(), u.size());
   m.implicit_jacobian(x, u);
@@ -273,6 +220,7 @@ void ArmDerivatives::value_and_adjoint(const Eigen::VectorXd& x, const Eigen::Ve
                                        const Eigen::VectorXd& lam, Eigen::VectorXd& f,
                                        Eigen::VectorXd& adjoint) {
   Impl& m = *impl_;
+  if (m.planar) return m.planar->value_and_adjoint(x, u, lam, f, adjoint);
   check::size("ArmDerivatives x", m.nx(), x.size());
   check::size("ArmDerivatives u", m.nu(), u.size());
   check::size("ArmDerivatives lam", m.nx(), lam.size());
@@ -316,6 +264,7 @@ void ArmDerivatives::value_and_adjoint(const Eigen::VectorXd& x, const Eigen::Ve
 
 void ArmDerivatives::input_matrix(const Eigen::VectorXd& x, Eigen::MatrixXd& fu) {
   Impl& m = *impl_;
+  if (m.planar) return m.planar->input_matrix(x, fu);
   check::size("ArmDerivatives x", m.nx(), x.size());
   const int n = m.n();
   if (m.model.linear_in_current()) {
@@ -325,7 +274,7 @@ void ArmDerivatives::input_matrix(const Eigen::VectorXd& x, Eigen::MatrixXd& fu)
   fu.setZero(m.nx(), m.nu());
   // B = M_eff(q)^-1 diag(gain) depends on q alone: no bias forces, so no Newton-Euler pass.
   m.data.q = x.head(n);
-  const auto& factor = m.factor_effective_mass(m.data.q);
+  const auto& factor = m.model.factor_effective_mass(m.data, m.data.q);
   if (!factor.ok()) {
     fu.setConstant(std::numeric_limits<double>::quiet_NaN());
     return;
@@ -352,6 +301,7 @@ void ArmDerivatives::second_order(const Eigen::VectorXd& x, const Eigen::VectorX
                                   Eigen::MatrixXd& fx, Eigen::MatrixXd& fu,
                                   Eigen::VectorXd& gradient, Eigen::MatrixXd& hessian) {
   Impl& m = *impl_;
+  if (m.planar) return m.planar->second_order(x, u, lam, f, fx, fu, gradient, hessian);
   check::size("ArmDerivatives lam", m.nx(), lam.size());
   jacobians(x, u, f, fx, fu);
   const int n = m.n(), nx = m.nx(), nu = m.nu(), nm = m.nm(), nz = nx + nu;

@@ -110,10 +110,10 @@ void PlanarTwoLink::tangent(const Configuration& c, const Eigen::Vector2d& dq,
 
 void PlanarTwoLink::hessian(const Configuration& c, const Eigen::Vector2d& dq,
                             const Eigen::Vector2d& a, const Eigen::Vector2d& mu,
-                            Eigen::MatrixXd& W) const {
+                            Eigen::Matrix<double, 6, 6>& W) const {
   // w = (q1, q2, dq1, dq2, a1, a2); m'' = -m, m''' = -m', gamma'' = -gamma.
   const double mu1 = mu[0], mu2 = mu[1];
-  W.setZero(6, 6);
+  W.setZero();
   W(0, 0) = -mu1 * c.gamma1 - (mu1 + mu2) * c.gamma2;
   W(0, 1) = W(1, 0) = -(mu1 + mu2) * c.gamma2;
   W(1, 1) = mu1 * (-c.m * (2.0 * a[0] + a[1]) - c.dm * (2.0 * dq[0] * dq[1] + dq[1] * dq[1])) +

@@ -43,7 +43,7 @@ class PlanarTwoLink {
                Eigen::Matrix2d& Dq, Eigen::Matrix2d& Ddq) const;
   /// The Hessian of mu' ID over w = (q, dq, a), 6 x 6 (its a-a block is zero).
   void hessian(const Configuration& c, const Eigen::Vector2d& dq, const Eigen::Vector2d& a,
-               const Eigen::Vector2d& mu, Eigen::MatrixXd& W) const;
+               const Eigen::Vector2d& mu, Eigen::Matrix<double, 6, 6>& W) const;
 
  private:
   double alpha_ = 0.0, beta_ = 0.0, P_ = 0.0, Q_ = 0.0;

@@ -1,0 +1,77 @@
+#pragma once
+
+// ArmDerivatives for a planar two-link arm in the torque, static and current forms: the same
+// identities as the general path (arm_derivatives.cpp), on the closed form, with every
+// intermediate sized at compile time.
+
+#include <Eigen/Core>
+#include <array>
+#include <limits>
+
+#include "mintime/models/arm_dynamics.hpp"
+#include "planar_two_link.hpp"
+
+namespace mintime::models::detail {
+
+/// The general path spends more on run-time-sized vectors, its model data and the dispatch between
+/// its kernels than on the arithmetic of a two-joint arm, at every node and midpoint of a BVP
+/// solve; this one runs the same operations in the same order (its results equal the general
+/// path's on the closed form bit for bit) without them. Not for the jerk form.
+class PlanarArmDerivatives {
+ public:
+  PlanarArmDerivatives(const ArmDynamics& model, const PlanarTwoLink& closed_form);
+
+  int state_dim() const { return nx_; }
+
+  void value(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f);
+  void jacobians(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f,
+                 Eigen::MatrixXd& fx, Eigen::MatrixXd& fu);
+  void value_and_adjoint(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                         const Eigen::VectorXd& lam, Eigen::VectorXd& f, Eigen::VectorXd& adjoint);
+  void input_matrix(const Eigen::VectorXd& x, Eigen::MatrixXd& fu);
+  void second_order(const Eigen::VectorXd& x, const Eigen::VectorXd& u, const Eigen::VectorXd& lam,
+                    Eigen::VectorXd& f, Eigen::MatrixXd& fx, Eigen::MatrixXd& fu,
+                    Eigen::VectorXd& gradient, Eigen::MatrixXd& hessian);
+
+ private:
+  /// Each joint's drive constants, as ArmDynamics and its derivatives compute them.
+  struct Drive {
+    double rotor_inertia = 0.0;   // added to M's diagonal
+    double gain = 1.0;            // B: torque per unit of the linear variable
+    double static_gain = 0.0;     // static form: tau = static_gain (u - back_emf dq)
+    double static_damping = 0.0;  // static form: d tau / d dq = -static_damping
+    double torque_per_amp = 0.0, resistance = 0.0, back_emf = 0.0, inductance = 0.0;
+    double rate_by_dq = 0.0, rate_by_current = 0.0;  // current form: d(di/dt)/d dq, d(di/dt)/di
+  };
+
+  /// The closed form's configuration and the Cholesky factor of M_eff at q, kept while q stays.
+  struct MassFactor {
+    Eigen::Vector2d q{std::numeric_limits<double>::quiet_NaN(), 0.0};  // NaN: never matches
+    PlanarTwoLink::Configuration configuration;
+    double l00 = 0.0, l10 = 0.0, l11 = 0.0;
+    bool ok = false;
+  };
+
+  /// factor_ at q; false when M_eff(q) is not positive definite.
+  bool factor_at(const Eigen::Vector2d& q);
+  /// b <- M_eff^-1 b with the factor at the last q.
+  void solve(double* b) const;
+  /// f at (x, u) into f (sized), M_eff factorised at q; false (and NaN accelerations) when the
+  /// factorisation fails.
+  bool evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f);
+  /// f, and A = da/dz (2 x nz) into A_ after evaluate (NaN when the factorisation fails).
+  void implicit_jacobian(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f);
+  /// The column of z = (x, u) in which joint j's linear variable (u_j, or i_j) sits.
+  int linear_index(int j) const { return current_ ? 4 + j : nx_ + j; }
+
+  PlanarTwoLink closed_;
+  ArmStateForm form_;
+  bool current_;  // voltage_current: the currents are states
+  int nx_;        // 4, or 6 with the currents
+  std::array<Drive, 2> drive_;
+  MassFactor factor_;
+  Eigen::Matrix<double, 2, 8> A_;  // da/dz, its first nx + 2 columns in use
+  Eigen::Vector2d a_;              // the accelerations at the last evaluate
+};
+
+}  // namespace mintime::models::detail
