@@ -49,26 +49,23 @@ bool PlanarArmDerivatives::factor_at(const Eigen::Vector2d& q) {
   Eigen::Matrix2d M = closed_.mass_matrix(m.configuration);
   M(0, 0) += drive_[0].rotor_inertia;
   M(1, 1) += drive_[1].rotor_inertia;
-  // SmallCholesky's operations, unrolled.
+  // L L' = M with L's diagonal kept inverted: the solves, on the chain from each point's state to
+  // its rates, then multiply where a division would wait for the last.
   m.ok = false;
   if (!(M(0, 0) > 0.0)) return false;
-  m.l00 = std::sqrt(M(0, 0));
-  m.l10 = M(1, 0) / m.l00;
-  double d = M(1, 1);
-  d -= m.l10 * m.l10;
+  m.inv00 = 1.0 / std::sqrt(M(0, 0));
+  m.l10 = M(1, 0) * m.inv00;
+  const double d = M(1, 1) - m.l10 * m.l10;
   if (!(d > 0.0)) return false;
-  m.l11 = std::sqrt(d);
+  m.inv11 = 1.0 / std::sqrt(d);
   return m.ok = true;
 }
 
 void PlanarArmDerivatives::solve(double* b) const {
   const MassFactor& m = factor_;
-  b[0] /= m.l00;
-  b[1] -= m.l10 * b[0];
-  b[1] /= m.l11;
-  b[1] /= m.l11;
-  b[0] -= m.l10 * b[1];
-  b[0] /= m.l00;
+  b[0] *= m.inv00;
+  b[1] = (b[1] - m.l10 * b[0]) * m.inv11 * m.inv11;
+  b[0] = (b[0] - m.l10 * b[1]) * m.inv00;
 }
 
 bool PlanarArmDerivatives::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& u,

@@ -15,8 +15,9 @@ namespace mintime::models::detail {
 
 /// The general path spends more on run-time-sized vectors, its model data and the dispatch between
 /// its kernels than on the arithmetic of a two-joint arm, at every node and midpoint of a BVP
-/// solve; this one runs the same operations in the same order (its results equal the general
-/// path's on the closed form bit for bit) without them. Not for the jerk form.
+/// solve; this one runs the same operations (its results equal the general
+/// path's on the closed form to rounding: its mass solves multiply by L's inverted diagonal)
+/// without them. Not for the jerk form.
 class PlanarArmDerivatives {
  public:
   PlanarArmDerivatives(const ArmDynamics& model, const PlanarTwoLink& closed_form);
@@ -48,7 +49,7 @@ class PlanarArmDerivatives {
   struct MassFactor {
     Eigen::Vector2d q{std::numeric_limits<double>::quiet_NaN(), 0.0};  // NaN: never matches
     PlanarTwoLink::Configuration configuration;
-    double l00 = 0.0, l10 = 0.0, l11 = 0.0;
+    double inv00 = 0.0, l10 = 0.0, inv11 = 0.0;  // 1 / L(0, 0), L(1, 0), 1 / L(1, 1)
     bool ok = false;
   };
 
