@@ -4,7 +4,11 @@
 Usage: python3 bench/scipy_pedro.py MINTIME_BINARY [TOLERANCE] [MAX_NODES] [FACTOR] [INTERMEDIATE]
 
 Each solver runs REPEATS times (environment variable, default 3) and the medians are compared:
-one run of either varies by 20-40 % on a shared machine.
+one run of either varies by 20-40 % on a shared machine. scipy's repeats run in one Python
+process, so all but its first are warm; each `mintime solve` is a fresh process, a cold start.
+Where bench/bench_indirect sits next to the binary's build (or BENCH_INDIRECT names it), the
+same continuation repeated in one process (BM_PedroContinuation, Google Benchmark) gives the warm
+ratio too, at tolerances 1e-3, 1e-4 and 1e-5, with every intermediate step at mintime's default.
 
 With FACTOR (e.g. 0.8) scipy follows the geometric schedule eps_(k+1) = FACTOR eps_k from 10 to
 0.002 instead of mintime's accepted steps (- keeps mintime's). INTERMEDIATE sets the tolerance of
@@ -131,6 +135,33 @@ checks: {{final_state_error: 1, hamiltonian: 1}}
     return summary, schedule, wall
 
 
+def bench_binary(mintime_binary):
+    """bench_indirect of the same build, or None."""
+    named = os.environ.get("BENCH_INDIRECT")
+    if named:
+        return named
+    build = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(mintime_binary))))
+    candidate = os.path.join(build, "bench", "bench_indirect")
+    return candidate if os.access(candidate, os.X_OK) else None
+
+
+def run_warm(binary, tolerance, repeats):
+    """Median wall time [s] of BM_PedroContinuation's repetitions at `tolerance`, or None."""
+    exponent = -np.log10(tolerance)
+    if abs(exponent - round(exponent)) > 1e-9 or round(exponent) not in (3, 4, 5):
+        return None
+    out = subprocess.run([binary, f"--benchmark_filter=BM_PedroContinuation/{round(exponent)}/",
+                          f"--benchmark_repetitions={max(repeats, 3)}",
+                          "--benchmark_format=json"], capture_output=True, text=True)
+    if out.returncode != 0:
+        raise SystemExit(f"{binary} exited with {out.returncode}: {out.stderr}")
+    runs = [b for b in json.loads(out.stdout)["benchmarks"] if b.get("run_type") == "iteration"]
+    if not runs or any(b.get("error_occurred") for b in runs):
+        raise SystemExit(f"{binary}: BM_PedroContinuation did not run cleanly")
+    scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+    return float(np.median([b["real_time"] * scale[b["time_unit"]] for b in runs]))
+
+
 def hamiltonian(eps, y):
     x, lam = y[:6, None], y[6:, None]
     u = control(lam, eps)
@@ -180,6 +211,8 @@ def main(argv):
         solve_times.append(summary["solve_seconds"])
         walls.append(wall)
     ours = float(np.median(solve_times))
+    bench = bench_binary(binary)
+    warm = run_warm(bench, tolerance, repeats) if bench and intermediate == "" else None
     print(f"tolerance {tolerance:g}, eps schedule {', '.join(f'{e:.4g}' for e in schedule)}")
     print(f"mintime: T* = {summary['final_time']:.6f} s on {summary['nodes']} nodes, "
           f"solve {ours:.4f} s (median of {repeats}: "
@@ -204,6 +237,9 @@ def main(argv):
           f"the rhs over {CALLS['points']} points, {1e6 * theirs / CALLS['points']:.2f} us a point")
     print(f"ratio scipy / mintime (solve time): {theirs / ours:.0f}x; "
           f"|T difference| {abs(T - summary['final_time']):.2e} s")
+    if warm is not None:
+        print(f"mintime warm (BM_PedroContinuation, median of its repetitions): {warm:.4f} s; "
+              f"ratio scipy / mintime warm: {theirs / warm:.0f}x")
     return 0
 
 
