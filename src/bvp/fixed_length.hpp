@@ -1,10 +1,8 @@
 #pragma once
 
 // The sizes the collocation's small dense kernels are instantiated for (FixedLength: loops that
-// unroll into straight vector code and keep short rows in registers; instantiation_for picks one).
-// MINTIME_VECTOR_CLONES gives a kernel an AVX2 clone chosen when the program loads (GCC's
-// function multi-versioning): the binary still runs on any x86-64, and AVX2 without FMA rounds
-// exactly as SSE2 does, so results do not depend on the machine.
+// unroll into straight vector code and keep short rows in registers; instantiation_for picks one;
+// MINTIME_VECTOR_CLONES gives them AVX2 clones).
 
 #include <utility>
 
@@ -17,9 +15,3 @@ using StateDimensions = std::integer_sequence<int, 2, 4, 6, 8, 10, 12, 14, 16, 1
 using RowLengths = std::integer_sequence<int, 8, 12, 16, 20, 24, 28, 32, 36, 40>;
 
 }  // namespace mintime::bvp::detail
-
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-#define MINTIME_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define MINTIME_VECTOR_CLONES
-#endif

@@ -26,3 +26,12 @@ auto instantiation_for(int length, std::integer_sequence<int, Lengths...>) {
 }
 
 }  // namespace mintime
+
+/// Gives a kernel an AVX2 clone chosen when the program loads (GCC's function multi-versioning):
+/// the binary still runs on any x86-64, and AVX2 without FMA rounds exactly as SSE2 does, so
+/// results do not depend on the machine.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+#define MINTIME_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define MINTIME_VECTOR_CLONES
+#endif
