@@ -12,9 +12,10 @@ namespace {
 /// runs it (its run-time-sized expressions cost more in set-up than in arithmetic at these sizes).
 /// The same operations in the same order for every NX.
 template <int NX>
-MINTIME_VECTOR_CLONES void assemble(int nx_at_run_time, int nu, double T, const double* fx, long fx_stride,
-              const double* fu, long fu_stride, const double* H, long H_stride, const double* D,
-              double* J, long J_stride) {
+MINTIME_VECTOR_CLONES void assemble(int nx_at_run_time, int nu, double T, const double* fx,
+                                    long fx_stride, const double* fu, long fu_stride,
+                                    const double* H, long H_stride, const double* D, double* J,
+                                    long J_stride) {
   static constexpr int kRows = NX > 0 ? NX : Eigen::Dynamic;
   using Column = Eigen::Matrix<double, kRows, 1>;
   using Out = Eigen::Map<Column>;
