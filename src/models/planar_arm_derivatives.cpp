@@ -37,6 +37,7 @@ PlanarArmDerivatives::PlanarArmDerivatives(const ArmDynamics& model,
     if (current_) {
       d.rate_by_dq = -motor.joint_back_emf() / motor.inductance;
       d.rate_by_current = -motor.resistance / motor.inductance;
+      d.input_rate = 1.0 / motor.inductance;
     }
   }
 }
@@ -147,7 +148,7 @@ void PlanarArmDerivatives::jacobians(const Eigen::VectorXd& x, const Eigen::Vect
   for (int j = 0; j < 2; ++j) {
     fx(4 + j, 2 + j) = drive_[j].rate_by_dq;
     fx(4 + j, 4 + j) = drive_[j].rate_by_current;
-    fu(4 + j, j) = 1.0 / drive_[j].inductance;
+    fu(4 + j, j) = drive_[j].input_rate;
   }
 }
 
@@ -186,7 +187,7 @@ void PlanarArmDerivatives::input_matrix(const Eigen::VectorXd& x, Eigen::MatrixX
   check::size("ArmDerivatives x", nx_, x.size());
   fu.setZero(nx_, 2);
   if (current_) {
-    for (int j = 0; j < 2; ++j) fu(4 + j, j) = 1.0 / drive_[j].inductance;
+    for (int j = 0; j < 2; ++j) fu(4 + j, j) = drive_[j].input_rate;
     return;
   }
   // B = M_eff(q)^-1 diag(gain) depends on q alone.
@@ -210,10 +211,20 @@ void PlanarArmDerivatives::second_order(const Eigen::VectorXd& x, const Eigen::V
   check::size("ArmDerivatives lam", nx_, lam.size());
   jacobians(x, u, f, fx, fu);
   const int nz = nx_ + 2;
+  // [fx fu]' lam from fx's and fu's few nonzeros: the kinematic rows' ones, the acceleration rows
+  // (A) and the current rows' rates.
   gradient.resize(nz);
-  // As the general path computes them (run-time-sized products sum in their own order).
-  gradient.head(nx_).noalias() = fx.transpose() * lam;
-  gradient.tail(2).noalias() = fu.transpose() * lam;
+  for (int c = 0; c < nz; ++c) gradient[c] = lam[2] * A_(0, c) + lam[3] * A_(1, c);
+  gradient[2] += lam[0];
+  gradient[3] += lam[1];
+  if (current_) {
+    for (int j = 0; j < 2; ++j) {
+      const double lam_i = lam[4 + j];
+      gradient[2 + j] += drive_[j].rate_by_dq * lam_i;
+      gradient[4 + j] += drive_[j].rate_by_current * lam_i;
+      gradient[nx_ + j] += drive_[j].input_rate * lam_i;
+    }
+  }
 
   if (!factor_.ok) {
     hessian.setConstant(nz, nz, kNaN);

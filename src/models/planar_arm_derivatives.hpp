@@ -43,6 +43,7 @@ class PlanarArmDerivatives {
     double static_damping = 0.0;  // static form: d tau / d dq = -static_damping
     double torque_per_amp = 0.0, resistance = 0.0, back_emf = 0.0, inductance = 0.0;
     double rate_by_dq = 0.0, rate_by_current = 0.0;  // current form: d(di/dt)/d dq, d(di/dt)/di
+    double input_rate = 0.0;                         // current form: d(di/dt)/du = 1 / L
   };
 
   /// The closed form's configuration and the Cholesky factor of M_eff at q, kept while q stays.
