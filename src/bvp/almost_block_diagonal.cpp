@@ -101,8 +101,7 @@ MINTIME_VECTOR_CLONES void forward_stage(const double* __restrict pivots, long s
 
 /// Back substitution through one stage: u = (y_j, y_{j+1}, p, padding), y_j solved. First every
 /// pivot row's rhs minus its part in (y_{j+1}, p), independent dot products; then column by
-/// column from the last pivot row up, each solved y_j[r] updating the rows above it. U's diagonal
-/// is stored inverted: the chain from one row to the next multiplies instead of dividing.
+/// column from the last pivot row up, each solved y_j[r] updating the rows above it.
 template <int N>
 MINTIME_VECTOR_CLONES void back_stage(const double* __restrict pivots, long stride,
                                       double* __restrict u, const double* __restrict rhs,
@@ -111,7 +110,7 @@ MINTIME_VECTOR_CLONES void back_stage(const double* __restrict pivots, long stri
   const int rest = static_cast<int>(stride) - n;
   for (int r = 0; r < n; ++r) u[r] = rhs[r] - dot(pivots + r * stride + n, u + n, rest);
   for (int c = n - 1; c >= 0; --c) {
-    const double uc = u[c] * pivots[c * stride + c];
+    const double uc = u[c] / pivots[c * stride + c];
     u[c] = uc;
     for (int r = 0; r < c; ++r) u[r] -= pivots[r * stride + c] * uc;
   }
@@ -240,14 +239,13 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, in
     for (int r = 0; r < window_rows; ++r) perm[r] = r;
     if (!eliminate_(W.data(), multipliers_.data(), perm, window_rows, n, stride))
       return Outcome::singular;
-    // The pivot rows with their multipliers packed left of the diagonal (where U is zero) and
-    // the diagonal inverted, and the carried rows' multipliers.
+    // The pivot rows with their multipliers packed left of the diagonal (where U is zero), and
+    // the carried rows' multipliers.
     double* const stage_pivots = pivot_rows_[j];
     std::copy(W.data(), W.data() + n * stride, stage_pivots);
     for (int r = 1; r < n; ++r)
       std::copy(multipliers_.data() + r * n, multipliers_.data() + r * n + r,
                 stage_pivots + r * stride);
-    for (int r = 0; r < n; ++r) stage_pivots[r * stride + r] = 1.0 / stage_pivots[r * stride + r];
     std::copy(multipliers_.data() + n * n, multipliers_.data() + window_rows * n,
               carry_multipliers_[j]);
     carry.leftCols(n) = W.bottomRows(left_).middleCols(n, n);
