@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "mintime/models/arm_derivatives.hpp"
 #include "mintime/models/dynamics_derivatives.hpp"
@@ -233,6 +234,46 @@ TEST_P(ClosedFormContract, ClosedFormEqualsTheRecursions) {
     recursive.input_matrix(x, B2);
     EXPECT_TRUE(close(B1, B2)) << "input_matrix, trial " << trial;
   }
+}
+
+// A configuration that is not finite gives NaN rates and derivatives, never a stale value, and
+// leaves nothing behind: the next call at a finite state is bit for bit a fresh instance's.
+TEST_P(ClosedFormContract, NonFiniteStateGivesNaNAndLeavesNoTrace) {
+  const ArmDynamics& model = GetParam().model;
+  ArmDerivatives closed(model);
+  std::mt19937 rng(kSeed + 5);
+  const int nx = model.state_dim(), nu = model.control_dim();
+  const Eigen::VectorXd u = testing::random_vector(nu, 5.0, rng);
+  const Eigen::VectorXd lam = testing::random_vector(nx, 1.0, rng);
+  const Eigen::VectorXd x = random_state(model, rng);
+  Eigen::VectorXd bad = x;
+  bad[1] = std::numeric_limits<double>::quiet_NaN();
+  Eigen::VectorXd f, adjoint, gradient;
+  Eigen::MatrixXd fx, fu, hessian, B;
+  closed.value(x, u, f);  // a good factor kept first: the bad call must not reuse it
+  closed.value_and_adjoint(bad, u, lam, f, adjoint);
+  EXPECT_TRUE(f.segment(2, 2).array().isNaN().all());
+  EXPECT_TRUE(adjoint.array().isNaN().all());
+  closed.second_order(bad, u, lam, f, fx, fu, gradient, hessian);
+  EXPECT_TRUE(fx.row(2).array().isNaN().all() && fx.row(3).array().isNaN().all());
+  EXPECT_TRUE(hessian.array().isNaN().all());
+  closed.input_matrix(bad, B);
+  if (model.form() != ArmStateForm::voltage_current) {
+    EXPECT_TRUE(B.array().isNaN().all());
+  }
+
+  Eigen::VectorXd f_fresh, adjoint_fresh, gradient_fresh;
+  Eigen::MatrixXd fx_fresh, fu_fresh, hessian_fresh;
+  closed.second_order(x, u, lam, f, fx, fu, gradient, hessian);
+  ArmDerivatives(model).second_order(x, u, lam, f_fresh, fx_fresh, fu_fresh, gradient_fresh,
+                                     hessian_fresh);
+  EXPECT_EQ((f - f_fresh).norm(), 0.0);
+  EXPECT_EQ((fx - fx_fresh).norm(), 0.0);
+  EXPECT_EQ((hessian - hessian_fresh).norm(), 0.0);
+  closed.value_and_adjoint(bad, u, lam, f, adjoint);
+  closed.value_and_adjoint(x, u, lam, f, adjoint);
+  ArmDerivatives(model).value_and_adjoint(x, u, lam, f_fresh, adjoint_fresh);
+  EXPECT_EQ((adjoint - adjoint_fresh).norm(), 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllArms, ArmContract, ::testing::ValuesIn(testing::all_arms()),
