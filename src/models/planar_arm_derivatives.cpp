@@ -32,7 +32,6 @@ PlanarArmDerivatives::PlanarArmDerivatives(const ArmDynamics& model,
     d.resistance = motor.resistance;
     d.back_emf = motor.joint_back_emf();
     d.inductance = motor.inductance;
-    d.static_gain = motor.joint_torque_per_amp() / motor.resistance;
     d.static_damping = motor.joint_torque_per_amp() * motor.joint_back_emf() / motor.resistance;
     if (current_) {
       d.rate_by_dq = -motor.joint_back_emf() / motor.inductance;
@@ -44,7 +43,12 @@ PlanarArmDerivatives::PlanarArmDerivatives(const ArmDynamics& model,
 
 bool PlanarArmDerivatives::factor_at(const Eigen::Vector2d& q) {
   MassFactor& m = factor_;
-  if (m.q == q) return m.ok;
+  if (m.q == q) return m.ok;  // never for a NaN
+  if (!q.allFinite()) {
+    // Without gravity the closed form never reads q1: a NaN there would pass unnoticed.
+    m.q = q;
+    return m.ok = false;
+  }
   m.q = q;
   m.configuration = closed_.at(q);
   Eigen::Matrix2d M = closed_.mass_matrix(m.configuration);
@@ -85,7 +89,7 @@ bool PlanarArmDerivatives::evaluate(const Eigen::VectorXd& x, const Eigen::Vecto
         tau[j] = u[j];
         break;
       case ArmStateForm::voltage_static:
-        tau[j] = d.static_gain * (u[j] - d.back_emf * dq[j]);
+        tau[j] = d.gain * (u[j] - d.back_emf * dq[j]);
         break;
       default: {  // current
         const double current = x[4 + j];
@@ -177,6 +181,7 @@ void PlanarArmDerivatives::value_and_adjoint(const Eigen::VectorXd& x, const Eig
       adjoint[2 + j] -= d.static_damping * mu[j];
     } else if (current_) {  // a = M_eff^-1 (N Kt i - R_nl), and the current rows
       const double lam_i = lam[4 + j];
+      // 0 + (...): the general path's zeroed entry plus the sum, so that -0 comes out +0 alike.
       adjoint[4 + j] = 0.0 + (d.gain * mu[j] + d.rate_by_current * lam_i);
       adjoint[2 + j] += d.rate_by_dq * lam_i;
     }

@@ -37,13 +37,15 @@ class PlanarArmDerivatives {
  private:
   /// Each joint's drive constants, as ArmDynamics and its derivatives compute them.
   struct Drive {
-    double rotor_inertia = 0.0;   // added to M's diagonal
-    double gain = 1.0;            // B: torque per unit of the linear variable
-    double static_gain = 0.0;     // static form: tau = static_gain (u - back_emf dq)
-    double static_damping = 0.0;  // static form: d tau / d dq = -static_damping
-    double torque_per_amp = 0.0, resistance = 0.0, back_emf = 0.0, inductance = 0.0;
-    double rate_by_dq = 0.0, rate_by_current = 0.0;  // current form: d(di/dt)/d dq, d(di/dt)/di
-    double input_rate = 0.0;                         // current form: d(di/dt)/du = 1 / L
+    double rotor_inertia = 0.0;   // added to M's diagonal [kg m^2]
+    double gain = 1.0;            // B: torque per unit of the linear variable [N m/N m, /V, /A]
+    double static_damping = 0.0;  // static form: -d tau / d dq [N m s]
+    double torque_per_amp = 0.0;  // N Kt [N m/A]
+    double resistance = 0.0;      // [Ohm]
+    double back_emf = 0.0;        // N Ke [V s/rad]
+    double inductance = 0.0;      // [H]
+    // Current form: d(di/dt)/d dq [A/rad], d(di/dt)/di [1/s], d(di/dt)/du = 1 / L [A/(V s)].
+    double rate_by_dq = 0.0, rate_by_current = 0.0, input_rate = 0.0;
   };
 
   /// The closed form's configuration and the Cholesky factor of M_eff at q, kept while q stays.

@@ -246,34 +246,37 @@ TEST_P(ClosedFormContract, NonFiniteStateGivesNaNAndLeavesNoTrace) {
   const Eigen::VectorXd u = testing::random_vector(nu, 5.0, rng);
   const Eigen::VectorXd lam = testing::random_vector(nx, 1.0, rng);
   const Eigen::VectorXd x = random_state(model, rng);
-  Eigen::VectorXd bad = x;
-  bad[1] = std::numeric_limits<double>::quiet_NaN();
-  Eigen::VectorXd f, adjoint, gradient;
-  Eigen::MatrixXd fx, fu, hessian, B;
-  closed.value(x, u, f);  // a good factor kept first: the bad call must not reuse it
-  closed.value_and_adjoint(bad, u, lam, f, adjoint);
-  EXPECT_TRUE(f.segment(2, 2).array().isNaN().all());
-  EXPECT_TRUE(adjoint.array().isNaN().all());
-  closed.second_order(bad, u, lam, f, fx, fu, gradient, hessian);
-  EXPECT_TRUE(fx.row(2).array().isNaN().all() && fx.row(3).array().isNaN().all());
-  EXPECT_TRUE(hessian.array().isNaN().all());
-  closed.input_matrix(bad, B);
-  if (model.form() != ArmStateForm::voltage_current) {
-    EXPECT_TRUE(B.array().isNaN().all());
-  }
+  // q1 too: without gravity the closed form's configuration does not depend on it.
+  for (const int joint : {0, 1}) {
+    Eigen::VectorXd bad = x;
+    bad[joint] = std::numeric_limits<double>::quiet_NaN();
+    Eigen::VectorXd f, adjoint, gradient;
+    Eigen::MatrixXd fx, fu, hessian, B;
+    closed.value(x, u, f);  // a good factor kept first: the bad call must not reuse it
+    closed.value_and_adjoint(bad, u, lam, f, adjoint);
+    EXPECT_TRUE(f.segment(2, 2).array().isNaN().all());
+    EXPECT_TRUE(adjoint.array().isNaN().all());
+    closed.second_order(bad, u, lam, f, fx, fu, gradient, hessian);
+    EXPECT_TRUE(fx.row(2).array().isNaN().all() && fx.row(3).array().isNaN().all());
+    EXPECT_TRUE(hessian.array().isNaN().all());
+    closed.input_matrix(bad, B);
+    if (model.form() != ArmStateForm::voltage_current) {
+      EXPECT_TRUE(B.array().isNaN().all());
+    }
 
-  Eigen::VectorXd f_fresh, adjoint_fresh, gradient_fresh;
-  Eigen::MatrixXd fx_fresh, fu_fresh, hessian_fresh;
-  closed.second_order(x, u, lam, f, fx, fu, gradient, hessian);
-  ArmDerivatives(model).second_order(x, u, lam, f_fresh, fx_fresh, fu_fresh, gradient_fresh,
-                                     hessian_fresh);
-  EXPECT_EQ((f - f_fresh).norm(), 0.0);
-  EXPECT_EQ((fx - fx_fresh).norm(), 0.0);
-  EXPECT_EQ((hessian - hessian_fresh).norm(), 0.0);
-  closed.value_and_adjoint(bad, u, lam, f, adjoint);
-  closed.value_and_adjoint(x, u, lam, f, adjoint);
-  ArmDerivatives(model).value_and_adjoint(x, u, lam, f_fresh, adjoint_fresh);
-  EXPECT_EQ((adjoint - adjoint_fresh).norm(), 0.0);
+    Eigen::VectorXd f_fresh, adjoint_fresh, gradient_fresh;
+    Eigen::MatrixXd fx_fresh, fu_fresh, hessian_fresh;
+    closed.second_order(x, u, lam, f, fx, fu, gradient, hessian);
+    ArmDerivatives(model).second_order(x, u, lam, f_fresh, fx_fresh, fu_fresh, gradient_fresh,
+                                       hessian_fresh);
+    EXPECT_EQ((f - f_fresh).norm(), 0.0);
+    EXPECT_EQ((fx - fx_fresh).norm(), 0.0);
+    EXPECT_EQ((hessian - hessian_fresh).norm(), 0.0);
+    closed.value_and_adjoint(bad, u, lam, f, adjoint);
+    closed.value_and_adjoint(x, u, lam, f, adjoint);
+    ArmDerivatives(model).value_and_adjoint(x, u, lam, f_fresh, adjoint_fresh);
+    EXPECT_EQ((adjoint - adjoint_fresh).norm(), 0.0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllArms, ArmContract, ::testing::ValuesIn(testing::all_arms()),

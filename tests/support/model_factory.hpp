@@ -86,7 +86,7 @@ inline std::vector<NamedArm> all_arms() {
   using F = models::ArmStateForm;
   for (auto [name, form] :
        {std::pair{"current", F::voltage_current}, std::pair{"jerk", F::voltage_jerk},
-        std::pair{"static", F::voltage_static}}) {
+        std::pair{"static", F::voltage_static}, std::pair{"torque", F::torque}}) {
     arms.push_back(
         {std::string("pedro_") + name, models::ArmDynamics(pedro.chain, pedro.motors, form, true)});
     arms.push_back({std::string("pedro_") + name + "_no_rotor",
