@@ -94,10 +94,7 @@ struct ArmDerivatives::Impl {
   int a_row() const { return model.form() == ArmStateForm::voltage_jerk ? 2 * n() : n(); }
 
   /// The static form's back-emf damping of joint j, d R_j / d dq_j = N Kt N Ke / R [N m s].
-  double static_damping(int j) const {
-    const DcMotor& motor = model.motors()[j];
-    return motor.joint_torque_per_amp() * motor.joint_back_emf() / motor.resistance;
-  }
+  double static_damping(int j) const { return model.motors()[j].static_damping(); }
   /// The current form's L di_j/dt = u_j - R i_j - N Ke dq_j: d/d dq_j and d/d i_j of di_j/dt.
   std::pair<double, double> current_rates(int j) const {
     const DcMotor& motor = model.motors()[j];
@@ -107,12 +104,7 @@ struct ArmDerivatives::Impl {
   /// Index in z = (x, u) of the variable that enters R linearly for joint j.
   int linear_index(int j) const { return model.linear_in_current() ? 2 * n() + j : nx() + j; }
 
-  /// f at (x, u) into out, with data.q, data.dq set and M_eff factorised in data.
-  void evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& out) {
-    model.dynamics(data, x, u, out);
-  }
-
-  /// Dq = dID/dq and Ddq = dID/d dq at (data.q, data.dq, a), after evaluate().
+  /// Dq = dID/dq and Ddq = dID/d dq at (data.q, data.dq, a), after model.dynamics().
   void inverse_dynamics_tangent() {
     // The tangent recursion, on the joint transforms and Newton-Euler values at ddq = 0 that
     // dynamics() left in data, moved to ddq = a.
@@ -121,7 +113,7 @@ struct ArmDerivatives::Impl {
                                           true);
   }
 
-  /// g_q, g_dq = d(mu' ID)/dq, d(mu' ID)/d dq at (data.q, data.dq, a), after evaluate().
+  /// g_q, g_dq = d(mu' ID)/dq, d(mu' ID)/d dq at (data.q, data.dq, a), after model.dynamics().
   void inverse_dynamics_gradient() {
     detail::add_acceleration_terms(model.chain(), data.chain, a);
     detail::inverse_dynamics_gradient_pass(model.chain(), data.chain, adjoints, data.dq, mu, g_q,
@@ -135,7 +127,7 @@ struct ArmDerivatives::Impl {
 
   /// f at (x, u), and A = da/dz (leaves M_eff factorised in data).
   void implicit_jacobian(const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
-    evaluate(x, u, f);
+    model.dynamics(data, x, u, f);  // sets data.q, data.dq and factorises M_eff
     const int n = this->n(), nm = this->nm(), nz = nx() + nu();
     a = f.segment(a_row(), n);
     A.setZero(n, nz);
@@ -184,7 +176,7 @@ int ArmDerivatives::control_dim() const {
 
 void ArmDerivatives::value(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f) {
   if (impl_->planar) return impl_->planar->value(x, u, f);
-  impl_->evaluate(x, u, f);
+  impl_->model.dynamics(impl_->data, x, u, f);
 }
 
 void ArmDerivatives::jacobians(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
@@ -225,7 +217,7 @@ void ArmDerivatives::value_and_adjoint(const Eigen::VectorXd& x, const Eigen::Ve
   check::size("ArmDerivatives u", m.nu(), u.size());
   check::size("ArmDerivatives lam", m.nx(), lam.size());
   const int n = m.n(), nx = m.nx();
-  m.evaluate(x, u, f);  // factorises M_eff
+  m.model.dynamics(m.data, x, u, f);  // factorises M_eff
   const auto& factor = m.model.effective_mass_factor(m.data);
   if (!factor.ok()) {
     adjoint.setConstant(nx, std::numeric_limits<double>::quiet_NaN());

@@ -28,11 +28,10 @@ PlanarArmDerivatives::PlanarArmDerivatives(const ArmDynamics& model,
     d.gain = gain[j];
     if (form_ == ArmStateForm::torque) continue;
     const DcMotor& motor = model.motors()[j];
-    d.torque_per_amp = motor.joint_torque_per_amp();
     d.resistance = motor.resistance;
     d.back_emf = motor.joint_back_emf();
     d.inductance = motor.inductance;
-    d.static_damping = motor.joint_torque_per_amp() * motor.joint_back_emf() / motor.resistance;
+    d.static_damping = motor.static_damping();
     if (current_) {
       d.rate_by_dq = -motor.joint_back_emf() / motor.inductance;
       d.rate_by_current = -motor.resistance / motor.inductance;
@@ -93,7 +92,7 @@ bool PlanarArmDerivatives::evaluate(const Eigen::VectorXd& x, const Eigen::Vecto
         break;
       default: {  // current
         const double current = x[4 + j];
-        tau[j] = d.torque_per_amp * current;
+        tau[j] = d.gain * current;  // gain = N Kt
         f[4 + j] = (u[j] - d.resistance * current - d.back_emf * dq[j]) / d.inductance;
       }
     }

@@ -22,8 +22,6 @@ class PlanarArmDerivatives {
  public:
   PlanarArmDerivatives(const ArmDynamics& model, const PlanarTwoLink& closed_form);
 
-  int state_dim() const { return nx_; }
-
   void value(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f);
   void jacobians(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f,
                  Eigen::MatrixXd& fx, Eigen::MatrixXd& fu);
@@ -37,10 +35,9 @@ class PlanarArmDerivatives {
  private:
   /// Each joint's drive constants, as ArmDynamics and its derivatives compute them.
   struct Drive {
-    double rotor_inertia = 0.0;   // added to M's diagonal [kg m^2]
-    double gain = 1.0;            // B: torque per unit of the linear variable [N m/N m, /V, /A]
+    double rotor_inertia = 0.0;  // added to M's diagonal [kg m^2]
+    double gain = 1.0;  // B: torque per unit of the linear variable [N m/N m, /V; N Kt: N m/A]
     double static_damping = 0.0;  // static form: -d tau / d dq [N m s]
-    double torque_per_amp = 0.0;  // N Kt [N m/A]
     double resistance = 0.0;      // [Ohm]
     double back_emf = 0.0;        // N Ke [V s/rad]
     double inductance = 0.0;      // [H]

@@ -217,10 +217,8 @@ class ArmDynamicsTpl {
     R = inverse_dynamics(chain_, data.chain, data.q, data.dq, a);
     for (int j = 0; j < n; ++j) {
       R[j] += S(joint_rotor_inertia(j)) * a[j];
-      if (form_ == ArmStateForm::voltage_static) {
-        const DcMotor& mo = motors_[j];
-        R[j] += S(mo.joint_torque_per_amp() * mo.joint_back_emf() / mo.resistance) * data.dq[j];
-      }
+      if (form_ == ArmStateForm::voltage_static)
+        R[j] += S(motors_[j].static_damping()) * data.dq[j];
     }
   }
   /// The Cholesky factor of M_eff from the last dynamics() or factor_effective_mass() call.

@@ -20,6 +20,8 @@ struct DcMotor {
   double joint_torque_per_amp() const { return gear_ratio * torque_constant; }
   /// Back-emf at the motor per joint rate, N Ke [V s/rad].
   double joint_back_emf() const { return gear_ratio * back_emf_constant; }
+  /// The static model's (L = 0) back-emf damping at the joint, N Kt N Ke / R [N m s].
+  double static_damping() const { return joint_torque_per_amp() * joint_back_emf() / resistance; }
   /// Reflected rotor inertia at the joint, N^2 I_m [kg m^2].
   double reflected_inertia() const { return gear_ratio * gear_ratio * rotor_inertia; }
 
