@@ -2,8 +2,9 @@
 // (0, 0) -> (45, 60) deg) on one core, at three collocation tolerances (steps before eps_end at
 // the default intermediate tolerance 1e-2); counters report the final mesh, the continuation
 // attempts, the Newton iterations of the last BVP and the model evaluations of the whole run.
-// Also a continuation that crosses folds in T (a harmonic oscillator), and the two PMP
-// evaluations the continuation repeats at every node and midpoint (its rhs and rhs Jacobian).
+// Also a continuation that crosses folds in T (a harmonic oscillator), the cost of one Newton
+// iteration on paper 001's BVP against the mesh size, and the two PMP evaluations the
+// continuation repeats at every node and midpoint (its rhs and rhs Jacobian).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -122,6 +123,56 @@ void BM_OscillatorAcrossFolds(benchmark::State& state) {
       }));
 }
 BENCHMARK(BM_OscillatorAcrossFolds)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+/// The cost of one Newton iteration on paper 001's PMP BVP (12 states, T) against the mesh:
+/// paper 001's solution at eps = 0.002 interpolated onto m equally spaced nodes, then what an
+/// iteration does there, once: the residuals, the rhs Jacobians at the nodes and midpoints, the
+/// block LU of the Newton matrix and one solve (solution_derivative, which adds one evaluation of
+/// d rhs / d log eps a node). Linear in m: the complexity fit reports the slope and its RMS.
+void BM_PedroNewtonIteration(benchmark::State& state) {
+  static const indirect::IndirectSolution solved = [] {
+    auto dynamics = testing::pedro_dynamics();
+    indirect::ContinuationOptions options;
+    options.final_time_guess = 2.0;
+    options.collocation.tolerance = 1e-4;
+    return indirect::solve_time_energy(dynamics, testing::pedro_move(), options);
+  }();
+  if (solved.status != Status::success) {
+    state.SkipWithError(solved.message.c_str());
+    return;
+  }
+  const int nodes = static_cast<int>(state.range(0));
+  auto dynamics = testing::pedro_dynamics();
+  const ocp::TimeEnergyProblem problem = testing::pedro_move();
+  const bvp::BvpProblem P = indirect::pmp_boundary_value_problem(dynamics, problem, solved.eps);
+  const auto [rhs, bc] = indirect::pmp_log_eps_derivative(dynamics, problem, solved.eps);
+  const Trajectory cubic = solved.bvp.trajectory();
+  bvp::BvpSolution at;
+  at.p = solved.bvp.p;
+  at.mesh.resize(nodes);
+  at.y.resize(solved.bvp.y.rows(), nodes);
+  for (int i = 0; i < nodes; ++i) {
+    at.mesh[i] = static_cast<double>(i) / (nodes - 1);
+    at.y.col(i) = cubic.state(at.mesh[i]);
+  }
+  bvp::SolutionDerivative d;
+  for (auto _ : state) {
+    d = bvp::solution_derivative(P, at, rhs, bc);
+    benchmark::DoNotOptimize(d.dy.data());
+  }
+  if (d.status != Status::success) state.SkipWithError("the Newton matrix is singular");
+  state.SetComplexityN(nodes);
+  state.counters["time_per_node"] = benchmark::Counter(
+      nodes, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_PedroNewtonIteration)
+    ->Arg(100)
+    ->Arg(300)
+    ->Arg(1000)
+    ->Arg(3000)
+    ->Arg(10000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oN);
 
 /// A point of paper 001's continuation near eps_end: one control free, one saturated.
 struct PedroPmpPoint {
