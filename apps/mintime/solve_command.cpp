@@ -35,8 +35,9 @@ std::string format(const char* pattern, double value) {
 void print_step(const indirect::ContinuationStep& s) {
   std::cout << "  eps " << format("%-11.4g", s.eps) << " T " << format("%-12.8g", s.final_time)
             << " nodes " << format("%5.0f", s.nodes) << "  residual "
-            << format("%-9.2e", s.max_rms_residual) << (s.accepted ? " ok  " : " FAIL ")
-            << s.message << "\n"
+            << format("%-9.2e", s.max_rms_residual) << " newton "
+            << format("%3.0f", s.newton_iterations) << format(" %8.2f ms", 1e3 * s.seconds)
+            << (s.accepted ? " ok  " : " FAIL ") << s.message << "\n"
             << std::flush;
 }
 

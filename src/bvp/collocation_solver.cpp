@@ -2,6 +2,7 @@
 
 #include <Eigen/SparseLU>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -482,14 +483,12 @@ std::string converged_message(const BvpSolution& s) {
   return message.str();
 }
 
-}  // namespace
-
 constexpr double kFarResidual = 1.0;
 constexpr int kStallPasses = 6;  // relative RMS residual: the iterate is no approximation
 
-BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen::MatrixXd y,
-                      Eigen::VectorXd p, const CollocationOptions& options) {
-  validate(problem, mesh, y, p, options);
+/// solve_bvp's passes (without the timing).
+BvpSolution solve_on_meshes(const BvpProblem& problem, std::vector<double> mesh, Eigen::MatrixXd y,
+                            Eigen::VectorXd p, const CollocationOptions& options) {
   BvpSolution s;
   // The converged solution before coarsening: if the coarser mesh misses the tolerance, it is the
   // answer (refining the coarsened mesh again would only cost passes).
@@ -618,6 +617,17 @@ BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen
   s.status = Status::max_iterations;
   s.message = "mesh refinement did not finish in max_mesh_iterations = " +
               std::to_string(options.max_mesh_iterations) + " passes";
+  return s;
+}
+
+}  // namespace
+
+BvpSolution solve_bvp(const BvpProblem& problem, std::vector<double> mesh, Eigen::MatrixXd y,
+                      Eigen::VectorXd p, const CollocationOptions& options) {
+  validate(problem, mesh, y, p, options);
+  const auto start = std::chrono::steady_clock::now();
+  BvpSolution s = solve_on_meshes(problem, std::move(mesh), std::move(y), std::move(p), options);
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
 }
 

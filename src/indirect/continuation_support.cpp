@@ -69,7 +69,11 @@ ContinuationStep step_of(double eps, const bvp::BvpSolution& s) {
           s.p.size() ? s.p[0] : 0.0,
           static_cast<int>(s.mesh.size()),
           s.max_rms_residual,
-          s.message + (s.status == Status::success && !accepted(s) ? " (T <= 0)" : "")};
+          s.message + (s.status == Status::success && !accepted(s) ? " (T <= 0)" : ""),
+          false,
+          s.newton_iterations,
+          s.jacobian_evaluations,
+          s.seconds};
 }
 
 bool trivial_transfer(const ocp::TimeEnergyProblem& problem, IndirectSolution& out) {

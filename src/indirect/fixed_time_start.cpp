@@ -83,7 +83,10 @@ ContinuationStep fixed_time_step(double eps, double T, const bvp::BvpSolution& s
           static_cast<int>(s.mesh.size()),
           s.max_rms_residual,
           message,
-          true};
+          true,
+          s.newton_iterations,
+          s.jacobian_evaluations,
+          s.seconds};
 }
 
 namespace {
@@ -102,8 +105,15 @@ bvp::BvpSolution solve_fixed_time(ocp::DifferentiableDynamics& dynamics,
         bvp::solve_bvp(pmp_boundary_value_problem(dynamics, smooth, eps, T), std::move(mesh),
                        std::move(y), Eigen::VectorXd(0), collocation);
     if (first.status != Status::success) return first;
-    mesh = std::move(first.mesh);
-    y = std::move(first.y);
+    bvp::BvpSolution s =
+        bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, eps, T), std::move(first.mesh),
+                       std::move(first.y), Eigen::VectorXd(0), collocation);
+    // The work of both solves, as one attempt's.
+    s.newton_iterations += first.newton_iterations;
+    s.jacobian_evaluations += first.jacobian_evaluations;
+    s.chord_steps += first.chord_steps;
+    s.seconds += first.seconds;
+    return s;
   }
   return bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, eps, T), std::move(mesh),
                         std::move(y), Eigen::VectorXd(0), collocation);

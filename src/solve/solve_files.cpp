@@ -208,6 +208,9 @@ std::string summary_json(const io::ProblemFile& f, const BuiltProblem& built,
                    {"nodes", step.nodes},
                    {"max_rms_residual", num(step.max_rms_residual)},
                    {"fixed_time", step.fixed_time},
+                   {"newton_iterations", step.newton_iterations},
+                   {"factorisations", step.factorisations},
+                   {"seconds", num(step.seconds)},
                    {"message", step.message}});
   j["continuation"] = log;
   j["problem"] = problem_json(f, built);
@@ -236,11 +239,14 @@ io::CsvTable trajectory_table(const BuiltProblem& built, const SolveOutcome& out
 
 io::CsvTable continuation_table(const SolveOutcome& outcome) {
   io::CsvTable table;
-  table.columns = {"eps", "accepted", "final_time", "nodes", "max_rms_residual", "fixed_time"};
+  table.columns = {
+      "eps",        "accepted",          "final_time",     "nodes",  "max_rms_residual",
+      "fixed_time", "newton_iterations", "factorisations", "seconds"};
   for (const auto& step : outcome.solution.log) {
     table.add_row({step.eps, step.accepted ? 1.0 : 0.0, step.final_time,
                    static_cast<double>(step.nodes), step.max_rms_residual,
-                   step.fixed_time ? 1.0 : 0.0});
+                   step.fixed_time ? 1.0 : 0.0, static_cast<double>(step.newton_iterations),
+                   static_cast<double>(step.factorisations), step.seconds});
   }
   return table;
 }

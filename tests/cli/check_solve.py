@@ -76,6 +76,17 @@ def success(summary, out_dir, min_figures):
         assert all(lo - 1e-12 <= row[column] <= hi + 1e-12 for row in values), controls[k]
     accepted = [s for s in summary["continuation"] if s["accepted"]]
     assert accepted and accepted[-1]["eps"] == summary["eps_reached"]
+    assert accepted[-1]["newton_iterations"] == summary["newton_iterations"], accepted[-1]
+    steps = summary["continuation"]
+    assert all(s["seconds"] > 0 and s["factorisations"] >= 0 for s in steps), steps
+    assert sum(s["seconds"] for s in steps) <= summary["solve_seconds"] + 1e-9
+    with open(os.path.join(out_dir, "continuation.csv")) as f:
+        table = list(csv.DictReader(f))
+    assert len(table) == len(steps)
+    for row, step in zip(table, steps):
+        assert int(float(row["newton_iterations"])) == step["newton_iterations"], (row, step)
+        assert int(float(row["factorisations"])) == step["factorisations"], (row, step)
+        assert abs(float(row["seconds"]) - step["seconds"]) <= 1e-9 + 1e-9 * step["seconds"]
     check_cost(summary, values, len(names))
     pngs = [n for n in os.listdir(out_dir) if n.endswith(".png")]
     assert len(pngs) >= min_figures, f"only {len(pngs)} figures"

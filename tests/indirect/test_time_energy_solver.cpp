@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "indirect/homotopy_steps.hpp"
@@ -64,6 +65,36 @@ TEST(TimeEnergySolver, DoubleIntegratorApproachesTheMinimumTime) {
     const Eigen::Vector2d f(s.states(1, i), s.controls(0, i));
     EXPECT_NEAR(ocp::hamiltonian(cost, s.controls.col(i), s.costates.col(i), f), 0.0, 1e-6);
   }
+}
+
+// Each step of the log carries the work and time of its BVP: the last accepted one the final
+// solution's Newton iterations and factorisations, every one a positive time, and all together
+// no more than the whole solve took.
+TEST(TimeEnergySolver, LogRecordsEachStepsWorkAndTime) {
+  DoubleIntegrator dynamics;
+  const auto start = std::chrono::steady_clock::now();
+  const IndirectSolution s = solve_time_energy(dynamics, unit_move(), from_eps_one(1e-3));
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  ASSERT_FALSE(s.log.empty());
+  const ContinuationStep& last = s.log.back();
+  ASSERT_TRUE(last.accepted);
+  EXPECT_EQ(last.newton_iterations, s.bvp.newton_iterations);
+  EXPECT_EQ(last.factorisations, s.bvp.jacobian_evaluations);
+  EXPECT_EQ(last.seconds, s.bvp.seconds);
+  double sum = 0.0;
+  int factorisations = 0;
+  for (const ContinuationStep& step : s.log) {
+    EXPECT_GT(step.seconds, 0.0) << step.message;
+    EXPECT_GE(step.newton_iterations, 0) << step.message;
+    EXPECT_GE(step.factorisations, 0) << step.message;
+    EXPECT_LE(step.factorisations, step.newton_iterations + 1) << step.message;
+    sum += step.seconds;
+    factorisations += step.factorisations;
+  }
+  EXPECT_LE(sum, elapsed);
+  EXPECT_GT(factorisations, 0);  // at least the fixed-time start factorises
 }
 
 // The secant guess through two constant solutions on different meshes: linear in s (the weight and

@@ -60,6 +60,7 @@ struct BvpSolution {
   int newton_iterations = 0;     ///< in total
   int jacobian_evaluations = 0;  ///< factorisations of the Newton matrix
   int chord_steps = 0;           ///< Newton steps taken with an earlier step's factorisation
+  double seconds = 0.0;          ///< wall time of the solve [s]
   std::vector<BvpIterationLog> log;
   /// With CollocationOptions::keep_linearisation, on success: the last pass's factorised Newton
   /// matrix (at the last iterate that was factorised, a few Newton steps before y) when that pass

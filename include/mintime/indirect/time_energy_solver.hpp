@@ -22,6 +22,9 @@ struct ContinuationStep {
   /// A fixed-time BVP (T = final_time, not a result): a start of the search over T, a step of a
   /// moving target, or of a fold followed in T (at the stalled eps)
   bool fixed_time = false;
+  int newton_iterations = 0;  ///< of the attempt's BVP, over all its meshes
+  int factorisations = 0;     ///< of its Newton matrix
+  double seconds = 0.0;       ///< wall time of its BVP solve [s]
 };
 
 /// How a continuation step guesses the next solution from the last one.
