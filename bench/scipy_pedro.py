@@ -23,7 +23,7 @@ accepted, read from its summary.json, each at the same tolerance (the intermedia
 eps_end, the requested one at eps_end). scipy gets the costate equations from
 complex-step derivatives of f (exact to rounding, so its own finite-difference Jacobian is clean)
 and builds its Newton Jacobian by finite differences, as solve_bvp does by default. Prints T* and
-wall time of each, and the ratio. Needs python3-numpy and python3-scipy (Debian 12).
+wall time of each, the ratio, and (with mintime's schedule) the time of each step on both sides. Needs python3-numpy and python3-scipy (Debian 12).
 """
 import json
 import os
@@ -86,6 +86,8 @@ def costate_rate(x, u, lam):
 # Calls of the right-hand side and the mesh points they covered (its finite-difference Jacobian
 # included): how much work scipy did, next to its time.
 CALLS = {"rhs": 0, "points": 0}
+# Seconds of each of scipy's steps in the last run: the fixed-time start, then each eps.
+STEPS = []
 
 
 def pmp(eps, fixed_time=None):
@@ -135,6 +137,24 @@ checks: {{final_state_error: 1, hamiltonian: 1}}
     return summary, schedule, wall
 
 
+def step_seconds(summary):
+    """Seconds of each step of mintime's run: the fixed-time start, then each accepted eps step,
+    every attempt counted with the accepted step it led to."""
+    out, pending, started = [], 0.0, False
+    for step in summary["continuation"]:
+        pending += step["seconds"]
+        if not started and step["fixed_time"] and step["accepted"]:
+            continue  # the start's attempts go with the start, reported before the first eps step
+        if not started:
+            out.append(pending - step["seconds"])
+            pending = step["seconds"]
+            started = True
+        if step["accepted"]:
+            out.append(pending)
+            pending = 0.0
+    return out
+
+
 def bench_binary(mintime_binary):
     """bench_indirect of the same build, or None."""
     named = os.environ.get("BENCH_INDIRECT")
@@ -175,6 +195,8 @@ def run_scipy(schedule, tolerance, intermediate, max_nodes, eps_start=10.0):
     start = time.perf_counter()
     rhs, bc = pmp(eps_start, fixed_time=2.0)
     sol = solve_bvp(rhs, bc, mesh, y, tol=max(tolerance, intermediate), max_nodes=max_nodes)
+    STEPS.clear()
+    STEPS.append(time.perf_counter() - start)
     if not sol.success:
         return None, eps_start, time.perf_counter() - start, "fixed-time start: " + sol.message
     mesh, y, p = sol.x, sol.y, np.array([2.0])
@@ -186,7 +208,9 @@ def run_scipy(schedule, tolerance, intermediate, max_nodes, eps_start=10.0):
     for k, eps in enumerate(schedule):
         rhs, bc = pmp(eps)
         tol = tolerance if k + 1 == len(schedule) else max(tolerance, intermediate)
+        step_start = time.perf_counter()
         sol = solve_bvp(rhs, bc, mesh, y, p, tol=tol, max_nodes=max_nodes)
+        STEPS.append(time.perf_counter() - step_start)
         if not sol.success:
             return None, eps, time.perf_counter() - start, sol.message
         mesh, y, p = sol.x, sol.y, sol.p
@@ -203,13 +227,14 @@ def main(argv):
     factor = float(argv[4]) if len(argv) > 4 and argv[4] != "-" else None
     intermediate = f", intermediate_tolerance: {argv[5]}" if len(argv) > 5 else ""
     repeats = int(os.environ.get("REPEATS", "3"))
-    solve_times, walls = [], []
+    solve_times, walls, our_steps = [], [], []
     for _ in range(repeats):
         with tempfile.TemporaryDirectory() as directory:
             summary, schedule, wall = run_mintime(binary, tolerance, max_nodes, intermediate,
                                                   directory)
         solve_times.append(summary["solve_seconds"])
         walls.append(wall)
+        our_steps.append(step_seconds(summary))
     ours = float(np.median(solve_times))
     bench = bench_binary(binary)
     warm = run_warm(bench, tolerance, repeats) if bench and intermediate == "" else None
@@ -223,7 +248,7 @@ def main(argv):
         print(f"scipy schedule: {len(schedule)} geometric steps")
     intermediate = summary["problem"]["solver"].get("intermediate_tolerance", 0.0)
     print(f"intermediate tolerance {intermediate:g}")
-    scipy_times = []
+    scipy_times, scipy_steps = [], []
     for _ in range(repeats):
         CALLS["rhs"] = CALLS["points"] = 0
         T, eps, theirs, message = run_scipy(schedule, tolerance, intermediate, max_nodes)
@@ -231,6 +256,7 @@ def main(argv):
             print(f"scipy solve_bvp failed at eps = {eps:g} after {theirs:.1f} s: {message}")
             return 1
         scipy_times.append(theirs)
+        scipy_steps.append(list(STEPS))
     theirs = float(np.median(scipy_times))
     print(f"scipy:   T* = {T:.6f} s ({message}), {theirs:.3f} s (median of {repeats}: "
           f"{', '.join(f'{t:.3f}' for t in scipy_times)}); {CALLS['rhs']} calls of "
@@ -240,6 +266,15 @@ def main(argv):
     if warm is not None:
         print(f"mintime warm (BM_PedroContinuation, median of its repetitions): {warm:.4f} s; "
               f"ratio scipy / mintime warm: {theirs / warm:.0f}x")
+    # Step by step (medians over the runs; mintime's from its summary's per-attempt times, a cold
+    # process each), where the schedules are the same.
+    if factor is None and all(len(s) == len(schedule) + 1 for s in our_steps + scipy_steps):
+        ours_by_step = np.median(np.array(our_steps), axis=0)
+        theirs_by_step = np.median(np.array(scipy_steps), axis=0)
+        print("step             mintime [ms]  scipy [s]  ratio")
+        for k, (a, b) in enumerate(zip(ours_by_step, theirs_by_step)):
+            name = "fixed-time start" if k == 0 else f"eps {schedule[k - 1]:<12.4g}"
+            print(f"{name:<16} {1e3 * a:12.2f} {b:10.3f} {b / a:6.0f}x")
     return 0
 
 
