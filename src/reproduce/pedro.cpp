@@ -67,10 +67,11 @@ class PedroStudy {
     options.collocation.max_nodes = settings_.max_nodes;
     if (settings_.progress)
       options.progress = [this](const indirect::ContinuationStep& step) {
-        settings_.progress("  eps " + format(step.eps, 4) +
-                           (step.accepted ? "  T " : "  failed, T ") + format(step.final_time, 6) +
-                           " s  nodes " + std::to_string(step.nodes) + "  residual " +
-                           format(step.max_rms_residual, 2));
+        settings_.progress(
+            "  eps " + format(step.eps, 4) + (step.accepted ? "  T " : "  failed, T ") +
+            format(step.final_time, 6) + " s  nodes " + std::to_string(step.nodes) + "  residual " +
+            format(step.max_rms_residual, 2) + "  newton " +
+            std::to_string(step.newton_iterations) + "  " + format(1e3 * step.seconds, 3) + " ms");
       };
     return options;
   }
