@@ -138,18 +138,14 @@ checks: {{final_state_error: 1, hamiltonian: 1}}
 
 
 def step_seconds(summary):
-    """Seconds of each step of mintime's run: the fixed-time start, then each accepted eps step,
-    every attempt counted with the accepted step it led to."""
-    out, pending, started = [], 0.0, False
-    for step in summary["continuation"]:
+    """Seconds of each step of mintime's run: the fixed-time start (every attempt before the first
+    free-time one), then each accepted eps step with the attempts that led to it."""
+    steps = summary["continuation"]
+    first = next((k for k, step in enumerate(steps) if not step["fixed_time"]), len(steps))
+    out, pending = [sum(step["seconds"] for step in steps[:first])], 0.0
+    for step in steps[first:]:
         pending += step["seconds"]
-        if not started and step["fixed_time"] and step["accepted"]:
-            continue  # the start's attempts go with the start, reported before the first eps step
-        if not started:
-            out.append(pending - step["seconds"])
-            pending = step["seconds"]
-            started = True
-        if step["accepted"]:
+        if step["accepted"] and not step["fixed_time"]:
             out.append(pending)
             pending = 0.0
     return out
