@@ -63,6 +63,11 @@ if(MINTIME_BUILD_APPS)
   if(NOT MINTIME_TEST_PYTHON)
     find_program(MINTIME_TEST_PYTHON NAMES python3 REQUIRED)
   endif()
+  # The CLI's own helpers, compiled from its sources.
+  mintime_test(test_cli_support LABEL unit
+               SOURCES cli/test_huge_page_heap.cpp ${PROJECT_SOURCE_DIR}/apps/mintime/huge_page_heap.cpp
+               LIBS)
+  target_include_directories(test_cli_support PRIVATE ${PROJECT_SOURCE_DIR}/apps/mintime)
   add_test(NAME cli.version COMMAND ${cli} --version)
   set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "mintime ${PROJECT_VERSION}")
   add_test(NAME cli.reproduce_fanni

@@ -2,11 +2,13 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "huge_page_heap.hpp"
 #include "mintime/core/error.hpp"
 #include "reproduce_command.hpp"
 #include "solve_command.hpp"
 
 int main(int argc, char** argv) {
+  mintime::cli::prefer_huge_pages_for_heap();
   CLI::App app{"mintime: minimum-time motion of robot manipulators"};
   app.set_version_flag("--version", std::string("mintime ") + MINTIME_VERSION);
   app.require_subcommand(1);

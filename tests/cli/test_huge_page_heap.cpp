@@ -1,0 +1,82 @@
+// The CLI's heap set-up (apps/mintime/huge_page_heap.cpp): the heap where the next allocations land
+// is advised for huge pages, and allocation works as before. Each test runs in its own process
+// (gtest_discover_tests), so the set-up meets a heap in its start-up state.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "huge_page_heap.hpp"
+
+namespace {
+
+/// The VmFlags of the mapping that holds `address`, from /proc/self/smaps ("" if none).
+std::string flags_of_mapping(const void* address) {
+  const auto at = reinterpret_cast<std::uintptr_t>(address);
+  std::ifstream smaps("/proc/self/smaps");
+  std::string line;
+  bool inside = false;
+  while (std::getline(smaps, line)) {
+    unsigned long long start = 0, end = 0;
+    if (std::sscanf(line.c_str(), "%llx-%llx ", &start, &end) == 2 &&
+        line.find('-') < line.find(' ')) {
+      inside = start <= at && at < end;
+    } else if (inside && line.rfind("VmFlags:", 0) == 0) {
+      return line.substr(8);
+    }
+  }
+  return "";
+}
+
+bool kernel_has_transparent_huge_pages() {
+  std::ifstream enabled("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string modes;
+  return std::getline(enabled, modes) && modes.find("[never]") == std::string::npos;
+}
+
+TEST(HugePageHeap, AllocationsThatFollowLandInAdvisedMemory) {
+#if !defined(__linux__) || !defined(__GLIBC__)
+  GTEST_SKIP() << "Linux with glibc only";
+#endif
+  if (!kernel_has_transparent_huge_pages()) GTEST_SKIP() << "no transparent huge pages here";
+  void* const before = std::malloc(64 << 10);
+  const std::string flags_before = flags_of_mapping(before);
+  mintime::cli::prefer_huge_pages_for_heap();
+  std::unique_ptr<char[]> block(new char[64 << 10]);
+  std::memset(block.get(), 1, 64 << 10);
+  const std::string flags = flags_of_mapping(block.get());
+  ASSERT_FALSE(flags.empty());
+  // "hg": advised with MADV_HUGEPAGE (proc(5)); the start-up heap's block is not.
+  EXPECT_NE(flags.find(" hg"), std::string::npos) << flags;
+  EXPECT_EQ(flags_before.find(" hg"), std::string::npos) << flags_before;
+  std::free(before);
+}
+
+TEST(HugePageHeap, AllocationKeepsWorking) {
+  mintime::cli::prefer_huge_pages_for_heap();
+  mintime::cli::prefer_huge_pages_for_heap();  // twice: harmless
+  std::mt19937 random(7);
+  std::vector<std::vector<double>> blocks;
+  for (int i = 0; i < 2000; ++i) {
+    const std::size_t size = 1 + random() % 20000;
+    blocks.emplace_back(size, static_cast<double>(i));
+    if (random() % 3 == 0)
+      blocks.erase(blocks.begin() + static_cast<long>(random() % blocks.size()));
+  }
+  for (const auto& block : blocks) {
+    ASSERT_FALSE(block.empty());
+    EXPECT_EQ(block.front(), block.back());
+  }
+  std::vector<char> large(std::size_t{80} << 20, 'x');  // beyond the heap's mmap threshold
+  EXPECT_EQ(large[large.size() - 1], 'x');
+}
+
+}  // namespace
