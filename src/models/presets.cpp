@@ -125,7 +125,10 @@ SerialChain scara_like() {
                                              cylinder(3.0, 0.04, 0.3, 0, {-0.15, 0.0, 0.0}),
                                              cylinder(0.8, 0.015, 0.3, 2, {0.0, 0.0, -0.1}),
                                              cylinder(0.3, 0.03, 0.05, 2, {0.0, 0.0, -0.02})};
-  return from_dh(table, DhConvention::standard, bodies, {0.0, 0.0, -9.81});
+  // Efforts of a small SCARA's drives: the quill's 60 N lifts its 1.1 kg about 5 g.
+  JointLimits limits = JointLimits::unlimited(4);
+  limits.effort << 40.0, 20.0, 60.0, 2.0;
+  return from_dh(table, DhConvention::standard, bodies, {0.0, 0.0, -9.81}, limits);
 }
 
 }  // namespace mintime::models

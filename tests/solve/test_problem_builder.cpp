@@ -231,6 +231,28 @@ TEST(ProblemBuilder, BoundsFromTheModelOrRequired) {
                6, "model.motors", "1 motors");
 }
 
+// docs/problem_file.md: the torque-driven presets carry their torque limits, so their files need
+// no bounds; each bound is the chain's own effort.
+TEST(ProblemBuilder, PresetsGiveTheirTorqueBounds) {
+  const std::pair<std::string, models::SerialChain> presets[] = {
+      {"puma600_three_joints", models::puma600_three_joints()},
+      {"ur5_like", models::ur5_like()},
+      {"panda_like", models::panda_like()},
+      {"scara_like", models::scara_like()}};
+  for (const auto& [name, chain] : presets) {
+    SCOPED_TRACE(name);
+    std::string start = "[0", target = "[0.01";
+    for (int i = 1; i < chain.dof(); ++i) start += ", 0", target += ", 0.01";
+    const BuiltProblem b =
+        build("model: {preset: " + name + ", state_form: torque}\nstart: {q: " + start +
+              "]}\ntarget: {q: " + target + "]}\n");
+    ASSERT_EQ(b.problem.control_upper.size(), chain.dof());
+    EXPECT_TRUE(chain.limits.effort.allFinite());
+    EXPECT_EQ(b.problem.control_upper, chain.limits.effort);
+    EXPECT_EQ(b.problem.control_lower, -chain.limits.effort);
+  }
+}
+
 // In a vertical plane the default start and target currents hold the link against gravity,
 // N Kt i = g(q), so that rest-to-rest means at rest at both ends.
 TEST(ProblemBuilder, DefaultCurrentsHoldTheArmStill) {

@@ -46,7 +46,8 @@ SerialChain puma600_three_joints(double payload = 0.0);
 SerialChain ur5_like();
 /// A Panda-like seven-joint arm (published modified DH table, simplified inertias).
 SerialChain panda_like();
-/// A SCARA-like RRPR arm with a prismatic third joint (standard DH).
+/// A SCARA-like RRPR arm with a prismatic third joint (standard DH); efforts 40, 20 N m, 60 N,
+/// 2 N m.
 SerialChain scara_like();
 
 }  // namespace mintime::models
