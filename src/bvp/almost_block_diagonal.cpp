@@ -60,7 +60,8 @@ struct Eliminations {
 };
 
 /// Rows padded to a multiple of four doubles (zeros that stay zero): one vector length of the
-/// widest common registers, and an instantiated width for every state dimension up to 19.
+/// widest common registers, and an instantiated width for every state dimension in
+/// StateDimensions with up to three unknown parameters.
 int padded(int width) {
   return (width + 3) / 4 * 4;
 }

@@ -11,7 +11,7 @@ namespace mintime {
 ///
 /// Hand-written because Eigen's LLT does not compile for nested AutoDiff scalars (second-order
 /// forward mode), which the costate Hessians need; for the sizes of robot mass matrices (n <= 10)
-/// this loop is as fast as Eigen's.
+/// this loop is as fast as Eigen's, and unrolled for n = 2 ... 7 faster.
 template <class S>
 class SmallCholesky {
  public:
@@ -24,11 +24,20 @@ class SmallCholesky {
   bool compute(const MatrixX& A) {
     const Eigen::Index n = A.rows();
     if (L_.rows() != n || L_.cols() != n) L_.resize(n, n);
-    switch (n) {  // the arms' usual sizes unrolled: the same operations in the same order
+    // The arms' usual sizes unrolled: the same operations in the same order.
+    switch (n) {
       case 2:
         return ok_ = factorise<2>(A, n);
       case 3:
         return ok_ = factorise<3>(A, n);
+      case 4:
+        return ok_ = factorise<4>(A, n);
+      case 5:
+        return ok_ = factorise<5>(A, n);
+      case 6:
+        return ok_ = factorise<6>(A, n);
+      case 7:
+        return ok_ = factorise<7>(A, n);
       default:
         return ok_ = factorise<0>(A, n);
     }
@@ -44,6 +53,14 @@ class SmallCholesky {
         return substitute<2>(b, 2);
       case 3:
         return substitute<3>(b, 3);
+      case 4:
+        return substitute<4>(b, 4);
+      case 5:
+        return substitute<5>(b, 5);
+      case 6:
+        return substitute<6>(b, 6);
+      case 7:
+        return substitute<7>(b, 7);
       default:
         return substitute<0>(b, L_.rows());
     }
