@@ -1,4 +1,4 @@
-// The small Cholesky factorisation (unrolled for n = 2, 3, looped otherwise) against Eigen's LLT.
+// The small Cholesky factorisation (unrolled for n = 2 ... 7, looped otherwise) against Eigen's LLT.
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -13,7 +13,7 @@ TEST(SmallCholesky, SolvesLikeEigensLltForEverySize) {
   const unsigned seed = 20261220;
   std::mt19937 rng(seed);
   std::normal_distribution<double> normal;
-  for (int n = 1; n <= 6; ++n) {
+  for (int n = 1; n <= 9; ++n) {  // the unrolled sizes and looped ones on both sides
     const Eigen::MatrixXd G = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return normal(rng); });
     const Eigen::MatrixXd A = G * G.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
     const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(n, [&] { return normal(rng); });
@@ -28,7 +28,7 @@ TEST(SmallCholesky, SolvesLikeEigensLltForEverySize) {
 }
 
 TEST(SmallCholesky, RefusesMatricesThatAreNotPositiveDefinite) {
-  for (int n = 1; n <= 5; ++n) {
+  for (int n = 1; n <= 9; ++n) {
     Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n);
     A(n - 1, n - 1) = -1.0;  // the last pivot fails, after the others succeeded
     SmallCholesky<double> factor;
