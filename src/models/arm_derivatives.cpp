@@ -65,7 +65,7 @@ struct ArmDerivatives::Impl {
   Eigen::VectorXd gain;     // B
   Eigen::MatrixXd A;        // da/dz, n x (nx + nu)
   Eigen::VectorXd f;
-  Eigen::VectorXd a, column;          // highest derivative at (x, u); scratch for the M_eff solves
+  Eigen::VectorXd a;                  // highest derivative at (x, u)
   Eigen::VectorXd mu;                 // M_eff^-1 lam_a
   Eigen::VectorXd residual_gradient;  // d(mu' R_nl)/dm, jerk form
   Eigen::MatrixXd W, WA;              // Hessian of mu' R_nl over (m, a); its (m, a) block times A
@@ -150,8 +150,8 @@ struct ArmDerivatives::Impl {
       return;
     }
     // Only dR/dm and the linear columns are nonzero; the rest of A stays zero.
-    for (int c = 0; c < nm; ++c) factor.solve_in_place(&A(0, c));
-    for (int r = 0; r < n; ++r) factor.solve_in_place(&A(0, linear_index(r)));
+    factor.solve_columns_in_place(&A(0, 0), nm, A.outerStride());
+    factor.solve_columns_in_place(&A(0, linear_index(0)), n, A.outerStride());
   }
 };
 
@@ -271,13 +271,8 @@ void ArmDerivatives::input_matrix(const Eigen::VectorXd& x, Eigen::MatrixXd& fu)
     fu.setConstant(std::numeric_limits<double>::quiet_NaN());
     return;
   }
-  m.column.resize(n);
-  for (int j = 0; j < n; ++j) {
-    m.column.setZero();
-    m.column[j] = m.gain[j];
-    factor.solve_in_place(m.column);
-    fu.block(m.a_row(), j, n, 1) = m.column;
-  }
+  for (int j = 0; j < n; ++j) fu(m.a_row() + j, j) = m.gain[j];
+  factor.solve_columns_in_place(&fu(m.a_row(), 0), n, fu.outerStride());
 }
 
 void ArmDerivatives::lagrangian_hessian(const Eigen::VectorXd& x, const Eigen::VectorXd& u,

@@ -46,6 +46,27 @@ class SmallCholesky {
 
   /// Solves A x = b in place (b becomes x).
   void solve_in_place(VectorX& b) const { solve_in_place(b.data()); }
+  /// Solves A X = B in place for `columns` columns of n values each, `stride` apart (a block of
+  /// columns of a column-major matrix): every column as solve_in_place does it, the columns side
+  /// by side so that their divisions, independent of one another, overlap.
+  void solve_columns_in_place(S* b, Eigen::Index columns, Eigen::Index stride) const {
+    switch (L_.rows()) {
+      case 2:
+        return substitute_columns<2>(b, columns, stride, 2);
+      case 3:
+        return substitute_columns<3>(b, columns, stride, 3);
+      case 4:
+        return substitute_columns<4>(b, columns, stride, 4);
+      case 5:
+        return substitute_columns<5>(b, columns, stride, 5);
+      case 6:
+        return substitute_columns<6>(b, columns, stride, 6);
+      case 7:
+        return substitute_columns<7>(b, columns, stride, 7);
+      default:
+        return substitute_columns<0>(b, columns, stride, L_.rows());
+    }
+  }
   /// The same on n contiguous values (a column of a column-major matrix).
   void solve_in_place(S* b) const {
     switch (L_.rows()) {
@@ -95,6 +116,26 @@ class SmallCholesky {
     for (Eigen::Index i = n - 1; i >= 0; --i) {
       for (Eigen::Index k = i + 1; k < n; ++k) b[i] -= L_(k, i) * b[k];
       b[i] /= L_(i, i);
+    }
+  }
+
+  template <int N>
+  void substitute_columns(S* b, Eigen::Index columns, Eigen::Index stride,
+                          Eigen::Index n_at_run_time) const {
+    const Eigen::Index n = FixedLength<N>::of(static_cast<int>(n_at_run_time));
+    for (Eigen::Index i = 0; i < n; ++i) {
+      for (Eigen::Index c = 0; c < columns; ++c) {
+        S* const x = b + c * stride;
+        for (Eigen::Index k = 0; k < i; ++k) x[i] -= L_(i, k) * x[k];
+        x[i] /= L_(i, i);
+      }
+    }
+    for (Eigen::Index i = n - 1; i >= 0; --i) {
+      for (Eigen::Index c = 0; c < columns; ++c) {
+        S* const x = b + c * stride;
+        for (Eigen::Index k = i + 1; k < n; ++k) x[i] -= L_(k, i) * x[k];
+        x[i] /= L_(i, i);
+      }
     }
   }
 
