@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <type_traits>
 
 #include "mintime/core/fixed_length.hpp"
 
@@ -24,23 +25,7 @@ class SmallCholesky {
   bool compute(const MatrixX& A) {
     const Eigen::Index n = A.rows();
     if (L_.rows() != n || L_.cols() != n) L_.resize(n, n);
-    // The arms' usual sizes unrolled: the same operations in the same order.
-    switch (n) {
-      case 2:
-        return ok_ = factorise<2>(A, n);
-      case 3:
-        return ok_ = factorise<3>(A, n);
-      case 4:
-        return ok_ = factorise<4>(A, n);
-      case 5:
-        return ok_ = factorise<5>(A, n);
-      case 6:
-        return ok_ = factorise<6>(A, n);
-      case 7:
-        return ok_ = factorise<7>(A, n);
-      default:
-        return ok_ = factorise<0>(A, n);
-    }
+    return ok_ = with_size(n, [&](auto N) { return factorise<decltype(N)::value>(A, n); });
   }
   bool ok() const { return ok_; }
 
@@ -50,44 +35,38 @@ class SmallCholesky {
   /// columns of a column-major matrix): every column as solve_in_place does it, the columns side
   /// by side so that their divisions, independent of one another, overlap.
   void solve_columns_in_place(S* b, Eigen::Index columns, Eigen::Index stride) const {
-    switch (L_.rows()) {
-      case 2:
-        return substitute_columns<2>(b, columns, stride, 2);
-      case 3:
-        return substitute_columns<3>(b, columns, stride, 3);
-      case 4:
-        return substitute_columns<4>(b, columns, stride, 4);
-      case 5:
-        return substitute_columns<5>(b, columns, stride, 5);
-      case 6:
-        return substitute_columns<6>(b, columns, stride, 6);
-      case 7:
-        return substitute_columns<7>(b, columns, stride, 7);
-      default:
-        return substitute_columns<0>(b, columns, stride, L_.rows());
-    }
+    with_size(L_.rows(), [&](auto N) {
+      substitute_columns<decltype(N)::value>(b, columns, stride, L_.rows());
+    });
   }
   /// The same on n contiguous values (a column of a column-major matrix).
   void solve_in_place(S* b) const {
-    switch (L_.rows()) {
-      case 2:
-        return substitute<2>(b, 2);
-      case 3:
-        return substitute<3>(b, 3);
-      case 4:
-        return substitute<4>(b, 4);
-      case 5:
-        return substitute<5>(b, 5);
-      case 6:
-        return substitute<6>(b, 6);
-      case 7:
-        return substitute<7>(b, 7);
-      default:
-        return substitute<0>(b, L_.rows());
-    }
+    with_size(L_.rows(), [&](auto N) { substitute<decltype(N)::value>(b, L_.rows()); });
   }
 
  private:
+  /// f(std::integral_constant<int, n>) for the arms' usual sizes n = 2 ... 7, which unroll (the
+  /// same operations in the same order), f(std::integral_constant<int, 0>) for every other.
+  template <class F>
+  static decltype(auto) with_size(Eigen::Index n, F&& f) {
+    switch (n) {
+      case 2:
+        return f(std::integral_constant<int, 2>{});
+      case 3:
+        return f(std::integral_constant<int, 3>{});
+      case 4:
+        return f(std::integral_constant<int, 4>{});
+      case 5:
+        return f(std::integral_constant<int, 5>{});
+      case 6:
+        return f(std::integral_constant<int, 6>{});
+      case 7:
+        return f(std::integral_constant<int, 7>{});
+      default:
+        return f(std::integral_constant<int, 0>{});
+    }
+  }
+
   template <int N>
   bool factorise(const MatrixX& A, Eigen::Index n_at_run_time) {
     using std::sqrt;
