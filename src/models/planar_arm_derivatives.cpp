@@ -53,23 +53,23 @@ bool PlanarArmDerivatives::factor_at(const Eigen::Vector2d& q) {
   Eigen::Matrix2d M = closed_.mass_matrix(m.configuration);
   M(0, 0) += drive_[0].rotor_inertia;
   M(1, 1) += drive_[1].rotor_inertia;
-  // L L' = M with L's diagonal kept inverted: the solves, on the chain from each point's state to
-  // its rates, then multiply where a division would wait for the last.
+  // M^-1 in closed form: one division off the chain from each point's state to its rates, and
+  // solves that are two independent dot products.
   m.ok = false;
-  if (!(M(0, 0) > 0.0)) return false;
-  m.inv00 = 1.0 / std::sqrt(M(0, 0));
-  m.l10 = M(1, 0) * m.inv00;
-  const double d = M(1, 1) - m.l10 * m.l10;
-  if (!(d > 0.0)) return false;
-  m.inv11 = 1.0 / std::sqrt(d);
+  const double det = M(0, 0) * M(1, 1) - M(1, 0) * M(1, 0);
+  if (!(M(0, 0) > 0.0) || !(det > 0.0)) return false;
+  const double r = 1.0 / det;
+  m.i00 = M(1, 1) * r;
+  m.i10 = -M(1, 0) * r;
+  m.i11 = M(0, 0) * r;
   return m.ok = true;
 }
 
 void PlanarArmDerivatives::solve(double* b) const {
   const MassFactor& m = factor_;
-  b[0] *= m.inv00;
-  b[1] = (b[1] - m.l10 * b[0]) * m.inv11 * m.inv11;
-  b[0] = (b[0] - m.l10 * b[1]) * m.inv00;
+  const double b0 = b[0], b1 = b[1];
+  b[0] = m.i00 * b0 + m.i10 * b1;
+  b[1] = m.i10 * b0 + m.i11 * b1;
 }
 
 bool PlanarArmDerivatives::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& u,

@@ -49,7 +49,7 @@ class PlanarArmDerivatives {
   struct MassFactor {
     Eigen::Vector2d q{std::numeric_limits<double>::quiet_NaN(), 0.0};  // NaN: never matches
     PlanarTwoLink::Configuration configuration;
-    double inv00 = 0.0, l10 = 0.0, inv11 = 0.0;  // 1 / L(0, 0), L(1, 0), 1 / L(1, 1)
+    double i00 = 0.0, i10 = 0.0, i11 = 0.0;  // M_eff(q)^-1
     bool ok = false;
   };
 
