@@ -55,10 +55,10 @@ struct Assemblies {
   }
 };
 
-/// The state dimensions of the usual models, unrolled: arms of 1 to 6 joints in the torque and
+/// The state dimensions of the usual models, unrolled: arms of 1 to 7 joints in the torque and
 /// static forms (2 n), of 1, 2, 3 and 6 joints in the current and jerk forms (3 n); any other at
 /// run time.
-using StateDimensions = std::integer_sequence<int, 2, 3, 4, 6, 8, 9, 10, 12, 18>;
+using StateDimensions = std::integer_sequence<int, 2, 3, 4, 6, 8, 9, 10, 12, 14, 18>;
 
 }  // namespace
 
