@@ -13,6 +13,13 @@ option(MINTIME_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(MINTIME_BUILD_APPS "Build the mintime command-line tool" ON)
 option(MINTIME_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
+# A result must not depend on which kernel instantiation or clone ran (docs/architecture.md): no
+# fused multiply-adds where a target has them by default (aarch64, ppc64le; the x86-64 build and
+# its AVX2 clones have none to fuse).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-ffp-contract=off)
+endif()
+
 include(GNUInstallDirs)
 include(cmake/MintimeModule.cmake)
 

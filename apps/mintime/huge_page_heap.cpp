@@ -2,8 +2,10 @@
 
 #include <cstdint>
 #include <cstdlib>  // defines __GLIBC__ where glibc is the C library
+#include <fstream>
 
-#if defined(__linux__) && defined(__GLIBC__)
+#if defined(__linux__) && defined(__GLIBC__) && !defined(__UCLIBC__) && UINTPTR_MAX > 0xffffffffu
+#define MINTIME_HUGE_PAGE_HEAP 1
 #include <malloc.h>
 #include <sys/mman.h>
 #include <unistd.h>
@@ -11,32 +13,50 @@
 
 namespace mintime::cli {
 
-#if defined(__linux__) && defined(__GLIBC__)
+#ifdef MINTIME_HUGE_PAGE_HEAP
+namespace {
+
+/// The kernel's transparent huge page size (2 MiB on x86-64), 0 where it has none.
+std::uintptr_t huge_page_size() {
+  std::ifstream file("/sys/kernel/mm/transparent_hugepage/hpage_pmd_size");
+  unsigned long long size = 0;
+  return file >> size ? static_cast<std::uintptr_t>(size) : 0;
+}
+
+/// The head taken below, kept reachable (for leak checkers) and volatile (so that it is taken).
+void* volatile head_block = nullptr;
+
+}  // namespace
+
 void prefer_huge_pages_for_heap() {
-  constexpr std::size_t kHugePage = std::size_t{2} << 20, kGrowth = std::size_t{16} << 20;
+  constexpr std::uintptr_t kGrowth = std::uintptr_t{16} << 20;
+  const std::uintptr_t huge = huge_page_size();
+  if (huge == 0 || (huge & (huge - 1)) != 0 || huge > kGrowth / 4) return;
   // Everything but very large blocks on the one heap, grown in steps of kGrowth and never
-  // trimmed, so the region advised below is where allocations land and stays mapped.
+  // trimmed (-1), so that the region advised below is where allocations land and stays mapped.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, -1);
   mallopt(M_TOP_PAD, static_cast<int>(kGrowth));
   // A block larger than any free one is carved from the start of the heap's top: there, after the
-  // heap has grown by kGrowth, the next allocations land.
+  // heap has grown by kGrowth, the next allocations land. (Its end leaves a chunk header in the
+  // region, so that one huge page's range stays on small pages.)
   void* volatile probe = std::malloc(kGrowth / 2);
-  char* const top = static_cast<char*>(probe);
+  const auto top = reinterpret_cast<std::uintptr_t>(probe);
   std::free(probe);
-  char* const after = static_cast<char*>(sbrk(0));
-  const auto start = reinterpret_cast<std::uintptr_t>(top);
-  char* const aligned = reinterpret_cast<char*>((start + kHugePage - 1) & ~(kHugePage - 1));
-  if (after == reinterpret_cast<char*>(-1) || top == nullptr || after <= aligned + kHugePage)
+  const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
+  // Not carved from the brk heap just grown (an mmap fallback, another allocator): leave it.
+  if (top == 0 || end == static_cast<std::uintptr_t>(-1) || !(top < end) ||
+      end - top > kGrowth + kGrowth / 2 + huge)
     return;
-  if (madvise(aligned, static_cast<std::size_t>(after - aligned), MADV_HUGEPAGE) != 0) return;
+  const std::uintptr_t aligned = (top + huge - 1) & ~(huge - 1);
+  if (end <= aligned + huge) return;
+  if (madvise(reinterpret_cast<void*>(aligned), end - aligned, MADV_HUGEPAGE) != 0) return;
   // The unaligned head of the top taken once and never touched (virtual memory only), so that the
   // allocations that follow start in the huge pages. (The next block's header goes just before
   // `aligned`: at most one small page of the head is touched.)
-  const auto head_size = static_cast<std::size_t>(aligned - top);
+  const std::uintptr_t head_size = aligned - top;
   if (head_size <= 4 * sizeof(void*)) return;
-  void* volatile head = std::malloc(head_size - 2 * sizeof(void*));
-  static_cast<void>(head);
+  head_block = std::malloc(head_size - 2 * sizeof(void*));
 }
 #else
 void prefer_huge_pages_for_heap() {}

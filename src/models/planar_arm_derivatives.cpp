@@ -59,6 +59,7 @@ bool PlanarArmDerivatives::factor_at(const Eigen::Vector2d& q) {
   const double det = M(0, 0) * M(1, 1) - M(1, 0) * M(1, 0);
   if (!(M(0, 0) > 0.0) || !(det > 0.0)) return false;
   const double r = 1.0 / det;
+  if (!std::isfinite(r)) return false;  // det subnormal: M far outside any arm's scale
   m.i00 = M(1, 1) * r;
   m.i10 = -M(1, 0) * r;
   m.i11 = M(0, 0) * r;

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <sys/mman.h>
+
 #include "huge_page_heap.hpp"
 
 namespace {
@@ -36,15 +38,29 @@ std::string flags_of_mapping(const void* address) {
   return "";
 }
 
+/// Transparent huge pages on, and madvise allowed to ask for them (not, say, refused by seccomp).
 bool kernel_has_transparent_huge_pages() {
   std::ifstream enabled("/sys/kernel/mm/transparent_hugepage/enabled");
   std::string modes;
-  return std::getline(enabled, modes) && modes.find("[never]") == std::string::npos;
+  if (!std::getline(enabled, modes) || modes.find("[never]") != std::string::npos) return false;
+  constexpr std::size_t kSize = std::size_t{4} << 20;
+  void* const scratch =
+      mmap(nullptr, kSize, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (scratch == MAP_FAILED) return false;
+  const bool advised = madvise(scratch, kSize, MADV_HUGEPAGE) == 0;
+  munmap(scratch, kSize);
+  return advised;
+}
+
+std::uintptr_t huge_page_size() {
+  std::ifstream file("/sys/kernel/mm/transparent_hugepage/hpage_pmd_size");
+  unsigned long long size = 0;
+  return file >> size ? static_cast<std::uintptr_t>(size) : 0;
 }
 
 TEST(HugePageHeap, AllocationsThatFollowLandInAdvisedMemory) {
-#if !defined(__linux__) || !defined(__GLIBC__)
-  GTEST_SKIP() << "Linux with glibc only";
+#if !defined(__linux__) || !defined(__GLIBC__) || UINTPTR_MAX <= 0xffffffffu
+  GTEST_SKIP() << "64-bit Linux with glibc only";
 #endif
   if (!kernel_has_transparent_huge_pages()) GTEST_SKIP() << "no transparent huge pages here";
   void* const before = std::malloc(64 << 10);
@@ -57,6 +73,16 @@ TEST(HugePageHeap, AllocationsThatFollowLandInAdvisedMemory) {
   // "hg": advised with MADV_HUGEPAGE (proc(5)); the start-up heap's block is not.
   EXPECT_NE(flags.find(" hg"), std::string::npos) << flags;
   EXPECT_EQ(flags_before.find(" hg"), std::string::npos) << flags_before;
+  // The first block after the set-up starts the advised region: at a huge page's start, past its
+  // chunk header (no huge page left half used by a head taken too long).
+  const std::uintptr_t huge = huge_page_size();
+  ASSERT_GT(huge, 0u);
+  const auto at = reinterpret_cast<std::uintptr_t>(block.get());
+  EXPECT_LT(at % huge, 64u);
+  // ... the first such start above `before`, which the heap's top had just given (a fresh process).
+  const auto from = reinterpret_cast<std::uintptr_t>(before);
+  EXPECT_GT(at, from);
+  EXPECT_LT(at - from, huge + (128u << 10));
   std::free(before);
 }
 

@@ -35,6 +35,7 @@ class SmallCholesky {
   /// columns of a column-major matrix): every column as solve_in_place does it, the columns side
   /// by side so that their divisions, independent of one another, overlap.
   void solve_columns_in_place(S* b, Eigen::Index columns, Eigen::Index stride) const {
+    eigen_assert(columns <= 1 || stride >= L_.rows());
     with_size(L_.rows(), [&](auto N) {
       substitute_columns<decltype(N)::value>(b, columns, stride, L_.rows());
     });
