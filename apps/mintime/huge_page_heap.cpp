@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <cstdlib>  // defines __GLIBC__ where glibc is the C library
 #include <fstream>
+#include <string>
 
 #if defined(__linux__) && defined(__GLIBC__) && !defined(__UCLIBC__) && UINTPTR_MAX > 0xffffffffu
 #define MINTIME_HUGE_PAGE_HEAP 1
@@ -13,15 +14,17 @@
 
 namespace mintime::cli {
 
-#ifdef MINTIME_HUGE_PAGE_HEAP
-namespace {
-
-/// The kernel's transparent huge page size (2 MiB on x86-64), 0 where it has none.
-std::uintptr_t huge_page_size() {
+unsigned long long transparent_huge_page_size() {
+  std::ifstream enabled("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string modes;
+  if (!std::getline(enabled, modes) || modes.find("[never]") != std::string::npos) return 0;
   std::ifstream file("/sys/kernel/mm/transparent_hugepage/hpage_pmd_size");
   unsigned long long size = 0;
-  return file >> size ? static_cast<std::uintptr_t>(size) : 0;
+  return file >> size ? size : 0;
 }
+
+#ifdef MINTIME_HUGE_PAGE_HEAP
+namespace {
 
 /// The head taken below, kept reachable (for leak checkers) and volatile (so that it is taken).
 void* volatile head_block = nullptr;
@@ -30,7 +33,7 @@ void* volatile head_block = nullptr;
 
 void prefer_huge_pages_for_heap() {
   constexpr std::uintptr_t kGrowth = std::uintptr_t{16} << 20;
-  const std::uintptr_t huge = huge_page_size();
+  const auto huge = static_cast<std::uintptr_t>(transparent_huge_page_size());
   if (huge == 0 || (huge & (huge - 1)) != 0 || huge > kGrowth / 4) return;
   // Everything but very large blocks on the one heap, grown in steps of kGrowth and never
   // trimmed (-1), so that the region advised below is where allocations land and stays mapped.

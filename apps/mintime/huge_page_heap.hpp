@@ -11,4 +11,8 @@ namespace mintime::cli {
 /// such step (about 24 MiB) is advised for huge pages, later growth is not.
 void prefer_huge_pages_for_heap();
 
+/// The kernel's transparent huge page size in bytes (2 MiB on x86-64), 0 where it has none or has
+/// them turned off (`never`).
+unsigned long long transparent_huge_page_size();
+
 }  // namespace mintime::cli

@@ -10,7 +10,6 @@
 #include <fstream>
 #include <memory>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -40,9 +39,7 @@ std::string flags_of_mapping(const void* address) {
 
 /// Transparent huge pages on, and madvise allowed to ask for them (not, say, refused by seccomp).
 bool kernel_has_transparent_huge_pages() {
-  std::ifstream enabled("/sys/kernel/mm/transparent_hugepage/enabled");
-  std::string modes;
-  if (!std::getline(enabled, modes) || modes.find("[never]") != std::string::npos) return false;
+  if (mintime::cli::transparent_huge_page_size() == 0) return false;
   constexpr std::size_t kSize = std::size_t{4} << 20;
   void* const scratch =
       mmap(nullptr, kSize, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
@@ -52,30 +49,35 @@ bool kernel_has_transparent_huge_pages() {
   return advised;
 }
 
-std::uintptr_t huge_page_size() {
-  std::ifstream file("/sys/kernel/mm/transparent_hugepage/hpage_pmd_size");
-  unsigned long long size = 0;
-  return file >> size ? static_cast<std::uintptr_t>(size) : 0;
-}
-
+// Where the heap can be advised, the block allocated next lies in advised memory at the start of
+// a huge page; where it cannot (no transparent huge pages, or madvise refused), nothing is
+// advised. (The mappings are read from /proc/self/smaps: Linux only.)
 TEST(HugePageHeap, AllocationsThatFollowLandInAdvisedMemory) {
-#if !defined(__linux__) || !defined(__GLIBC__) || UINTPTR_MAX <= 0xffffffffu
-  GTEST_SKIP() << "64-bit Linux with glibc only";
+  constexpr bool kSupported =
+#if defined(__linux__) && defined(__GLIBC__) && UINTPTR_MAX > 0xffffffffu
+      true;
+#else
+      false;
 #endif
-  if (!kernel_has_transparent_huge_pages()) GTEST_SKIP() << "no transparent huge pages here";
+  const bool advisable = kSupported && kernel_has_transparent_huge_pages();
   void* const before = std::malloc(64 << 10);
   const std::string flags_before = flags_of_mapping(before);
   mintime::cli::prefer_huge_pages_for_heap();
   std::unique_ptr<char[]> block(new char[64 << 10]);
   std::memset(block.get(), 1, 64 << 10);
   const std::string flags = flags_of_mapping(block.get());
-  ASSERT_FALSE(flags.empty());
+  ASSERT_FALSE(flags.empty()) << "no /proc/self/smaps entry for the heap";
   // "hg": advised with MADV_HUGEPAGE (proc(5)); the start-up heap's block is not.
-  EXPECT_NE(flags.find(" hg"), std::string::npos) << flags;
   EXPECT_EQ(flags_before.find(" hg"), std::string::npos) << flags_before;
+  if (!advisable) {
+    EXPECT_EQ(flags.find(" hg"), std::string::npos) << flags;
+    std::free(before);
+    return;
+  }
+  EXPECT_NE(flags.find(" hg"), std::string::npos) << flags;
   // The first block after the set-up starts the advised region: at a huge page's start, past its
   // chunk header (no huge page left half used by a head taken too long).
-  const std::uintptr_t huge = huge_page_size();
+  const auto huge = static_cast<std::uintptr_t>(mintime::cli::transparent_huge_page_size());
   ASSERT_GT(huge, 0u);
   const auto at = reinterpret_cast<std::uintptr_t>(block.get());
   EXPECT_LT(at % huge, 64u);
