@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <type_traits>
+#include <utility>
 
 #include "mintime/core/fixed_length.hpp"
 
@@ -25,7 +26,8 @@ class SmallCholesky {
   bool compute(const MatrixX& A) {
     const Eigen::Index n = A.rows();
     if (L_.rows() != n || L_.cols() != n) L_.resize(n, n);
-    return ok_ = with_size(n, [&](auto N) { return factorise<decltype(N)::value>(A, n); });
+    with_size(n, [&](auto N) { ok_ = factorise<decltype(N)::value>(A, n); });
+    return ok_;
   }
   bool ok() const { return ok_; }
 
@@ -46,26 +48,20 @@ class SmallCholesky {
   }
 
  private:
-  /// f(std::integral_constant<int, n>) for the arms' usual sizes n = 2 ... 7, which unroll (the
-  /// same operations in the same order), f(std::integral_constant<int, 0>) for every other.
+  /// The arms' usual sizes, unrolled (the same operations in the same order as the loop).
+  using UnrolledSizes = std::integer_sequence<int, 2, 3, 4, 5, 6, 7>;
+
+  /// f(std::integral_constant<int, n>) where n is one of UnrolledSizes, else
+  /// f(std::integral_constant<int, 0>) (the run-time-sized loop), as instantiation_for picks.
   template <class F>
-  static decltype(auto) with_size(Eigen::Index n, F&& f) {
-    switch (n) {
-      case 2:
-        return f(std::integral_constant<int, 2>{});
-      case 3:
-        return f(std::integral_constant<int, 3>{});
-      case 4:
-        return f(std::integral_constant<int, 4>{});
-      case 5:
-        return f(std::integral_constant<int, 5>{});
-      case 6:
-        return f(std::integral_constant<int, 6>{});
-      case 7:
-        return f(std::integral_constant<int, 7>{});
-      default:
-        return f(std::integral_constant<int, 0>{});
-    }
+  static void with_size(Eigen::Index n, F&& f) {
+    with_size(n, f, UnrolledSizes{});
+  }
+  template <class F, int... Sizes>
+  static void with_size(Eigen::Index n, F& f, std::integer_sequence<int, Sizes...>) {
+    const bool unrolled =
+        ((n == Sizes ? (f(std::integral_constant<int, Sizes>{}), true) : false) || ...);
+    if (!unrolled) f(std::integral_constant<int, 0>{});
   }
 
   template <int N>
