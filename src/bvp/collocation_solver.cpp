@@ -392,15 +392,26 @@ NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
     }
     const double cost = step.squaredNorm();
     double alpha = 1.0;
-    bool descent = false;
+    bool descent = false, done = false;
     const int tries = reuse ? 0 : trials;  // a chord step is taken whole or not at all
     for (int trial = 0; trial <= tries && !descent; ++trial) {
       z_new = z + alpha * step;
       c.unpack(z_new, y, p);
       c.residuals(y, p, F);
+      // A step that lands within the tolerance ends the iteration: the test's correction would
+      // only be thrown away.
+      done = F.allFinite() && c.newton_converged(F, options.tolerance, options.bc_tolerance);
+      if (done) break;
       matrix.solve(-F, next);
       descent = F.allFinite() && next.squaredNorm() < (1.0 - 2.0 * alpha * sigma) * cost;
       if (!descent) alpha *= tau;
+    }
+    if (done) {
+      z = z_new;
+      if (reuse) ++out.chord_steps;
+      ++out.iterations;
+      out.converged = true;
+      break;
     }
     if (!descent && reuse) {  // the chord step failed: a fresh Jacobian at the same iterate,
       c.unpack(z, y, p);      // in the same iteration
