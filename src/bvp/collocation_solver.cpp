@@ -369,13 +369,14 @@ NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
   constexpr int trials = 4;
   NewtonOutcome out;
   Eigen::VectorXd z = c.pack(y, p), step, next, z_new;
+  // Whether F, the residuals at the iterate, meets the tolerance: tested once per evaluation.
+  const auto meets_tolerance = [&] {
+    return F.allFinite() && c.newton_converged(F, options.tolerance, options.bc_tolerance);
+  };
   c.residuals(y, p, F);
+  bool converged = meets_tolerance();
   bool reuse = false;  // the last full step contracted fast: `next` is the chord step
-  for (; out.iterations < options.max_newton_iterations; ++out.iterations) {
-    if (c.newton_converged(F, options.tolerance, options.bc_tolerance)) {
-      out.converged = true;
-      break;
-    }
+  for (; out.iterations < options.max_newton_iterations && !converged; ++out.iterations) {
     if (reuse) {
       step = next;
     } else {
@@ -392,35 +393,28 @@ NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
     }
     const double cost = step.squaredNorm();
     double alpha = 1.0;
-    bool descent = false, done = false;
+    bool descent = false;
     const int tries = reuse ? 0 : trials;  // a chord step is taken whole or not at all
     for (int trial = 0; trial <= tries && !descent; ++trial) {
       z_new = z + alpha * step;
       c.unpack(z_new, y, p);
       c.residuals(y, p, F);
-      // A step that lands within the tolerance ends the iteration: the test's correction would
+      // A step that lands within the tolerance is taken without the test, whose correction would
       // only be thrown away.
-      done = F.allFinite() && c.newton_converged(F, options.tolerance, options.bc_tolerance);
-      if (done) break;
+      converged = meets_tolerance();
+      if (converged) break;
       matrix.solve(-F, next);
       descent = F.allFinite() && next.squaredNorm() < (1.0 - 2.0 * alpha * sigma) * cost;
       if (!descent) alpha *= tau;
     }
-    if (done) {
-      z = z_new;
-      if (reuse) ++out.chord_steps;
-      ++out.iterations;
-      out.converged = true;
-      break;
-    }
-    if (!descent && reuse) {  // the chord step failed: a fresh Jacobian at the same iterate,
-      c.unpack(z, y, p);      // in the same iteration
+    if (!descent && !converged && reuse) {  // the chord step failed: a fresh Jacobian at the
+      c.unpack(z, y, p);                    // same iterate, in the same iteration
       c.residuals(y, p, F);
       reuse = false;
       --out.iterations;
       continue;
     }
-    if (!descent && options.stop_without_descent) {
+    if (!descent && !converged && options.stop_without_descent) {
       // solve_bvp takes the smallest step anyway; from a poor guess that walks the iterate far
       // away and refinement then spends thousands of nodes on it. Stop at the last good iterate.
       c.unpack(z, y, p);
@@ -430,10 +424,10 @@ NewtonOutcome newton(Collocation& c, Eigen::MatrixXd& y, Eigen::VectorXd& p,
     }
     z = z_new;
     if (reuse) ++out.chord_steps;
-    reuse = alpha == 1.0 && next.squaredNorm() < kChordContraction * kChordContraction * cost;
+    reuse = !converged && alpha == 1.0 &&
+            next.squaredNorm() < kChordContraction * kChordContraction * cost;
   }
-  if (!out.converged)
-    out.converged = c.newton_converged(F, options.tolerance, options.bc_tolerance);
+  out.converged = converged;
   return out;
 }
 

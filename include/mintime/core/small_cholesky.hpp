@@ -38,13 +38,13 @@ class SmallCholesky {
   /// by side so that their divisions, independent of one another, overlap.
   void solve_columns_in_place(S* b, Eigen::Index columns, Eigen::Index stride) const {
     eigen_assert(columns <= 1 || stride >= L_.rows());
-    with_size(L_.rows(), [&](auto N) {
-      substitute_columns<decltype(N)::value>(b, columns, stride, L_.rows());
-    });
+    with_size(L_.rows(),
+              [&](auto N) { substitute<decltype(N)::value, 0>(b, columns, stride, L_.rows()); });
   }
   /// The same on n contiguous values (a column of a column-major matrix).
   void solve_in_place(S* b) const {
-    with_size(L_.rows(), [&](auto N) { substitute<decltype(N)::value>(b, L_.rows()); });
+    with_size(L_.rows(),
+              [&](auto N) { substitute<decltype(N)::value, 1>(b, 1, L_.rows(), L_.rows()); });
   }
 
  private:
@@ -82,23 +82,13 @@ class SmallCholesky {
     return true;
   }
 
-  template <int N>
-  void substitute(S* b, Eigen::Index n_at_run_time) const {
+  /// Forward and back substitution on `columns` columns of n values, `stride` apart, side by
+  /// side (Columns > 0: that many, known to the compiler).
+  template <int N, int Columns>
+  void substitute(S* b, Eigen::Index columns_at_run_time, Eigen::Index stride,
+                  Eigen::Index n_at_run_time) const {
     const Eigen::Index n = FixedLength<N>::of(static_cast<int>(n_at_run_time));
-    for (Eigen::Index i = 0; i < n; ++i) {
-      for (Eigen::Index k = 0; k < i; ++k) b[i] -= L_(i, k) * b[k];
-      b[i] /= L_(i, i);
-    }
-    for (Eigen::Index i = n - 1; i >= 0; --i) {
-      for (Eigen::Index k = i + 1; k < n; ++k) b[i] -= L_(k, i) * b[k];
-      b[i] /= L_(i, i);
-    }
-  }
-
-  template <int N>
-  void substitute_columns(S* b, Eigen::Index columns, Eigen::Index stride,
-                          Eigen::Index n_at_run_time) const {
-    const Eigen::Index n = FixedLength<N>::of(static_cast<int>(n_at_run_time));
+    const Eigen::Index columns = FixedLength<Columns>::of(static_cast<int>(columns_at_run_time));
     for (Eigen::Index i = 0; i < n; ++i) {
       for (Eigen::Index c = 0; c < columns; ++c) {
         S* const x = b + c * stride;
