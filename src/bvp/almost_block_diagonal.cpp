@@ -38,10 +38,13 @@ MINTIME_VECTOR_CLONES bool eliminate(double* __restrict data, double* __restrict
       std::swap(perm[c], perm[pivot]);
     }
     const double diagonal = pivot_row[c];
-    if (!(std::abs(diagonal) > 0.0)) return false;
+    // One division per column, not one per row (as LAPACK's dgetf2 scales by the reciprocal); a
+    // pivot so small that its reciprocal overflows counts as zero.
+    const double reciprocal = 1.0 / diagonal;
+    if (!(std::abs(diagonal) > 0.0) || !std::isfinite(reciprocal)) return false;
     for (int r = c + 1; r < rows; ++r) {
       double* __restrict const row = data + r * width;
-      const double l = row[c] / diagonal;
+      const double l = row[c] * reciprocal;
       multipliers[r * n + c] = l;
       for (int i = 0; i < width; ++i) row[i] -= l * pivot_row[i];
       row[c] = 0.0;
@@ -102,7 +105,8 @@ MINTIME_VECTOR_CLONES void forward_stage(const double* __restrict pivots, long s
 
 /// Back substitution through one stage: u = (y_j, y_{j+1}, p, padding), y_j solved. First every
 /// pivot row's rhs minus its part in (y_{j+1}, p), independent dot products; then column by
-/// column from the last pivot row up, each solved y_j[r] updating the rows above it.
+/// column from the last pivot row up, each solved y_j[r] (times the reciprocal stored on U's
+/// diagonal) updating the rows above it.
 template <int N>
 MINTIME_VECTOR_CLONES void back_stage(const double* __restrict pivots, long stride,
                                       double* __restrict u, const double* __restrict rhs,
@@ -111,7 +115,7 @@ MINTIME_VECTOR_CLONES void back_stage(const double* __restrict pivots, long stri
   const int rest = static_cast<int>(stride) - n;
   for (int r = 0; r < n; ++r) u[r] = rhs[r] - dot(pivots + r * stride + n, u + n, rest);
   for (int c = n - 1; c >= 0; --c) {
-    const double uc = u[c] / pivots[c * stride + c];
+    const double uc = u[c] * pivots[c * stride + c];
     u[c] = uc;
     for (int r = 0; r < c; ++r) u[r] -= pivots[r * stride + c] * uc;
   }
@@ -247,6 +251,9 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, in
     for (int r = 1; r < n; ++r)
       std::copy(multipliers_.data() + r * n, multipliers_.data() + r * n + r,
                 stage_pivots + r * stride);
+    // U's diagonal as reciprocals: back substitution then multiplies (a division's latency on
+    // every link of its chain otherwise).
+    for (int r = 0; r < n; ++r) stage_pivots[r * stride + r] = 1.0 / stage_pivots[r * stride + r];
     std::copy(multipliers_.data() + n * n, multipliers_.data() + window_rows * n,
               carry_multipliers_[j]);
     carry.leftCols(n) = W.bottomRows(left_).middleCols(n, n);

@@ -74,10 +74,10 @@ class AlmostBlockDiagonalLu {
   std::vector<int> left_rows_, right_rows_;  // boundary rows by kind
   // Stage j eliminates y_j in a window of left_ + n rows, columns [y_j | y_{j+1} | p] (row-major:
   // elimination works on rows, each padded with zeros to stride_ doubles for fixed-length loops).
-  // Of the eliminated window the solve needs the n pivot rows (U, and their multipliers packed
-  // left of its diagonal) and the carried rows' multipliers; the rest of the carried rows moves
-  // to the next window. Only those are kept: the factors' memory is what a first solve pays for
-  // page by page.
+  // Of the eliminated window the solve needs the n pivot rows (U with its diagonal as
+  // reciprocals, and their multipliers packed left of it) and the carried rows' multipliers; the
+  // rest of the carried rows moves to the next window. Only those are kept: the factors' memory is
+  // what a first solve pays for page by page.
   RowMajorMatrix window_;
   RowMajorMatrix multipliers_;     // the window's, (left_ + n) x n, during its elimination
   StageBlocks pivot_rows_;         // n x stride_ per stage
