@@ -168,6 +168,31 @@ TEST(AlmostBlockDiagonalLu, RefusesCoupledBoundaryRowsAndSingularMatrices) {
   EXPECT_EQ(factorize(lu, b), Outcome::singular);
 }
 
+// A pivot of 1e-310 (subnormal: its reciprocal overflows) is the largest of its column, so the
+// elimination picks it; the block is as good as singular and is reported so, not factorised into
+// infinities. Scaled up to 1e-300, the same system factorises and solves.
+TEST(AlmostBlockDiagonalLu, APivotWhoseReciprocalOverflowsIsSingular) {
+  CollocationBlocks b;
+  b.n = 1;
+  b.k = 0;
+  b.m = 2;
+  b.A.assign(1, Eigen::MatrixXd::Constant(1, 1, 1e-310));
+  b.B.assign(1, Eigen::MatrixXd::Constant(1, 1, 1.0));
+  b.C.assign(1, Eigen::MatrixXd(1, 0));
+  b.Ba.setZero(1, 1);
+  b.Bb = Eigen::MatrixXd::Constant(1, 1, 1.0);
+  b.Bp.resize(1, 0);
+  detail::AlmostBlockDiagonalLu lu;
+  using Outcome = detail::AlmostBlockDiagonalLu::Outcome;
+  EXPECT_EQ(factorize(lu, b), Outcome::singular);
+  b.A[0](0, 0) = 1e-300;
+  ASSERT_EQ(factorize(lu, b), Outcome::factorised);
+  Eigen::VectorXd x;
+  lu.solve(Eigen::Vector2d(2e-300, 0.0), x);  // 1e-300 y0 + y1 = 2e-300, y1 = 0
+  EXPECT_NEAR(x[0], 2.0, 1e-12);
+  EXPECT_EQ(x[1], 0.0);
+}
+
 // Two identical left boundary rows: the matrix is singular, and the last block has an exact zero
 // pivot whatever the interval blocks (its rcond estimate alone can miss that).
 TEST(AlmostBlockDiagonalLu, DependentBoundaryRowsAreSingular) {
