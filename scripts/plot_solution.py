@@ -20,6 +20,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 DPI = 120
+MAX_TITLE = 80  # characters of the problem's name in a figure's title
 RAD_TO_DEG = 180.0 / math.pi
 
 
@@ -49,10 +50,11 @@ def panel_figure(path, title, t, series, bounds=None):
             for b in (lo, hi):
                 if b is not None and math.isfinite(b):
                     ax.axhline(b, color="0.5", lw=0.8, ls="--")
-        ax.set_ylabel(f"{label} [{unit}]" if unit != "-" else label)
+        # Names come from the problem file: shown as written, never parsed as TeX.
+        ax.set_ylabel(f"{label} [{unit}]" if unit != "-" else label, parse_math=False)
         ax.grid(True, lw=0.3)
     axes[-1][0].set_xlabel("t [s]")
-    fig.suptitle(title)
+    fig.suptitle(title, parse_math=False)
     fig.tight_layout()
     fig.savefig(path, dpi=DPI)
     plt.close(fig)
@@ -71,6 +73,8 @@ def main(directory):
     states, controls = problem["states"], problem["controls"]
     t = traj["t"]
     title = problem.get("name") or os.path.basename(summary["problem_file"])
+    if len(title) > MAX_TITLE:  # a figure shows a line of text, not a document
+        title = title[: MAX_TITLE - 1] + "\u2026"
     T, eps = summary["final_time"], summary["eps_reached"]
     energy = problem["cost"]["type"] == "energy"  # minimum energy in a given T: no continuation
     title = f"{title}: " + (f"minimum energy in T = {T:.6g} s" if energy

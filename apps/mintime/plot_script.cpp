@@ -39,7 +39,10 @@ bool run_plot_script(const std::string& script, const std::vector<std::string>& 
   for (const auto& a : arguments) command.append(" ").append(quoted(a));
   if (quiet) command += " > /dev/null";
   std::cout << std::flush;  // our output first: the script writes to the same stream
-  return std::system(command.c_str()) == 0;
+  if (std::system(command.c_str()) == 0) return true;
+  std::cerr << "mintime: the figures could not be drawn: the plot script failed (its error is "
+               "above; it needs python3 with matplotlib); --no-plots skips them\n";
+  return false;
 }
 
 }  // namespace mintime::cli

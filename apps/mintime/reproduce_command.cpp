@@ -76,11 +76,7 @@ int run(const ReproduceArguments& args) {
     std::cout << "\n";
   }
   if (!args.no_plots) {
-    if (!plot(args.paper, out, args.quiet)) {
-      std::cerr << "mintime: the figures could not be drawn (python3 with matplotlib is needed; "
-                   "--no-plots skips them)\n";
-      return 3;
-    }
+    if (!plot(args.paper, out, args.quiet)) return 3;
     if (!args.quiet) std::cout << "figures in " << out << "/\n";
   }
   return 0;

@@ -86,6 +86,8 @@ int run(const SolveArguments& args) {
     return 0;
   }
 
+  // Where the results go is checked before the solve, not found unwritable after it.
+  solve::check_outputs(out, args.json, args.problem);
   const solve::SolveOutcome outcome = solve::solve_problem(built);
   const auto& s = outcome.solution;
   if (!args.quiet) {
@@ -127,11 +129,7 @@ int run(const SolveArguments& args) {
     return outcome.status != Status::success ? exit_code(outcome.status) : kExitChecksFailed;
   }
   if (file.plots && !args.no_plots && !outcome.trivial) {
-    if (!run_plot_script("plot_solution.py", {out.string()}, args.quiet)) {
-      std::cerr << "mintime: the figures could not be drawn (python3 with matplotlib is needed; "
-                   "--no-plots skips them)\n";
-      return 3;
-    }
+    if (!run_plot_script("plot_solution.py", {out.string()}, args.quiet)) return 3;
     if (!args.quiet) std::cout << "figures in " << out.string() << "/\n";
   }
   return 0;

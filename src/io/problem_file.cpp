@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <numbers>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "mintime/core/error.hpp"
 
@@ -716,14 +718,69 @@ ProblemFile parse(const Node& root, const std::string& source,
   return f;
 }
 
+/// The offset of the first byte that breaks UTF-8 in `text` (overlong forms, surrogates and code
+/// points past U+10FFFF included), or npos.
+std::size_t invalid_utf8(const std::string& text) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char lead = byte(i);
+    const int length = lead < 0x80                   ? 1
+                       : lead >= 0xc2 && lead < 0xe0 ? 2
+                       : lead >= 0xe0 && lead < 0xf0 ? 3
+                       : lead >= 0xf0 && lead < 0xf5 ? 4
+                                                     : 0;
+    if (length == 0 || i + length > text.size()) return i;
+    for (int k = 1; k < length; ++k)
+      if ((byte(i + k) & 0xc0) != 0x80) return i;
+    const unsigned char second = length > 1 ? byte(i + 1) : 0;
+    if ((lead == 0xe0 && second < 0xa0) || (lead == 0xed && second >= 0xa0) ||
+        (lead == 0xf0 && second < 0x90) || (lead == 0xf4 && second >= 0x90))
+      return i;
+    i += length;
+  }
+  return std::string::npos;
+}
+
+/// "source:line:column" of a byte offset.
+std::string position_of(const std::string& text, std::size_t offset, const std::string& source) {
+  const std::size_t line = 1 + std::count(text.begin(), text.begin() + offset, '\n');
+  const std::size_t line_start = text.rfind('\n', offset == 0 ? 0 : offset - 1);
+  const std::size_t column =
+      offset - (line_start == std::string::npos || offset == 0 ? 0 : line_start + 1) + 1;
+  return source + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
 Node load(const std::string& text, const std::string& source) {
+  // YAML text is Unicode; a UTF-16 or UTF-32 file (with its byte-order mark) yaml-cpp converts
+  // itself, anything else must be UTF-8 (the summary, JSON, carries the names on).
+  const bool wide =
+      text.size() >= 2 &&
+      ((text[0] == '\xff' && text[1] == '\xfe') || (text[0] == '\xfe' && text[1] == '\xff') ||
+       (text.size() >= 4 && text.compare(0, 4, std::string("\0\0\xfe\xff", 4)) == 0));
+  if (!wide) {
+    const std::size_t bad = invalid_utf8(text);
+    if (bad != std::string::npos) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned char>(text[bad]));
+      throw InvalidArgument(position_of(text, bad, source) +
+                            ": (YAML): expected UTF-8 text, got the byte " + hex);
+    }
+  }
+  std::vector<Node> documents;
   try {
-    return YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw InvalidArgument(source + ":" + std::to_string(e.mark.line + 1) + ":" +
                           std::to_string(e.mark.column + 1) +
                           ": (YAML): expected valid YAML, got " + e.msg);
   }
+  // A second document would be ignored, its keys unchecked: one document per problem.
+  for (std::size_t k = 1; k < documents.size(); ++k)
+    if (!documents[k].IsNull())
+      throw InvalidArgument(source + ":" + std::to_string(documents[k].Mark().line + 1) + ":" +
+                            std::to_string(documents[k].Mark().column + 1) +
+                            ": (YAML): expected one document, got a second one (after ---)");
+  return documents.empty() ? Node() : documents.front();
 }
 
 }  // namespace

@@ -172,8 +172,9 @@ std::string summary_json(const io::ProblemFile& f, const BuiltProblem& built,
   j["message"] = outcome.message;
   j["problem_file"] = f.source;
   j["trivial"] = outcome.trivial;
-  // On a failure these are those of the last accepted continuation step, if any.
-  const bool accepted = s.eps > 0.0 && s.final_time > 0.0;
+  // On a failure these are those of the last accepted continuation step, if any: only an
+  // accepted step leaves a mesh (a failed attempt's T, or the guess, is no result).
+  const bool accepted = s.eps > 0.0 && !s.time.empty();
   j["final_time"] = outcome.trivial ? Json(0.0) : (accepted ? num(s.final_time) : Json(nullptr));
   j["eps_requested"] = built.options.eps_end;
   j["eps_reached"] = accepted ? num(s.eps) : Json(nullptr);
@@ -214,7 +215,9 @@ std::string summary_json(const io::ProblemFile& f, const BuiltProblem& built,
                    {"message", step.message}});
   j["continuation"] = log;
   j["problem"] = problem_json(f, built);
-  return j.dump(2) + "\n";
+  // Paths are bytes to the file system, not always UTF-8 (the problem file's text is): a byte
+  // that breaks UTF-8 becomes U+FFFD rather than failing the summary after the solve.
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 io::CsvTable trajectory_table(const BuiltProblem& built, const SolveOutcome& outcome) {
@@ -258,15 +261,45 @@ const std::vector<std::string>& result_file_names() {
   return names;
 }
 
+namespace {
+
+void create_output_directory(const std::filesystem::path& directory) {
+  std::error_code ec;
+  std::filesystem::create_directories(directory, ec);
+  if (ec || !std::filesystem::is_directory(directory))
+    throw IoError("cannot create the output directory " + directory.string());
+}
+
+}  // namespace
+
+void check_outputs(const std::filesystem::path& directory, const std::filesystem::path& json,
+                   const std::filesystem::path& problem) {
+  namespace fs = std::filesystem;
+  create_output_directory(directory);
+  io::check_can_create_files_in(directory);
+  for (const auto& name : result_file_names()) io::writable_file(directory / name);
+  if (json.empty()) return;
+  const fs::path target = io::writable_file(json);
+  io::check_can_create_files_in(target.has_parent_path() ? target.parent_path() : fs::path("."));
+  std::error_code ec;
+  const auto same = [&](const fs::path& other) {
+    return fs::weakly_canonical(target, ec) == fs::weakly_canonical(other, ec) && !ec;
+  };
+  if (same(problem))
+    throw IoError("--json " + json.string() + ": that is the problem file; it is not overwritten");
+  for (const auto& name : result_file_names())
+    if (same(directory / name))
+      throw IoError("--json " + json.string() + ": that is " + name + " of the results in " +
+                    directory.string() + "; choose another file");
+}
+
 std::vector<std::filesystem::path> write_solve_results(const std::filesystem::path& directory,
                                                        const io::ProblemFile& file,
                                                        const BuiltProblem& built,
                                                        const SolveOutcome& outcome) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  fs::create_directories(directory, ec);
-  if (ec || !fs::is_directory(directory))
-    throw IoError("cannot create the output directory " + directory.string());
+  create_output_directory(directory);
   // An earlier run's results must not sit beside this run's summary.
   for (const auto& name : result_file_names()) {
     fs::remove(directory / name, ec);

@@ -71,5 +71,31 @@ TEST(AtomicFile, MissingDirectoryIsAnErrorAndWritesNothing) {
   EXPECT_FALSE(fs::exists(file));
 }
 
+// A rename would put a regular file where a directory, device or pipe is: refused, and the thing
+// there is left alone. A symbolic link is written through (the link stays a link).
+TEST(AtomicFile, SpecialFilesAreNotReplacedAndLinksAreFollowed) {
+  const fs::path dir = fs::temp_directory_path() / "mintime_test_atomic_special";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "sub");
+  EXPECT_THROW(write_file_atomically(dir / "sub", "x"), IoError);
+  EXPECT_TRUE(fs::is_directory(dir / "sub"));
+  EXPECT_THROW(write_file_atomically("/dev/null", "x"), IoError);
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  write_file_atomically(dir / "target.txt", "old");
+  fs::create_symlink("target.txt", dir / "link.txt");
+  write_file_atomically(dir / "link.txt", "new");
+  EXPECT_TRUE(fs::is_symlink(dir / "link.txt"));
+  EXPECT_EQ(read(dir / "target.txt"), "new");
+  fs::create_symlink("missing.txt", dir / "dangling.txt");
+  EXPECT_THROW(write_file_atomically(dir / "dangling.txt", "x"), IoError);
+  EXPECT_FALSE(fs::exists(dir / "missing.txt"));
+  EXPECT_NO_THROW(check_can_create_files_in(dir));
+  EXPECT_THROW(check_can_create_files_in(dir / "no_such_sub"), IoError);
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 4);  // sub, target, both links: no temporary or probe left behind
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace mintime::io

@@ -297,6 +297,22 @@ TEST(ProblemFile, MissingSectionsAndBadYaml) {
   expect_error(di_with(4, "start: {q: [0]}"), 4, "start.q", "unknown key");
 }
 
+// Text that is not UTF-8 (here Latin-1) is refused where it starts, before anything is solved:
+// the summary carries the names on as JSON. A second YAML document would go unread, its keys
+// unchecked, so it is refused too (an empty one after a final --- is harmless).
+TEST(ProblemFile, NonUtf8TextAndASecondDocument) {
+  expect_error("name: caf\xe9\n" + di_with(1, "model:"), 1, "(YAML)", "the byte 0xe9");
+  expect_error(di_with(5, "target: {x: [1, 0]}  # \xc3\x28"), 5, "(YAML)", "UTF-8");
+  expect_error("name: \xed\xa0\x80\n" + di_with(1, "model:"), 1, "(YAML)", "UTF-8");  // surrogate
+  EXPECT_EQ(error_of("name: caf\xc3\xa9 \xe2\x9c\x93\n" + di_with(1, "model:")), "");
+  expect_error(di_with(7, "solver: {tolerance: 1e-6}") + "---\ntarget: {x: [5, 0]}\n", 9, "(YAML)",
+               "one document");
+  // (yaml-cpp finds the unclosed list at the end of the file, line 10.)
+  expect_error(di_with(7, "solver: {tolerance: 1e-6}") + "...\ngarbage: [unclosed\n", 10, "(YAML)",
+               "valid YAML");
+  EXPECT_EQ(error_of(di_with(7, "solver: {tolerance: 1e-6}") + "---\n"), "");
+}
+
 TEST(ProblemFile, MissingFileIsAnIoError) {
   EXPECT_THROW(parse_problem_file("/nonexistent/problem.yaml"), IoError);
 }

@@ -491,6 +491,44 @@ TEST(SolveFiles, AFailureLeavesOnlyAFailedSummary) {
   fs::remove_all(dir);
 }
 
+// Nothing accepted (a guess of 1e300 s: no fixed-time start converges): the summary gives no T,
+// no eps and no nodes, not the guess or a diverged attempt's T.
+TEST(SolveFiles, AFailureWithNothingAcceptedReportsNoTime) {
+  std::string text = kDoubleIntegrator;
+  text.replace(text.find("solver: {final_time_guess: 3}"), 29, "solver: {final_time_guess: 1e300}");
+  const io::ProblemFile file = io::parse_problem_string(text, "p.yaml");
+  BuiltProblem b = build_problem(file);
+  const SolveOutcome o = solve_problem(b);
+  ASSERT_NE(o.status, Status::success);
+  const auto j = nlohmann::json::parse(summary_json(file, b, o));
+  EXPECT_EQ(j["success"], false);
+  EXPECT_TRUE(j["final_time"].is_null()) << j["final_time"];
+  EXPECT_TRUE(j["eps_reached"].is_null()) << j["eps_reached"];
+  EXPECT_EQ(j["nodes"], 0);
+}
+
+// Before a solve: --json may not name the problem file, a result in the output directory, or
+// something that is not a regular file; an output directory that cannot be made is an error.
+TEST(SolveFiles, OutputsAreCheckedBeforeTheSolve) {
+  const fs::path dir = fs::temp_directory_path() / "mintime_test_check_outputs";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path problem = dir / "p.yaml";
+  std::ofstream(problem) << kDoubleIntegrator;
+  EXPECT_NO_THROW(check_outputs(dir / "out", dir / "summary_copy.json", problem));
+  EXPECT_TRUE(fs::is_directory(dir / "out"));
+  EXPECT_NO_THROW(check_outputs(dir / "out", "", problem));
+  EXPECT_THROW(check_outputs(dir / "out", problem, problem), IoError);
+  EXPECT_THROW(check_outputs(dir / "out", dir / "out" / "trajectory.csv", problem), IoError);
+  EXPECT_THROW(check_outputs(dir / "out", dir / "out" / ".." / "out" / "summary.json", problem),
+               IoError);
+  EXPECT_THROW(check_outputs(dir / "out", dir, problem), IoError);  // a directory
+  EXPECT_THROW(check_outputs(dir / "out", dir / "missing" / "s.json", problem), IoError);
+  EXPECT_THROW(check_outputs(problem / "out", "", problem), IoError);  // under a regular file
+  EXPECT_EQ(slurp(problem), kDoubleIntegrator);
+  fs::remove_all(dir);
+}
+
 // A two-link arm swinging up through the vertical under gravity: at tolerance 1e-6 the forward
 // integration of the control misses the target by 1.2e-6 (the motion is unstable open-loop), so
 // the solution is solved again from itself at 1e-7 and then passes; the same T as a solve at 1e-7

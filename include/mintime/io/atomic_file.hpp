@@ -5,8 +5,19 @@
 
 namespace mintime::io {
 
-/// Writes `content` to `path` whole or not at all: into a temporary file in the same directory,
-/// flushed, then renamed over `path`. Throws IoError (and leaves no partial file) on failure.
+/// The regular file that writing `path` replaces: `path` itself, or the file a symbolic link
+/// there names. Throws IoError when that cannot be a regular file written whole: its directory is
+/// missing, the link dangles, or something other than a regular file (a directory, a device, a
+/// pipe, a socket) is already there and a rename would put a file in its place.
+std::filesystem::path writable_file(const std::filesystem::path& path);
+
+/// Throws IoError unless a file can be created in `directory` (tried: a temporary file, removed
+/// at once), so that a long computation does not end in "cannot write".
+void check_can_create_files_in(const std::filesystem::path& directory);
+
+/// Writes `content` to writable_file(path) whole or not at all: into a temporary file in the
+/// same directory, flushed, then renamed over it. Throws IoError (and leaves no partial file) on
+/// failure.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 
 }  // namespace mintime::io
