@@ -107,6 +107,8 @@ int run(const SolveArguments& args) {
       if (outcome.checked) print_checks(outcome, built.check_limits);
     }
   }
+  // About the result even when it succeeded, so printed even with --quiet.
+  for (const std::string& w : outcome.warnings) std::cerr << "mintime: warning: " << w << "\n";
 
   const auto written = solve::write_solve_results(out, file, built, outcome);
   if (!args.json.empty())

@@ -317,6 +317,7 @@ void build_arm(const io::ProblemFile& f, BuiltProblem& out) {
 
   // Names and units.
   for (int j = 0; j < n; ++j) out.joint_names.push_back(arm.chain.joints[j].name);
+  out.joint_limits = arm.chain.limits;
   const auto joint_unit = [&](int j, const std::string& rate) {
     return (arm.chain.joints[j].type == models::JointType::revolute ? "rad" : "m") + rate;
   };

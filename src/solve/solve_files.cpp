@@ -181,6 +181,7 @@ std::string summary_json(const io::ProblemFile& f, const BuiltProblem& built,
   j["nodes"] = outcome.trivial ? 0 : static_cast<int>(s.time.size());
   j["newton_iterations"] = s.bvp.newton_iterations;
   j["solve_seconds"] = outcome.solve_seconds;
+  if (!outcome.warnings.empty()) j["warnings"] = outcome.warnings;
   if (outcome.checked) {
     const auto& c = outcome.checks;
     const auto& l = built.check_limits;

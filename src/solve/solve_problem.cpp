@@ -1,5 +1,6 @@
 #include "mintime/solve/solve_problem.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -68,6 +69,48 @@ bool solve_again(BuiltProblem& built, SolveOutcome& out, double tolerance) {
   return true;
 }
 
+/// A warning for each joint whose position or speed leaves its limits along the solution (at the
+/// mesh nodes): the problem constrains only the start and target to them.
+void warn_about_joint_limits(const BuiltProblem& built, SolveOutcome& out) {
+  if (!built.joint_limits) return;
+  const models::JointLimits& limits = *built.joint_limits;
+  const indirect::IndirectSolution& s = out.solution;
+  const auto report = [&](const std::string& what, int j, double value, double bound, double t) {
+    std::ostringstream w;
+    w.precision(6);
+    w << "the motion takes joint " << j + 1 << "'s " << what << " to " << value << " at t = " << t
+      << " s, beyond its limit " << bound
+      << " (SI units): joint limits are not constraints of the problem (only the start and "
+         "target are held to them)";
+    out.warnings.push_back(w.str());
+  };
+  // An arm's state begins (q, dq), one of each per joint.
+  const int n = static_cast<int>(limits.position_lower.size());
+  for (int j = 0; j < n; ++j) {
+    const int q = j, dq = n + j;
+    double worst = 0.0, value = 0.0, bound = 0.0, at = 0.0;
+    double worst_speed = 0.0, speed = 0.0, speed_at = 0.0;
+    for (Eigen::Index i = 0; i < s.states.cols(); ++i) {
+      const double x = s.states(q, i), v = s.states(dq, i);
+      const double below = limits.position_lower[j] - x, above = x - limits.position_upper[j];
+      if (std::max(below, above) > worst) {
+        worst = std::max(below, above);
+        value = x;
+        bound = below > above ? limits.position_lower[j] : limits.position_upper[j];
+        at = s.time[static_cast<std::size_t>(i)];
+      }
+      if (std::abs(v) - limits.velocity[j] > worst_speed) {
+        worst_speed = std::abs(v) - limits.velocity[j];
+        speed = v;
+        speed_at = s.time[static_cast<std::size_t>(i)];
+      }
+    }
+    if (worst > 0.0) report("position", j, value, bound, at);
+    if (worst_speed > 0.0)
+      report("speed", j, speed, speed > 0 ? limits.velocity[j] : -limits.velocity[j], speed_at);
+  }
+}
+
 }  // namespace
 
 SolveOutcome solve_problem(BuiltProblem& built) {
@@ -106,6 +149,7 @@ SolveOutcome solve_problem(BuiltProblem& built) {
     check(built, out);
   }
   if (!out.checks_passed) out.message += "; the solution fails its independent checks (see checks)";
+  warn_about_joint_limits(built, out);
   return out;
 }
 

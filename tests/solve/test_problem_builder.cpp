@@ -21,6 +21,11 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 BuiltProblem build(const std::string& text, const fs::path& dir = ".") {
   return build_problem(io::parse_problem_string(text, "p.yaml", dir));
 }
@@ -320,6 +325,65 @@ TEST(ProblemBuilder, WarnsWhenTheBoundsCannotHoldARestState) {
   EXPECT_EQ(j["problem"]["warnings"], nlohmann::json(to_horizontal.warnings));
 }
 
+// The example arm with both joints limited to [-3, 3] rad and 5 rad/s, swinging under gravity:
+// the optimal motion (the problem has no path constraints) takes each joint past both limits, and
+// the result says so in a warning for each; with wider limits it stays inside, no warning.
+TEST(SolveProblem, AMotionBeyondTheJointLimitsIsReported) {
+  const fs::path dir = fs::temp_directory_path() / "mintime_test_joint_limits";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string arm =
+      slurp(fs::path(MINTIME_SOURCE_DIR) / "examples" / "data" / "planar_two_link.urdf");
+  // Both joints within [-range, range] rad and `speed` rad/s (efforts 80 and 50 N m).
+  const auto urdf_with_limits = [&](const std::string& range, const std::string& speed) {
+    const auto limit = [&](const char* effort) {
+      return "<limit lower=\"-" + range + "\" upper=\"" + range + "\" effort=\"" + effort +
+             "\" velocity=\"" + speed + "\"/>";
+    };
+    std::string text = arm;
+    const std::string joint = "<joint name=\"shoulder\" type=\"continuous\">";
+    text.replace(text.find(joint), joint.size(), "<joint name=\"shoulder\" type=\"revolute\">");
+    const std::string axis = "<axis xyz=\"0 0 1\"/>";
+    text.insert(text.find(axis) + axis.size(), "\n" + limit("80"));
+    const std::string elbow = R"(<limit lower="-3" upper="3" effort="50" velocity="5"/>)";
+    text.replace(text.find(elbow), elbow.size(), limit("50"));
+    return text;
+  };
+  const std::string problem =
+      "angle_unit: deg\nmodel: {urdf: arm.urdf, state_form: torque, gravity: [0, -9.81, 0]}\n"
+      "start: {q: [0, 0]}\ntarget: {q: [30, 20]}\ncost: {eps_start: 0.1, eps_end: 0.01}\n"
+      "solver: {final_time_guess: 1.0}\n";
+  std::ofstream(dir / "arm.urdf") << urdf_with_limits("3", "5");
+  BuiltProblem tight = build(problem, dir);
+  const SolveOutcome o = solve_problem(tight);
+  ASSERT_TRUE(o.success()) << o.message;
+  double lowest = 0.0, fastest = 0.0;
+  for (Eigen::Index i = 0; i < o.solution.states.cols(); ++i) {
+    lowest = std::min(lowest, o.solution.states(0, i));
+    fastest = std::max(fastest, std::abs(o.solution.states(2, i)));
+  }
+  ASSERT_LT(lowest, -3.0);  // the premise: the free optimum leaves the limits
+  ASSERT_GT(fastest, 5.0);
+  ASSERT_EQ(o.warnings.size(), 4u);  // position and speed of each joint
+  EXPECT_NE(o.warnings[0].find("joint 1's position to " + std::to_string(lowest).substr(0, 5)),
+            std::string::npos)
+      << o.warnings[0];
+  EXPECT_NE(o.warnings[0].find("beyond its limit -3"), std::string::npos) << o.warnings[0];
+  EXPECT_NE(o.warnings[1].find("joint 1's speed"), std::string::npos) << o.warnings[1];
+  EXPECT_NE(o.warnings[2].find("joint 2's position"), std::string::npos) << o.warnings[2];
+  EXPECT_NE(o.warnings[3].find("joint 2's speed"), std::string::npos) << o.warnings[3];
+  const io::ProblemFile file = io::parse_problem_string(problem, "p.yaml", dir);
+  const auto j = nlohmann::json::parse(summary_json(file, tight, o));
+  EXPECT_EQ(j["warnings"], nlohmann::json(o.warnings));
+
+  std::ofstream(dir / "arm.urdf") << urdf_with_limits("5", "20");
+  BuiltProblem wide = build(problem, dir);
+  const SolveOutcome inside = solve_problem(wide);
+  ASSERT_TRUE(inside.success()) << inside.message;
+  EXPECT_TRUE(inside.warnings.empty()) << inside.warnings.front();
+  fs::remove_all(dir);
+}
+
 TEST(ProblemBuilder, JointLimitsAndUrdf) {
   const fs::path dir = fs::path(MINTIME_SOURCE_DIR) / "examples" / "data";
   const std::string urdf =
@@ -445,11 +509,6 @@ TEST(SolveProblem, ChecksBeyondTheirLimitsMakeAFailure) {
   EXPECT_EQ(o.status, Status::success);
   EXPECT_FALSE(o.checks_passed);
   EXPECT_FALSE(o.success());
-}
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 // A failed run removes an earlier run's results and writes only a summary saying it failed; a

@@ -5,11 +5,13 @@
 // `indirect`, which `io` must not depend on (docs/architecture.md).
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "mintime/indirect/time_energy_solver.hpp"
 #include "mintime/io/problem_file.hpp"
+#include "mintime/models/serial_chain.hpp"
 #include "mintime/ocp/dynamics_interface.hpp"
 #include "mintime/ocp/time_energy_problem.hpp"
 
@@ -31,8 +33,12 @@ struct BuiltProblem {
   std::vector<Variable> states;
   std::vector<Variable> controls;
   std::vector<std::string> joint_names;  ///< arm models only
-  std::string state_form;                ///< "torque", "voltage_current", ...; "linear"
-  std::string description;               ///< one line, e.g. "preset pedro_two_link, 2 joints"
+  /// The arm's joint limits (arm models only; +-infinity where there is none). Only the start and
+  /// target are held to the positions: the problem has no path constraints, and a solution that
+  /// leaves the limits gets a warning (SolveOutcome::warnings).
+  std::optional<models::JointLimits> joint_limits;
+  std::string state_form;   ///< "torque", "voltage_current", ...; "linear"
+  std::string description;  ///< one line, e.g. "preset pedro_two_link, 2 joints"
   /// About the problem, not errors: e.g. a rest state that the bounds cannot hold against gravity.
   std::vector<std::string> warnings;
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "mintime/core/status.hpp"
 #include "mintime/indirect/solution_checks.hpp"
@@ -20,6 +21,9 @@ struct SolveOutcome {
   bool checks_passed = false;  ///< every check within BuiltProblem::check_limits
   double solve_seconds = 0.0;  ///< wall-clock time of the continuation [s]
   double check_seconds = 0.0;  ///< wall-clock time of the checks [s]
+  /// About the solution, not failures: e.g. a motion that leaves the joints' position or velocity
+  /// limits, which are not constraints of the problem.
+  std::vector<std::string> warnings;
 
   /// Converged and checked within the limits (or trivial).
   bool success() const { return status == Status::success && (trivial || checks_passed); }
