@@ -81,6 +81,13 @@ SerialChain from_urdf_string(const std::string& xml, const UrdfOptions& options)
     if (!(axis.norm() > 0.0)) fail("joint '" + joint.name + "': zero axis");
     if (!child->inertial)
       fail("link '" + child->name + "' (moved by joint '" + joint.name + "') has no <inertial>");
+    // urdfdom reads a <mass value> it cannot parse (nan, a word, none) as 0, after its message.
+    if (!(child->inertial->mass > 0.0)) {
+      std::ostringstream message;
+      message << "link '" << child->name << "': expected <mass value> > 0 kg, got "
+              << child->inertial->mass << " (a value the parser could not read counts as 0)";
+      fail(message.str());
+    }
     joints.push_back({joint.name, type, origin.R, origin.p, axis.normalized()});
     bodies.push_back({child->name, inertia_of(*child)});
     pending = Pose{};
@@ -98,6 +105,15 @@ SerialChain from_urdf_string(const std::string& xml, const UrdfOptions& options)
           fail(message.str());
         }
       }
+      // 0 (or the attribute left out) is no limit, as URDF files use it; below 0 is a typo.
+      for (const auto& [name, value] : {std::pair{"velocity", joint.limits->velocity},
+                                        std::pair{"effort", joint.limits->effort}})
+        if (!(value >= 0.0)) {
+          std::ostringstream message;
+          message << "joint '" << joint.name << "': expected limit " << name
+                  << " >= 0 (0: none), got " << value;
+          fail(message.str());
+        }
       if (joint.limits->velocity > 0.0) v = joint.limits->velocity;
       if (joint.limits->effort > 0.0) e = joint.limits->effort;
     }

@@ -287,9 +287,18 @@ void build_arm(const io::ProblemFile& f, BuiltProblem& out) {
     upper = arm.chain.limits.effort;
     lower = -upper;
   } else {
+    // Name the joints without a limit: the file to fix may be the model's, not this one.
+    std::string missing;
+    if (!voltage)
+      for (int j = 0; j < n; ++j)
+        if (!std::isfinite(arm.chain.limits.effort[j]))
+          missing += (missing.empty() ? "" : ", ") + std::to_string(j + 1) + " ('" +
+                     arm.chain.joints[j].name + "')";
     f.fail("bounds", std::string("expected bounds {lower, upper} on the ") +
                          (voltage ? "motor voltages [V]" : "joint torques [N m] or forces [N]") +
-                         ": the model gives none, got nothing");
+                         ": the model gives none" +
+                         (missing.empty() ? "" : " for joint " + missing + " (no effort limit)") +
+                         ", got nothing");
   }
   if (voltage)
     for (int j = 0; j < n; ++j)

@@ -250,6 +250,43 @@ TEST(BadInput, MalformedAndNonSerialUrdf) {
       "<limit lower=\"1\" upper=\"-1\" effort=\"1\" velocity=\"1\"/></joint></robot>";
   EXPECT_THROW(from_urdf_string(bad_limits), InvalidArgument);
   EXPECT_THROW(from_urdf_file("/nonexistent/robot.urdf"), InvalidArgument);
+  // One arm, one attribute changed: what is wrong is named (an unreadable mass is read as 0 by
+  // urdfdom, so the message says that 0 may be one); 0 for effort or velocity is "no limit".
+  const std::string arm =
+      "<robot name=\"t\"><link name=\"base\"/>"
+      "<link name=\"arm\"><inertial><mass value=\"MASS\"/><inertia ixx=\"1\" ixy=\"0\" "
+      "ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>"
+      "<joint name=\"j\" type=\"revolute\"><parent link=\"base\"/><child link=\"arm\"/><axis "
+      "xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"EFFORT\" velocity=\"SPEED\"/>"
+      "</joint></robot>";
+  const auto with = [&](const std::string& mass, const std::string& effort,
+                        const std::string& speed) {
+    std::string text = arm;
+    text.replace(text.find("MASS"), 4, mass);
+    text.replace(text.find("EFFORT"), 6, effort);
+    text.replace(text.find("SPEED"), 5, speed);
+    return text;
+  };
+  const auto error_of = [](const std::string& text) {
+    try {
+      from_urdf_string(text);
+    } catch (const InvalidArgument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of(with("2", "10", "3")), "");
+  const SerialChain unlimited = from_urdf_string(with("2", "0", "0"));
+  EXPECT_TRUE(std::isinf(unlimited.limits.effort[0]));
+  EXPECT_TRUE(std::isinf(unlimited.limits.velocity[0]));
+  EXPECT_NE(error_of(with("2", "-10", "3")).find("joint 'j': expected limit effort >= 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("2", "10", "-3")).find("joint 'j': expected limit velocity >= 0"),
+            std::string::npos);
+  for (const char* mass : {"0", "-1", "nan", "eleven"})
+    EXPECT_NE(error_of(with(mass, "10", "3")).find("link 'arm': expected <mass value> > 0 kg"),
+              std::string::npos)
+        << mass;
 }
 
 TEST(Dh, ModifiedAndStandardConventionsDescribeTheSameArm) {

@@ -409,6 +409,15 @@ TEST(ProblemBuilder, JointLimitsAndUrdf) {
   }
   expect_error("model: {urdf: nosuch.urdf}\nstart: {q: [0, 0]}\ntarget: {q: [1, 1]}\n", 1,
                "model.urdf", "readable URDF file");
+  // Without bounds the efforts must give them: the continuous shoulder has none, and is named.
+  try {
+    build("model: {urdf: planar_two_link.urdf}\nstart: {q: [0, 0]}\ntarget: {q: [30, 60]}\n", dir);
+    ADD_FAILURE() << "no error";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("the model gives none for joint 1 ('shoulder')"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ProblemBuilder, TargetEqualToStartIsTrivial) {
