@@ -23,10 +23,15 @@ class SwitchingRoots {
     for (Eigen::Index i = 0; i < y.cols(); ++i) P.switching(mesh[i], y.col(i), p, g.col(i));
   }
 
-  /// Roots inside (t0, t1), at least 1 % of the interval from its ends and from each other.
+  /// Roots inside (t0, t1), at least 1 % of the interval from its ends and from each other; roots
+  /// closer than that count as one, at their mean. A saturated control's two kinks (where the free
+  /// minimiser crosses each bound) can be far closer than 1 % at small eps: one node at their
+  /// mean is where u is free, while a node at either kink can leave every collocation point with
+  /// u saturated, and then the Newton matrix loses the costates (it is singular).
   const std::vector<double>& inside(const HermiteSegment& seg, int i, const Eigen::MatrixXd& y,
                                     const Eigen::MatrixXd& f) {
     roots.clear();
+    kinks.clear();
     const double h = seg.length(), gap = 1e-2 * h;
     for (int c = 0; c < P.switching_dim; ++c) {
       IllinoisBracket bracket{seg.t0, seg.t1, g(c, i), g(c, i + 1)};
@@ -40,7 +45,15 @@ class SwitchingRoots {
         }
         bracket.narrow(x, gx[c]);
       }
-      const double root = 0.5 * (bracket.a + bracket.b);
+      kinks.push_back(0.5 * (bracket.a + bracket.b));
+    }
+    std::sort(kinks.begin(), kinks.end());
+    for (std::size_t first = 0; first < kinks.size();) {
+      std::size_t last = first;
+      double sum = kinks[first];
+      while (last + 1 < kinks.size() && kinks[last + 1] - kinks[last] < gap) sum += kinks[++last];
+      const double root = sum / static_cast<double>(last - first + 1);
+      first = last + 1;
       // The root and two close neighbours: the next Newton solve moves the kink a little, and it
       // should stay inside a short interval.
       for (double x : {root - 0.05 * h, root, root + 0.05 * h})
@@ -58,7 +71,7 @@ class SwitchingRoots {
   const Eigen::VectorXd& p;
   Eigen::MatrixXd g;
   Eigen::VectorXd gx;
-  std::vector<double> roots;
+  std::vector<double> roots, kinks;  // the nodes to insert; the sign changes alone
 };
 
 }  // namespace

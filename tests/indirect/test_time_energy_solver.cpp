@@ -315,7 +315,33 @@ TEST(TimeEnergySolver, FreeFinalVelocityApproachesFullThrust) {
   ASSERT_EQ(s.status, Status::success) << s.message;
   EXPECT_NEAR(s.final_time, std::sqrt(2.0), 2e-3);
   EXPECT_GE(s.final_time, std::sqrt(2.0));
-  EXPECT_NEAR(s.controls(0, s.controls.cols() / 2), 1.0, 1e-9);
+  // Full thrust at half time (the node nearest T/2: the mesh crowds the kink near T).
+  std::size_t half = 0;
+  for (std::size_t i = 0; i < s.time.size(); ++i)
+    if (std::abs(s.time[i] - s.final_time / 2) < std::abs(s.time[half] - s.final_time / 2))
+      half = i;
+  EXPECT_NEAR(s.controls(0, static_cast<Eigen::Index>(half)), 1.0, 1e-9);
+}
+
+// A move of 1e-4 from a guess of 3 s, 150 times too long (T* = 2 sqrt(1e-4) = 0.02 s). Scaled,
+// it is the unit move at the same eps, so its control is as bang-bang: where it switches, u is free
+// over 1e-3 of T, less than the 1 % of an interval within which the mesh takes the two kinks
+// (u at each bound) as one. A node at either kink left every collocation point saturated and the
+// Newton matrix singular at the final tolerance; one at their mean, where u is free, solves it.
+TEST(TimeEnergySolver, AShortMoveFromAFarGuessSolves) {
+  DoubleIntegrator dynamics;
+  auto problem = unit_move();
+  problem.final_state[0] = 1e-4;
+  ContinuationOptions options;
+  options.eps_start = 1.0;
+  options.eps_end = 1e-3;
+  options.final_time_guess = 3.0;
+  options.collocation.tolerance = 1e-6;
+  const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  // The unit move's T at this eps is 2.0000003 s: the same ratio here.
+  EXPECT_NEAR(s.final_time, 0.02, 1e-8);
+  EXPECT_GE(s.final_time, 0.02);
 }
 
 // A component free at either end can take the other end's value: T = 0 when the rest agree.
