@@ -70,6 +70,13 @@ if(MINTIME_BUILD_APPS)
   target_include_directories(test_cli_support PRIVATE ${PROJECT_SOURCE_DIR}/apps/mintime)
   add_test(NAME cli.version COMMAND ${cli} --version)
   set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "mintime ${PROJECT_VERSION}")
+  # A misspelt command is named, and exits 2 (a bad command line).
+  add_test(NAME cli.unknown_command COMMAND ${cli} solv problem.yaml)
+  set_tests_properties(cli.unknown_command PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
+                       "unknown command 'solv' \\(expected reproduce or solve")
+  add_test(NAME cli.unknown_command_exit
+           COMMAND sh -c "\"$0\" solv problem.yaml 2>/dev/null; test $? -eq 2" ${cli})
+  set_tests_properties(cli.unknown_command_exit PROPERTIES LABELS cli)
   add_test(NAME cli.reproduce_fanni
            COMMAND ${cli} reproduce fanni --out ${out} --json ${out}.json)
   add_test(NAME cli.reproduce_fanni_files

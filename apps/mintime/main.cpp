@@ -1,6 +1,7 @@
 // mintime command-line tool: parses, dispatches, prints. The numerics live in the libraries.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <string>
 
 #include "huge_page_heap.hpp"
 #include "mintime/core/error.hpp"
@@ -14,6 +15,20 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::function<int()> commands[] = {mintime::cli::add_reproduce_command(app),
                                            mintime::cli::add_solve_command(app)};
+  // CLI11 says only "A subcommand is required" for a misspelt one: name it, and the commands.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : " or ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "mintime: unknown command '" << argv[1] << "' (expected " << names
+                << "; --help lists them)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -191,9 +191,18 @@ class Map {
 
 // --- scalars -------------------------------------------------------------------------------------
 
+/// A plain scalar, not text by its quotes ("12", tag "!") or by an explicit tag (!!str 12, or any
+/// other but YAML's own !!int, !!float and !!bool): such a scalar is never a number or a flag.
+bool untyped_scalar(const Node& node) {
+  if (!node.IsScalar()) return false;
+  const std::string& tag = node.Tag();
+  return tag.empty() || tag == "?" || tag == "tag:yaml.org,2002:int" ||
+         tag == "tag:yaml.org,2002:float" || tag == "tag:yaml.org,2002:bool";
+}
+
 /// Any number YAML allows, including .inf and .nan (rejected by the callers that need finite).
 double any_number(const Parser& p, const Entry& e) {
-  if (!e.node.IsScalar() || e.node.Tag() == "!") p.fail(e, "a number");
+  if (!untyped_scalar(e.node)) p.fail(e, "a number");
   std::string s = e.node.Scalar();
   if (s == ".nan" || s == ".NaN" || s == ".NAN") return std::numeric_limits<double>::quiet_NaN();
   bool negative = false;
@@ -238,7 +247,7 @@ double in_range(const Parser& p, const Entry& e, double lo, double hi, const std
 int integer(const Parser& p, const Entry& e, int lo, int hi) {
   const std::string range =
       "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-  if (!e.node.IsScalar() || e.node.Tag() == "!") p.fail(e, range);
+  if (!untyped_scalar(e.node)) p.fail(e, range);
   const std::string& s = e.node.Scalar();
   int v = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
@@ -246,7 +255,7 @@ int integer(const Parser& p, const Entry& e, int lo, int hi) {
   return v;
 }
 bool boolean(const Parser& p, const Entry& e) {
-  if (e.node.IsScalar() && e.node.Tag() != "!") {
+  if (untyped_scalar(e.node)) {
     std::string s = e.node.Scalar();
     std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
     if (s == "true") return true;

@@ -171,6 +171,13 @@ TEST(ProblemFile, WrongTypesAndSizes) {
                "2 rows");
   expect_error(di_with(2, "  linear: {A: [[0, 1], [0]], B: [[0], [1]]}"), 2, "model.linear.A[1]",
                "a row of 2");
+  // Text by an explicit tag is text too; YAML's own number and flag tags are what they say.
+  expect_error(di_with(3, "bounds: {lower: -1, upper: !!str 1}"), 3, "bounds.upper", "a number");
+  expect_error(di_with(7, "solver: {max_nodes: !!str 500}"), 7, "solver.max_nodes", "an integer");
+  expect_error(di_with(7, "output: {plots: !!str true}"), 7, "output.plots", "true or false");
+  expect_error(di_with(3, "bounds: {lower: -1, upper: !custom 1}"), 3, "bounds.upper", "a number");
+  EXPECT_EQ(error_of(di_with(3, "bounds: {lower: !!float -1, upper: !!int 1}")), "");
+  EXPECT_EQ(error_of(di_with(7, "solver: {max_nodes: !!int 500}")), "");
 }
 
 // `free` in place of a number leaves the component free at that end (NaN in ProblemBoundary).
