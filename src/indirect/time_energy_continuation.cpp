@@ -222,9 +222,11 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
         (rising ? s.p[0] < out.final_time * (1.0 - options.max_time_rise)
                 : s.p[0] > out.final_time * (1.0 + options.max_time_rise))) {
       attempt.accepted = false;
-      attempt.message += std::string("; rejected: T ") + (rising ? "fell" : "rose") + " from " +
-                         std::to_string(out.final_time) + " s as eps " +
-                         (rising ? "rose" : "fell") + " (another extremal)";
+      std::ostringstream rejected;
+      rejected.precision(6);
+      rejected << "; rejected: T " << (rising ? "fell" : "rose") << " from " << out.final_time
+               << " s as eps " << (rising ? "rose" : "fell") << " (another extremal)";
+      attempt.message += rejected.str();
     }
     options.record(out.log, attempt);
     if (attempt.accepted) {

@@ -510,11 +510,13 @@ IndirectSolution solve_minimum_energy(ocp::DifferentiableDynamics& dynamics,
     }
   }
   out.status = out.bvp.status;
-  out.message = out.status == Status::success
-                    ? "minimum energy in T = " + std::to_string(final_time) +
-                          " s: " + out.bvp.message + moving
-                    : "the minimum-energy BVP (T = " + std::to_string(final_time) +
-                          " s) failed: " + out.bvp.message + moving;
+  std::ostringstream T;  // %g-like: a T of 1e-9 s is not "0.000000"
+  T.precision(6);
+  T << final_time;
+  out.message =
+      out.status == Status::success
+          ? "minimum energy in T = " + T.str() + " s: " + out.bvp.message + moving
+          : "the minimum-energy BVP (T = " + T.str() + " s) failed: " + out.bvp.message + moving;
   fill_from_bvp(dynamics, problem, out);
   return out;
 }
