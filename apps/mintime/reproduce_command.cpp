@@ -62,11 +62,13 @@ bool plot(const std::string& paper, const std::string& dir, bool quiet) {
 }
 
 int run(const ReproduceArguments& args) {
+  const std::string out = args.out.empty() ? "results/" + args.paper : args.out;
+  // Where the results go is checked before the reproduction runs, not found unwritable after it.
+  io::prepare_outputs(out, args.json);
   const reproduce::Reproduction reproduction = reproducers().at(args.paper)(args);
   if (!args.quiet) {
     std::cout << reproduction.title << "\n\n" << io::records_to_text(reproduction.records);
   }
-  const std::string out = args.out.empty() ? "results/" + args.paper : args.out;
   const auto written = reproduce::write_reproduction(reproduction, out);
   if (!args.json.empty())
     io::write_file_atomically(args.json, io::records_to_json(reproduction.records));

@@ -53,6 +53,20 @@ void check_can_create_files_in(const std::filesystem::path& directory) {
   std::filesystem::remove(probe, ec);
 }
 
+std::filesystem::path prepare_outputs(const std::filesystem::path& directory,
+                                      const std::filesystem::path& also) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(directory, ec);
+  if (ec || !fs::is_directory(directory))
+    throw IoError("cannot create the output directory " + directory.string());
+  check_can_create_files_in(directory);
+  if (also.empty()) return {};
+  const fs::path target = writable_file(also);
+  check_can_create_files_in(target.has_parent_path() ? target.parent_path() : fs::path("."));
+  return target;
+}
+
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
   namespace fs = std::filesystem;
   const fs::path target = writable_file(path);

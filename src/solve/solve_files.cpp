@@ -262,26 +262,12 @@ const std::vector<std::string>& result_file_names() {
   return names;
 }
 
-namespace {
-
-void create_output_directory(const std::filesystem::path& directory) {
-  std::error_code ec;
-  std::filesystem::create_directories(directory, ec);
-  if (ec || !std::filesystem::is_directory(directory))
-    throw IoError("cannot create the output directory " + directory.string());
-}
-
-}  // namespace
-
 void check_outputs(const std::filesystem::path& directory, const std::filesystem::path& json,
                    const std::filesystem::path& problem) {
   namespace fs = std::filesystem;
-  create_output_directory(directory);
-  io::check_can_create_files_in(directory);
+  const fs::path target = io::prepare_outputs(directory, json);
   for (const auto& name : result_file_names()) io::writable_file(directory / name);
   if (json.empty()) return;
-  const fs::path target = io::writable_file(json);
-  io::check_can_create_files_in(target.has_parent_path() ? target.parent_path() : fs::path("."));
   std::error_code ec;
   const auto same = [&](const fs::path& other) {
     return fs::weakly_canonical(target, ec) == fs::weakly_canonical(other, ec) && !ec;
@@ -300,7 +286,7 @@ std::vector<std::filesystem::path> write_solve_results(const std::filesystem::pa
                                                        const SolveOutcome& outcome) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  create_output_directory(directory);
+  io::prepare_outputs(directory, {});
   // An earlier run's results must not sit beside this run's summary.
   for (const auto& name : result_file_names()) {
     fs::remove(directory / name, ec);

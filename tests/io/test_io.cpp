@@ -91,6 +91,11 @@ TEST(AtomicFile, SpecialFilesAreNotReplacedAndLinksAreFollowed) {
   EXPECT_FALSE(fs::exists(dir / "missing.txt"));
   EXPECT_NO_THROW(check_can_create_files_in(dir));
   EXPECT_THROW(check_can_create_files_in(dir / "no_such_sub"), IoError);
+  // Before a computation: the directory made, the extra file's real target returned.
+  EXPECT_EQ(prepare_outputs(dir / "sub", dir / "link.txt"), fs::canonical(dir / "target.txt"));
+  EXPECT_EQ(prepare_outputs(dir / "sub", {}), fs::path());
+  EXPECT_THROW(prepare_outputs(dir / "sub", dir / "sub"), IoError);
+  EXPECT_THROW(prepare_outputs(dir / "target.txt" / "under_a_file", {}), IoError);
   int entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
   EXPECT_EQ(entries, 4);  // sub, target, both links: no temporary or probe left behind

@@ -15,6 +15,13 @@ std::filesystem::path writable_file(const std::filesystem::path& path);
 /// at once), so that a long computation does not end in "cannot write".
 void check_can_create_files_in(const std::filesystem::path& directory);
 
+/// Before a long computation whose results go to `directory` and, when not empty, to the file
+/// `also`: creates the directory if missing and checks that files can be created there and that
+/// `also` can be written (writable_file, and its directory takes files). Returns
+/// writable_file(also), or an empty path. Throws IoError.
+std::filesystem::path prepare_outputs(const std::filesystem::path& directory,
+                                      const std::filesystem::path& also);
+
 /// Writes `content` to writable_file(path) whole or not at all: into a temporary file in the
 /// same directory, flushed, then renamed over it. Throws IoError (and leaves no partial file) on
 /// failure.
