@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "mintime/core/status.hpp"
 #include "mintime/io/atomic_file.hpp"
@@ -87,7 +88,9 @@ int run(const SolveArguments& args) {
   }
 
   // Where the results go is checked before the solve, not found unwritable after it.
-  solve::check_outputs(out, args.json, args.problem);
+  std::vector<std::filesystem::path> inputs{args.problem};
+  if (file.model.kind == io::ModelKind::urdf) inputs.push_back(file.model.urdf_file);
+  solve::check_outputs(out, args.json, inputs);
   const solve::SolveOutcome outcome = solve::solve_problem(built);
   const auto& s = outcome.solution;
   if (!args.quiet) {

@@ -263,21 +263,36 @@ const std::vector<std::string>& result_file_names() {
 }
 
 void check_outputs(const std::filesystem::path& directory, const std::filesystem::path& json,
-                   const std::filesystem::path& problem) {
+                   const std::vector<std::filesystem::path>& inputs) {
   namespace fs = std::filesystem;
-  const fs::path target = io::prepare_outputs(directory, json);
-  for (const auto& name : result_file_names()) io::writable_file(directory / name);
-  if (json.empty()) return;
-  std::error_code ec;
-  const auto same = [&](const fs::path& other) {
-    return fs::weakly_canonical(target, ec) == fs::weakly_canonical(other, ec) && !ec;
+  // The same file, whether or not it exists yet (a symbolic link counts as what it names).
+  const auto same = [](const fs::path& a, const fs::path& b) {
+    std::error_code ea, eb;
+    const fs::path x = fs::weakly_canonical(a, ea), y = fs::weakly_canonical(b, eb);
+    return !ea && !eb && x == y;
   };
-  if (same(problem))
-    throw IoError("--json " + json.string() + ": that is the problem file; it is not overwritten");
-  for (const auto& name : result_file_names())
-    if (same(directory / name))
-      throw IoError("--json " + json.string() + ": that is " + name + " of the results in " +
-                    directory.string() + "; choose another file");
+  // Conflicts first: a refused --json leaves no output directory behind.
+  if (!json.empty()) {
+    for (const fs::path& input : inputs)
+      if (same(json, input))
+        throw IoError("--json " + json.string() + ": that is " + input.string() +
+                      ", an input of the problem; it is not overwritten");
+    for (const auto& name : result_file_names())
+      if (same(json, directory / name))
+        throw IoError("--json " + json.string() + ": that is " + name + " of the results in " +
+                      directory.string() + "; choose another file");
+  }
+  io::prepare_outputs(directory, json);
+  // Results are removed before they are written (write_solve_results): a file or a symbolic link
+  // at their names is replaced, anything else stays and is an error.
+  for (const auto& name : result_file_names()) {
+    std::error_code ec;
+    const fs::file_status status = fs::symlink_status(directory / name, ec);
+    if (fs::exists(status) && !fs::is_regular_file(status) && !fs::is_symlink(status))
+      throw IoError("cannot write " + (directory / name).string() +
+                    ": something other than a file is there (a directory, device, pipe or "
+                    "socket), and it is not replaced");
+  }
 }
 
 std::vector<std::filesystem::path> write_solve_results(const std::filesystem::path& directory,

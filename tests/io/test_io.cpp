@@ -79,8 +79,14 @@ TEST(AtomicFile, SpecialFilesAreNotReplacedAndLinksAreFollowed) {
   fs::create_directories(dir / "sub");
   EXPECT_THROW(write_file_atomically(dir / "sub", "x"), IoError);
   EXPECT_TRUE(fs::is_directory(dir / "sub"));
-  EXPECT_THROW(write_file_atomically("/dev/null", "x"), IoError);
+  // Devices and descriptors are streams, written in place, never renamed over.
+  EXPECT_NO_THROW(write_file_atomically("/dev/null", "x"));
   EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_THROW(write_file_atomically("/dev/full", "x"), IoError);  // no space left on it
+  EXPECT_TRUE(fs::is_character_file("/dev/full"));
+  EXPECT_TRUE(is_stream_path("/dev/stdout"));
+  EXPECT_TRUE(is_stream_path("/proc/self/fd/1"));
+  EXPECT_FALSE(is_stream_path(dir / "target.txt"));
   write_file_atomically(dir / "target.txt", "old");
   fs::create_symlink("target.txt", dir / "link.txt");
   write_file_atomically(dir / "link.txt", "new");

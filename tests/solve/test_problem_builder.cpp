@@ -583,17 +583,30 @@ TEST(SolveFiles, OutputsAreCheckedBeforeTheSolve) {
   fs::create_directories(dir);
   const fs::path problem = dir / "p.yaml";
   std::ofstream(problem) << kDoubleIntegrator;
-  EXPECT_NO_THROW(check_outputs(dir / "out", dir / "summary_copy.json", problem));
+  const fs::path model = dir / "arm.urdf";
+  std::ofstream(model) << "<robot/>";
+  const std::vector<fs::path> inputs{problem, model};
+  EXPECT_THROW(check_outputs(dir / "refused", problem, inputs), IoError);
+  EXPECT_FALSE(fs::exists(dir / "refused"));  // a refused --json leaves no directory behind
+  EXPECT_NO_THROW(check_outputs(dir / "out", dir / "summary_copy.json", inputs));
   EXPECT_TRUE(fs::is_directory(dir / "out"));
-  EXPECT_NO_THROW(check_outputs(dir / "out", "", problem));
-  EXPECT_THROW(check_outputs(dir / "out", problem, problem), IoError);
-  EXPECT_THROW(check_outputs(dir / "out", dir / "out" / "trajectory.csv", problem), IoError);
-  EXPECT_THROW(check_outputs(dir / "out", dir / "out" / ".." / "out" / "summary.json", problem),
+  EXPECT_NO_THROW(check_outputs(dir / "out", "", inputs));
+  EXPECT_THROW(check_outputs(dir / "out", model, inputs), IoError);
+  fs::create_symlink("arm.urdf", dir / "model_link");
+  EXPECT_THROW(check_outputs(dir / "out", dir / "model_link", inputs), IoError);
+  EXPECT_THROW(check_outputs(dir / "out", dir / "out" / "trajectory.csv", inputs), IoError);
+  EXPECT_THROW(check_outputs(dir / "out", dir / "out" / ".." / "out" / "summary.json", inputs),
                IoError);
-  EXPECT_THROW(check_outputs(dir / "out", dir, problem), IoError);  // a directory
-  EXPECT_THROW(check_outputs(dir / "out", dir / "missing" / "s.json", problem), IoError);
-  EXPECT_THROW(check_outputs(problem / "out", "", problem), IoError);  // under a regular file
+  EXPECT_THROW(check_outputs(dir / "out", dir, inputs), IoError);  // a directory
+  EXPECT_THROW(check_outputs(dir / "out", dir / "missing" / "s.json", inputs), IoError);
+  EXPECT_THROW(check_outputs(problem / "out", "", inputs), IoError);  // under a regular file
+  // At a result's name a link (even a dangling one) is replaced, a directory is not.
+  fs::create_symlink("nowhere", dir / "out" / "trajectory.csv");
+  EXPECT_NO_THROW(check_outputs(dir / "out", "", inputs));
+  fs::create_directories(dir / "out" / "states.png");
+  EXPECT_THROW(check_outputs(dir / "out", "", inputs), IoError);
   EXPECT_EQ(slurp(problem), kDoubleIntegrator);
+  EXPECT_EQ(slurp(model), "<robot/>");
   fs::remove_all(dir);
 }
 

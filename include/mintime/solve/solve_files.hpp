@@ -26,12 +26,12 @@ io::CsvTable continuation_table(const SolveOutcome& outcome);
 /// Every file name write_solve_results or the plot script may put in the output directory.
 const std::vector<std::string>& result_file_names();
 
-/// Makes sure, before a solve, that its results can be written: `directory` exists (created if
-/// missing), every result name in it can be a regular file (io::writable_file), and `json`, when
-/// not empty, names a writable file that is neither `problem` nor one of those results (so that
-/// --json cannot overwrite the input or another output). Throws IoError otherwise.
+/// Makes sure, before a solve, that its results can be written: `json`, when not empty, names
+/// neither one of `inputs` (the problem file, a model file it reads) nor one of the results, and
+/// can be written (io::prepare_outputs); `directory` exists (created if missing) and takes
+/// files, with nothing but files or links at the results' names. Throws IoError otherwise.
 void check_outputs(const std::filesystem::path& directory, const std::filesystem::path& json,
-                   const std::filesystem::path& problem);
+                   const std::vector<std::filesystem::path>& inputs);
 
 /// Writes a run's results to `directory` (created if missing), each file atomically. Files of an
 /// earlier run with the names of result_file_names() are removed first, so the directory never
