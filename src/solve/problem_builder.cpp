@@ -171,6 +171,11 @@ Eigen::VectorXd arm_state(const io::ProblemFile& f, const io::ProblemBoundary& b
   if (b.dq.size()) {
     check_size(f, b.dq, section + ".dq", n, "one per joint");
     dq = to_si(f, arm.chain, b.dq);
+    for (int j = 0; j < n; ++j)
+      if (!std::isnan(dq[j]) && !(std::abs(dq[j]) <= lim.velocity[j]))
+        f.fail(section + ".dq", "expected joint " + std::to_string(j + 1) +
+                                    " within its speed limit " + number(lim.velocity[j]) +
+                                    " (SI units), got " + number(dq[j]));
   }
   const bool has_current = form == ArmStateForm::voltage_current;
   const bool has_acceleration = form == ArmStateForm::voltage_jerk;

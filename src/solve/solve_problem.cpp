@@ -78,8 +78,10 @@ void warn_about_joint_limits(const BuiltProblem& built, SolveOutcome& out) {
   const auto report = [&](const std::string& what, int j, double value, double bound, double t) {
     std::ostringstream w;
     w.precision(6);
-    w << "the motion takes joint " << j + 1 << "'s " << what << " to " << value << " at t = " << t
-      << " s, beyond its limit " << bound
+    w << "the motion takes the " << what << " of joint " << j + 1;
+    if (static_cast<std::size_t>(j) < built.joint_names.size())
+      w << " ('" << built.joint_names[static_cast<std::size_t>(j)] << "')";
+    w << " to " << value << " at t = " << t << " s, beyond its limit " << bound
       << " (SI units): joint limits are not constraints of the problem (only the start and "
          "target are held to them)";
     out.warnings.push_back(w.str());

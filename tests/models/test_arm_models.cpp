@@ -284,9 +284,20 @@ TEST(BadInput, MalformedAndNonSerialUrdf) {
   EXPECT_NE(error_of(with("2", "10", "-3")).find("joint 'j': expected limit velocity >= 0"),
             std::string::npos);
   for (const char* mass : {"0", "-1", "nan", "eleven"})
-    EXPECT_NE(error_of(with(mass, "10", "3")).find("link 'arm': expected <mass value> > 0 kg"),
+    EXPECT_NE(error_of(with(mass, "10", "3"))
+                  .find("link 'arm' (with the links fixed to it): "
+                        "expected a mass > 0 kg"),
               std::string::npos)
         << mass;
+  // A massless moving link is fine when a link fixed to it carries the mass.
+  std::string carried = with("0", "10", "3");
+  carried.replace(carried.find("</robot>"), 8,
+                  "<link name=\"tool\"><inertial><mass value=\"2\"/><inertia ixx=\"1\" "
+                  "ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>"
+                  "<joint name=\"f\" type=\"fixed\"><parent link=\"arm\"/><child "
+                  "link=\"tool\"/><origin xyz=\"0.5 0 0\"/></joint></robot>");
+  EXPECT_EQ(error_of(carried), "");
+  EXPECT_DOUBLE_EQ(from_urdf_string(carried).bodies[0].mass, 2.0);
 }
 
 TEST(Dh, ModifiedAndStandardConventionsDescribeTheSameArm) {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <sstream>
 
 #include "mintime/core/error.hpp"
 #include "mintime/models/presets.hpp"
@@ -337,14 +338,16 @@ TEST(SolveProblem, AMotionBeyondTheJointLimitsIsReported) {
   // Both joints within [-range, range] rad and `speed` rad/s (efforts 80 and 50 N m).
   const auto urdf_with_limits = [&](const std::string& range, const std::string& speed) {
     const auto limit = [&](const char* effort) {
-      return "<limit lower=\"-" + range + "\" upper=\"" + range + "\" effort=\"" + effort +
-             "\" velocity=\"" + speed + "\"/>";
+      std::ostringstream text;  // not "literal" + string: GCC 12 warns falsely (-Wrestrict)
+      text << "<limit lower=\"-" << range << "\" upper=\"" << range << "\" effort=\"" << effort
+           << "\" velocity=\"" << speed << "\"/>";
+      return text.str();
     };
     std::string text = arm;
     const std::string joint = "<joint name=\"shoulder\" type=\"continuous\">";
     text.replace(text.find(joint), joint.size(), "<joint name=\"shoulder\" type=\"revolute\">");
     const std::string axis = "<axis xyz=\"0 0 1\"/>";
-    text.insert(text.find(axis) + axis.size(), "\n" + limit("80"));
+    text.insert(text.find(axis) + axis.size(), limit("80"));
     const std::string elbow = R"(<limit lower="-3" upper="3" effort="50" velocity="5"/>)";
     text.replace(text.find(elbow), elbow.size(), limit("50"));
     return text;
@@ -365,13 +368,20 @@ TEST(SolveProblem, AMotionBeyondTheJointLimitsIsReported) {
   ASSERT_LT(lowest, -3.0);  // the premise: the free optimum leaves the limits
   ASSERT_GT(fastest, 5.0);
   ASSERT_EQ(o.warnings.size(), 4u);  // position and speed of each joint
-  EXPECT_NE(o.warnings[0].find("joint 1's position to " + std::to_string(lowest).substr(0, 5)),
+  std::ostringstream lowest_text;
+  lowest_text.precision(6);
+  lowest_text << lowest;
+  EXPECT_NE(o.warnings[0].find("the position of joint 1 ('shoulder') to " + lowest_text.str() +
+                               " at t = "),
             std::string::npos)
       << o.warnings[0];
   EXPECT_NE(o.warnings[0].find("beyond its limit -3"), std::string::npos) << o.warnings[0];
-  EXPECT_NE(o.warnings[1].find("joint 1's speed"), std::string::npos) << o.warnings[1];
-  EXPECT_NE(o.warnings[2].find("joint 2's position"), std::string::npos) << o.warnings[2];
-  EXPECT_NE(o.warnings[3].find("joint 2's speed"), std::string::npos) << o.warnings[3];
+  EXPECT_NE(o.warnings[1].find("the speed of joint 1 ('shoulder')"), std::string::npos)
+      << o.warnings[1];
+  EXPECT_NE(o.warnings[2].find("the position of joint 2 ('elbow')"), std::string::npos)
+      << o.warnings[2];
+  EXPECT_NE(o.warnings[3].find("the speed of joint 2 ('elbow')"), std::string::npos)
+      << o.warnings[3];
   const io::ProblemFile file = io::parse_problem_string(problem, "p.yaml", dir);
   const auto j = nlohmann::json::parse(summary_json(file, tight, o));
   EXPECT_EQ(j["warnings"], nlohmann::json(o.warnings));
@@ -409,6 +419,17 @@ TEST(ProblemBuilder, JointLimitsAndUrdf) {
   }
   expect_error("model: {urdf: nosuch.urdf}\nstart: {q: [0, 0]}\ntarget: {q: [1, 1]}\n", 1,
                "model.urdf", "readable URDF file");
+  // Speeds at either end are held to the limits as positions are (the elbow's is 5 rad/s).
+  try {
+    build(urdf.substr(0, urdf.find("target")) + "target: {q: [30, 60], dq: [0, 300]}\n", dir);
+    ADD_FAILURE() << "no error";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("target.dq: expected joint 2 within its speed limit 5"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_NO_THROW(
+      build(urdf.substr(0, urdf.find("target")) + "target: {q: [30, 60], dq: [0, 280]}\n", dir));
   // Without bounds the efforts must give them: the continuous shoulder has none, and is named.
   try {
     build("model: {urdf: planar_two_link.urdf}\nstart: {q: [0, 0]}\ntarget: {q: [30, 60]}\n", dir);
