@@ -98,8 +98,15 @@ std::string describe(const Node& node) {
     case YAML::NodeType::Null:
     case YAML::NodeType::Undefined:
       return "nothing";
-    case YAML::NodeType::Scalar:
-      return node.Tag() == "!" ? "\"" + node.Scalar() + "\"" : node.Scalar();
+    case YAML::NodeType::Scalar: {
+      // Quoted, or with its explicit tag: "got 1" would hide why !!str 1 is not a number.
+      const std::string& tag = node.Tag();
+      if (tag == "!") return "\"" + node.Scalar() + "\"";
+      if (tag.empty() || tag == "?") return node.Scalar();
+      const std::string yaml = "tag:yaml.org,2002:";
+      const std::string shown = tag.rfind(yaml, 0) == 0 ? "!!" + tag.substr(yaml.size()) : tag;
+      return shown + " " + node.Scalar();
+    }
     case YAML::NodeType::Sequence:
       return "a list of " + std::to_string(node.size());
     case YAML::NodeType::Map:
@@ -191,18 +198,33 @@ class Map {
 
 // --- scalars -------------------------------------------------------------------------------------
 
-/// A plain scalar, not text by its quotes ("12", tag "!") or by an explicit tag (!!str 12, or any
-/// other but YAML's own !!int, !!float and !!bool): such a scalar is never a number or a flag.
-bool untyped_scalar(const Node& node) {
+/// YAML's own tags for numbers and flags.
+enum class ScalarKind { number, integer, flag, word };
+
+/// A plain scalar that can be read as `kind`: not text by its quotes ("12", tag "!") or by an
+/// explicit tag other than YAML's own for that kind (!!float or !!int for a number, !!int for an
+/// integer, !!bool for a flag; none for a word such as free): !!str 12 is text.
+bool untyped_scalar(const Node& node, ScalarKind kind) {
   if (!node.IsScalar()) return false;
   const std::string& tag = node.Tag();
-  return tag.empty() || tag == "?" || tag == "tag:yaml.org,2002:int" ||
-         tag == "tag:yaml.org,2002:float" || tag == "tag:yaml.org,2002:bool";
+  if (tag.empty() || tag == "?") return true;
+  const std::string yaml = "tag:yaml.org,2002:";
+  switch (kind) {
+    case ScalarKind::number:
+      return tag == yaml + "float" || tag == yaml + "int";
+    case ScalarKind::integer:
+      return tag == yaml + "int";
+    case ScalarKind::flag:
+      return tag == yaml + "bool";
+    case ScalarKind::word:
+      return false;
+  }
+  return false;
 }
 
 /// Any number YAML allows, including .inf and .nan (rejected by the callers that need finite).
 double any_number(const Parser& p, const Entry& e) {
-  if (!untyped_scalar(e.node)) p.fail(e, "a number");
+  if (!untyped_scalar(e.node, ScalarKind::number)) p.fail(e, "a number");
   std::string s = e.node.Scalar();
   if (s == ".nan" || s == ".NaN" || s == ".NAN") return std::numeric_limits<double>::quiet_NaN();
   bool negative = false;
@@ -247,7 +269,7 @@ double in_range(const Parser& p, const Entry& e, double lo, double hi, const std
 int integer(const Parser& p, const Entry& e, int lo, int hi) {
   const std::string range =
       "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-  if (!untyped_scalar(e.node)) p.fail(e, range);
+  if (!untyped_scalar(e.node, ScalarKind::integer)) p.fail(e, range);
   const std::string& s = e.node.Scalar();
   int v = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
@@ -255,7 +277,7 @@ int integer(const Parser& p, const Entry& e, int lo, int hi) {
   return v;
 }
 bool boolean(const Parser& p, const Entry& e) {
-  if (untyped_scalar(e.node)) {
+  if (untyped_scalar(e.node, ScalarKind::flag)) {
     std::string s = e.node.Scalar();
     std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
     if (s == "true") return true;
@@ -504,8 +526,7 @@ Eigen::VectorXd state_values(const Parser& p, const Entry& e) {
   Eigen::VectorXd v(static_cast<Eigen::Index>(e.node.size()));
   for (std::size_t k = 0; k < e.node.size(); ++k) {
     const Entry entry = item(e, k);
-    const bool free =
-        entry.node.IsScalar() && entry.node.Tag() != "!" && entry.node.Scalar() == "free";
+    const bool free = untyped_scalar(entry.node, ScalarKind::word) && entry.node.Scalar() == "free";
     double value = std::numeric_limits<double>::quiet_NaN();
     if (!free) {
       try {
@@ -759,6 +780,25 @@ std::string position_of(const std::string& text, std::size_t offset, const std::
   return source + ":" + std::to_string(line) + ":" + std::to_string(column);
 }
 
+/// yaml-cpp decodes UTF-16 and UTF-32 into UTF-8 without checking them: a lone surrogate comes
+/// out as bytes that are not UTF-8. Every key and scalar of the document is checked instead.
+void check_decoded_text(const Node& node, const std::string& source) {
+  if (node.IsScalar()) {
+    if (invalid_utf8(node.Scalar()) != std::string::npos)
+      throw InvalidArgument(source + ":" + std::to_string(node.Mark().line + 1) + ":" +
+                            std::to_string(node.Mark().column + 1) +
+                            ": (YAML): expected Unicode text, got a value that is not (a lone "
+                            "surrogate in UTF-16?)");
+  } else if (node.IsSequence()) {
+    for (const Node& item : node) check_decoded_text(item, source);
+  } else if (node.IsMap()) {
+    for (const auto& pair : node) {
+      check_decoded_text(pair.first, source);
+      check_decoded_text(pair.second, source);
+    }
+  }
+}
+
 Node load(const std::string& text, const std::string& source) {
   // YAML text is Unicode; a UTF-16 or UTF-32 file (with its byte-order mark) yaml-cpp converts
   // itself, anything else must be UTF-8 (the summary, JSON, carries the names on).
@@ -789,6 +829,7 @@ Node load(const std::string& text, const std::string& source) {
       throw InvalidArgument(source + ":" + std::to_string(documents[k].Mark().line + 1) + ":" +
                             std::to_string(documents[k].Mark().column + 1) +
                             ": (YAML): expected one document, got a second one (after ---)");
+  if (wide && !documents.empty()) check_decoded_text(documents.front(), source);
   return documents.empty() ? Node() : documents.front();
 }
 

@@ -172,11 +172,16 @@ TEST(ProblemFile, WrongTypesAndSizes) {
   expect_error(di_with(2, "  linear: {A: [[0, 1], [0]], B: [[0], [1]]}"), 2, "model.linear.A[1]",
                "a row of 2");
   // Text by an explicit tag is text too; YAML's own number and flag tags are what they say.
-  expect_error(di_with(3, "bounds: {lower: -1, upper: !!str 1}"), 3, "bounds.upper", "a number");
+  expect_error(di_with(3, "bounds: {lower: -1, upper: !!str 1}"), 3, "bounds.upper",
+               "a number, got !!str 1");
+  expect_error(di_with(3, "bounds: {lower: -1, upper: !!bool 1}"), 3, "bounds.upper", "a number");
+  expect_error(di_with(5, "target: {x: [1, !!str free]}"), 5, "target.x[1]", "got !!str free");
+  expect_error(di_with(7, "solver: {max_nodes: !!float 500}"), 7, "solver.max_nodes", "integer");
   expect_error(di_with(7, "solver: {max_nodes: !!str 500}"), 7, "solver.max_nodes", "an integer");
   expect_error(di_with(7, "output: {plots: !!str true}"), 7, "output.plots", "true or false");
   expect_error(di_with(3, "bounds: {lower: -1, upper: !custom 1}"), 3, "bounds.upper", "a number");
   EXPECT_EQ(error_of(di_with(3, "bounds: {lower: !!float -1, upper: !!int 1}")), "");
+  EXPECT_EQ(error_of(di_with(5, "target: {x: [1, free]}")), "");
   EXPECT_EQ(error_of(di_with(7, "solver: {max_nodes: !!int 500}")), "");
 }
 
@@ -318,6 +323,17 @@ TEST(ProblemFile, NonUtf8TextAndASecondDocument) {
   expect_error(di_with(7, "solver: {tolerance: 1e-6}") + "...\ngarbage: [unclosed\n", 10, "(YAML)",
                "valid YAML");
   EXPECT_EQ(error_of(di_with(7, "solver: {tolerance: 1e-6}") + "---\n"), "");
+  // UTF-16 (little-endian, with its byte-order mark) is read, but not with a lone surrogate.
+  const auto utf16 = [](const std::string& ascii, const std::string& tail = "") {
+    std::string out = "\xff\xfe";
+    for (const char c : ascii) out += std::string{c, '\0'};
+    return out + tail;
+  };
+  const std::string file = di_with(1, "model:");
+  EXPECT_EQ(error_of(utf16(file)), "");
+  EXPECT_NE(error_of(utf16(file + "name: a", std::string("\x00\xd8\x0a\x00", 4)))
+                .find("expected Unicode text"),
+            std::string::npos);
 }
 
 TEST(ProblemFile, MissingFileIsAnIoError) {
