@@ -74,6 +74,13 @@ if(MINTIME_BUILD_APPS)
   add_test(NAME cli.unknown_command COMMAND ${cli} solv problem.yaml)
   set_tests_properties(cli.unknown_command PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
                        "unknown command 'solv' \\(expected reproduce or solve")
+  # reproduce --json inside its output directory, whose files are the reproduction's: refused
+  # before anything runs or is written.
+  add_test(NAME cli.reproduce_json_in_results
+           COMMAND ${cli} reproduce kim-shin --out ${CMAKE_CURRENT_BINARY_DIR}/cli_json_in_results
+                   --json ${CMAKE_CURRENT_BINARY_DIR}/cli_json_in_results/records.txt -q)
+  set_tests_properties(cli.reproduce_json_in_results PROPERTIES LABELS cli
+                       PASS_REGULAR_EXPRESSION "inside the output directory")
   add_test(NAME cli.unknown_command_exit
            COMMAND sh -c "\"$0\" solv problem.yaml 2>/dev/null; test $? -eq 2" ${cli})
   set_tests_properties(cli.unknown_command_exit PROPERTIES LABELS cli)

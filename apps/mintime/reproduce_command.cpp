@@ -6,8 +6,10 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <system_error>
 #include <vector>
 
+#include "mintime/core/error.hpp"
 #include "mintime/io/atomic_file.hpp"
 #include "mintime/reproduce/fanni.hpp"
 #include "mintime/reproduce/kim_shin.hpp"
@@ -63,7 +65,15 @@ bool plot(const std::string& paper, const std::string& dir, bool quiet) {
 
 int run(const ReproduceArguments& args) {
   const std::string out = args.out.empty() ? "results/" + args.paper : args.out;
-  // Where the results go is checked before the reproduction runs, not found unwritable after it.
+  // Where the results go is checked before the reproduction runs, not found unwritable after it;
+  // the output directory's files are the reproduction's (their names depend on the paper).
+  if (!args.json.empty()) {
+    std::error_code a, b;
+    const auto json_dir = std::filesystem::weakly_canonical(args.json, a).parent_path();
+    if (!a && json_dir == std::filesystem::weakly_canonical(out, b) && !b)
+      throw IoError("--json " + args.json + ": inside the output directory " + out +
+                    ", whose files are the reproduction's; choose a file elsewhere");
+  }
   io::prepare_outputs(out, args.json);
   const reproduce::Reproduction reproduction = reproducers().at(args.paper)(args);
   if (!args.quiet) {

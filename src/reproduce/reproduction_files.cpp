@@ -1,7 +1,5 @@
 #include "mintime/reproduce/reproduction_files.hpp"
 
-#include <system_error>
-
 #include "mintime/core/error.hpp"
 #include "mintime/io/atomic_file.hpp"
 
@@ -9,9 +7,7 @@ namespace mintime::reproduce {
 
 std::vector<std::filesystem::path> write_reproduction(const Reproduction& reproduction,
                                                       const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw IoError("cannot create directory " + dir.string() + ": " + ec.message());
+  io::prepare_outputs(dir, {});
   std::vector<std::filesystem::path> written;
   for (const Series& series : reproduction.series) {
     written.push_back(dir / (series.name + ".csv"));
