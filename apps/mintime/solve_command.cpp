@@ -98,9 +98,8 @@ int run(const SolveArguments& args) {
       std::cout << outcome.message << "\n";
     } else {
       std::cout << "status " << to_string(outcome.status) << ": " << s.message << "\n";
-      // Without a mesh nothing converged: its T is only the guess.
       const bool solved = outcome.status == Status::success;
-      if (s.eps > 0.0 && !s.time.empty())
+      if (s.has_solution())
         std::cout << (solved ? "T = " : "last solution found: T = ")
                   << format("%.10g", s.final_time) << " s"
                   << (built.fixed_final_time > 0.0 ? " (given)"

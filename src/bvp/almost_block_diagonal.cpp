@@ -16,7 +16,8 @@ namespace {
 /// the whole row, in a loop of fixed length: the columns right of the pivot get the same
 /// operations in the same order as an update of the tail alone, those left of it subtract
 /// multiples of the exact zeros the pivot row has there, and the pivot's own column is set to an
-/// exact zero. So U comes out with exact zeros left of its diagonal. False on a zero pivot.
+/// exact zero. So U comes out with exact zeros left of its diagonal. False on a zero pivot, or one
+/// so small (below about 1e-308) that its reciprocal overflows.
 template <int Width>
 MINTIME_VECTOR_CLONES bool eliminate(double* __restrict data, double* __restrict multipliers,
                                      int* perm, int rows, int n, int width_at_run_time) {
@@ -38,8 +39,9 @@ MINTIME_VECTOR_CLONES bool eliminate(double* __restrict data, double* __restrict
       std::swap(perm[c], perm[pivot]);
     }
     const double diagonal = pivot_row[c];
-    // One division per column, not one per row (as LAPACK's dgetf2 scales by the reciprocal); a
-    // pivot so small that its reciprocal overflows counts as zero.
+    // One division per column, not one per row (LAPACK's dgetf2 too scales by the reciprocal,
+    // dividing only below the safe minimum); a pivot whose reciprocal overflows counts as zero:
+    // the largest entry of its column, it leaves the block as good as singular.
     const double reciprocal = 1.0 / diagonal;
     if (!(std::abs(diagonal) > 0.0) || !std::isfinite(reciprocal)) return false;
     for (int r = c + 1; r < rows; ++r) {

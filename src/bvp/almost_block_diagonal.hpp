@@ -59,7 +59,8 @@ class AlmostBlockDiagonalLu {
   enum class Outcome {
     factorised,
     not_separated,  ///< a boundary row couples y_0 with y_{m-1} or p: use a general sparse LU
-    singular,       ///< a zero pivot, or the last block's reciprocal condition below 1e-15
+    singular,       ///< a zero pivot (or one whose reciprocal overflows), or the last block's
+                    ///< reciprocal condition below 1e-15
   };
   /// n states, k parameters, m nodes; the boundary rows' blocks Ba, Bb ((n + k) x n) and Bp
   /// ((n + k) x k); the interval rows streamed in by `interval_rows`, straight into the

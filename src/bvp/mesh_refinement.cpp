@@ -24,7 +24,8 @@ class SwitchingRoots {
   }
 
   /// Roots inside (t0, t1), at least 1 % of the interval from its ends and from each other; roots
-  /// closer than that count as one, at their mean. A saturated control's two kinks (where the free
+  /// closer than that (of any components, each within 1 % of the next) count as one, at their
+  /// mean. A saturated control's two kinks (where the free
   /// minimiser crosses each bound) can be far closer than 1 % at small eps: one node at their
   /// mean is where u is free, while a node at either kink can leave every collocation point with
   /// u saturated, and then the Newton matrix loses the costates (it is singular).
@@ -107,9 +108,9 @@ void refine(const BvpProblem& problem, const std::vector<double>& mesh, const Ei
     const HermiteSegment seg{mesh[i], mesh[i + 1]};
     if (below_rounding(seg)) continue;
     if (switching.enabled()) {
-      const std::vector<double>& kinks = switching.inside(seg, static_cast<int>(i), y, f);
-      for (double x : kinks) insert(seg, i, x);
-      if (!kinks.empty()) continue;
+      const std::vector<double>& at_kinks = switching.inside(seg, static_cast<int>(i), y, f);
+      for (double x : at_kinks) insert(seg, i, x);
+      if (!at_kinks.empty()) continue;
     }
     int extra = rms[i] >= 100.0 * tolerance ? 2 : 1;
     if (predictive)

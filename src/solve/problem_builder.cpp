@@ -299,11 +299,16 @@ void build_arm(const io::ProblemFile& f, BuiltProblem& out) {
         if (!std::isfinite(arm.chain.limits.effort[j]))
           missing += (missing.empty() ? "" : ", ") + std::to_string(j + 1) + " ('" +
                      arm.chain.joints[j].name + "')";
-    f.fail("bounds", std::string("expected bounds {lower, upper} on the ") +
-                         (voltage ? "motor voltages [V]" : "joint torques [N m] or forces [N]") +
-                         ": the model gives none" +
-                         (missing.empty() ? "" : " for joint " + missing + " (no effort limit)") +
-                         ", got nothing");
+    f.fail("bounds",
+           std::string("expected bounds {lower, upper} on the ") +
+               (voltage ? "motor voltages [V]" : "joint torques [N m] or forces [N]") +
+               ": the model gives none" +
+               (missing.empty()
+                    ? ""
+                    : " for joint" +
+                          std::string(missing.find(", ") == std::string::npos ? " " : "s ") +
+                          missing + " (no effort limit)") +
+               ", got nothing");
   }
   if (voltage)
     for (int j = 0; j < n; ++j)

@@ -172,9 +172,8 @@ std::string summary_json(const io::ProblemFile& f, const BuiltProblem& built,
   j["message"] = outcome.message;
   j["problem_file"] = f.source;
   j["trivial"] = outcome.trivial;
-  // On a failure these are those of the last accepted continuation step, if any: only an
-  // accepted step leaves a mesh (a failed attempt's T, or the guess, is no result).
-  const bool accepted = s.eps > 0.0 && !s.time.empty();
+  // On a failure these are those of the last accepted continuation step, if any.
+  const bool accepted = s.has_solution();
   j["final_time"] = outcome.trivial ? Json(0.0) : (accepted ? num(s.final_time) : Json(nullptr));
   j["eps_requested"] = built.options.eps_end;
   j["eps_reached"] = accepted ? num(s.eps) : Json(nullptr);

@@ -115,6 +115,10 @@ struct IndirectSolution {
   std::vector<ContinuationStep> log;
   bvp::BvpSolution bvp;     ///< the last accepted BVP solution (scaled time s in [0, 1])
   bool fixed_time = false;  ///< T given (solve_minimum_energy): H is constant, not zero
+
+  /// A step was accepted, so eps, final_time and the trajectory are a solution's (on a failure,
+  /// the last accepted one's); otherwise final_time is at most a guess or a failed attempt's.
+  bool has_solution() const { return eps > 0.0 && !time.empty(); }
 };
 
 /// Energy-perturbation continuation eps_start -> eps_end (paper 001), each step started from the
