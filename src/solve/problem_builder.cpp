@@ -293,22 +293,23 @@ void build_arm(const io::ProblemFile& f, BuiltProblem& out) {
     lower = -upper;
   } else {
     // Name the joints without a limit: the file to fix may be the model's, not this one.
-    std::string missing;
+    std::ostringstream message;
+    message << "expected bounds {lower, upper} on the "
+            << (voltage ? "motor voltages [V]" : "joint torques [N m] or forces [N]")
+            << ": the model gives none";
+    std::vector<int> missing;
     if (!voltage)
       for (int j = 0; j < n; ++j)
-        if (!std::isfinite(arm.chain.limits.effort[j]))
-          missing += (missing.empty() ? "" : ", ") + std::to_string(j + 1) + " ('" +
-                     arm.chain.joints[j].name + "')";
-    f.fail("bounds",
-           std::string("expected bounds {lower, upper} on the ") +
-               (voltage ? "motor voltages [V]" : "joint torques [N m] or forces [N]") +
-               ": the model gives none" +
-               (missing.empty()
-                    ? ""
-                    : " for joint" +
-                          std::string(missing.find(", ") == std::string::npos ? " " : "s ") +
-                          missing + " (no effort limit)") +
-               ", got nothing");
+        if (!std::isfinite(arm.chain.limits.effort[j])) missing.push_back(j);
+    if (!missing.empty()) {
+      message << " for joint" << (missing.size() > 1 ? "s " : " ");
+      for (std::size_t k = 0; k < missing.size(); ++k)
+        message << (k ? ", " : "") << missing[k] + 1 << " ('"
+                << arm.chain.joints[static_cast<std::size_t>(missing[k])].name << "')";
+      message << " (no effort limit)";
+    }
+    message << ", got nothing";
+    f.fail("bounds", message.str());
   }
   if (voltage)
     for (int j = 0; j < n; ++j)
