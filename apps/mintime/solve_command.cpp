@@ -77,9 +77,10 @@ int run(const SolveArguments& args) {
     else
       std::cout << "eps " << built.options.eps_start << " -> " << built.options.eps_end;
     std::cout << ", tolerance " << built.options.collocation.tolerance << "\n";
-    for (const std::string& w : built.warnings) std::cout << "  warning: " << w << "\n";
     if (!args.check_only) built.options.progress = print_step;
   }
+  // About the problem, so printed even with --quiet, where the solution's warnings go too.
+  for (const std::string& w : built.warnings) std::cerr << "mintime: warning: " << w << "\n";
   if (args.check_only) {
     if (!args.quiet)
       std::cout << "valid" << (built.trivial() ? " (target equals start: T = 0)" : "")
