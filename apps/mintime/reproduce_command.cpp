@@ -68,9 +68,8 @@ int run(const ReproduceArguments& args) {
   // Where the results go is checked before the reproduction runs, not found unwritable after it;
   // the output directory's files are the reproduction's (their names depend on the paper).
   if (!args.json.empty()) {
-    std::error_code a, b;
-    const auto json_dir = std::filesystem::weakly_canonical(args.json, a).parent_path();
-    if (!a && json_dir == std::filesystem::weakly_canonical(out, b) && !b)
+    const auto json_dir = io::resolved_path(args.json).parent_path();
+    if (io::same_file(json_dir, out) || io::same_file(args.json, out))
       throw IoError("--json " + args.json + ": inside the output directory " + out +
                     ", whose files are the reproduction's; choose a file elsewhere");
   }

@@ -79,8 +79,6 @@ SerialChain from_urdf_string(const std::string& xml, const UrdfOptions& options)
     }
     const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
     if (!(axis.norm() > 0.0)) fail("joint '" + joint.name + "': zero axis");
-    if (!child->inertial)
-      fail("link '" + child->name + "' (moved by joint '" + joint.name + "') has no <inertial>");
     joints.push_back({joint.name, type, origin.R, origin.p, axis.normalized()});
     bodies.push_back({child->name, inertia_of(*child)});
     pending = Pose{};
@@ -117,14 +115,15 @@ SerialChain from_urdf_string(const std::string& xml, const UrdfOptions& options)
     link = child;
   }
   if (joints.empty()) fail("no moving joint");
-  // Each moving body with the links fixed to it: urdfdom reads a <mass value> it cannot parse
-  // (nan, a word, none) as 0, after its own message, so say that 0 may be one of those.
+  // Each moving body with the links fixed to it (a link without <inertial> is massless, as URDF
+  // has it): urdfdom reads a <mass value> it cannot parse (nan, a word, none) as 0, after its own
+  // message, so say that 0 may be one of those.
   for (const auto& body : bodies)
     if (!(body.inertia.mass > 0.0)) {
       std::ostringstream message;
       message << "link '" << body.name << "' (with the links fixed to it): expected a mass > 0 kg, "
               << "got " << body.inertia.mass
-              << " (a <mass value> the parser could not read counts as 0)";
+              << " (no <inertial>, or a <mass value> the parser could not read, counts as 0)";
       fail(message.str());
     }
   const auto vec = [](const std::vector<double>& x) {

@@ -264,20 +264,14 @@ const std::vector<std::string>& result_file_names() {
 void check_outputs(const std::filesystem::path& directory, const std::filesystem::path& json,
                    const std::vector<std::filesystem::path>& inputs) {
   namespace fs = std::filesystem;
-  // The same file, whether or not it exists yet (a symbolic link counts as what it names).
-  const auto same = [](const fs::path& a, const fs::path& b) {
-    std::error_code ea, eb;
-    const fs::path x = fs::weakly_canonical(a, ea), y = fs::weakly_canonical(b, eb);
-    return !ea && !eb && x == y;
-  };
   // Conflicts first: a refused --json leaves no output directory behind.
   if (!json.empty()) {
     for (const fs::path& input : inputs)
-      if (same(json, input))
+      if (io::same_file(json, input))
         throw IoError("--json " + json.string() + ": that is " + input.string() +
                       ", an input of the problem; it is not overwritten");
     for (const auto& name : result_file_names())
-      if (same(json, directory / name))
+      if (io::same_file(json, directory / name))
         throw IoError("--json " + json.string() + ": that is " + name + " of the results in " +
                       directory.string() + "; choose another file");
   }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -87,11 +88,37 @@ TEST(AtomicFile, SpecialFilesAreNotReplacedAndLinksAreFollowed) {
   EXPECT_TRUE(is_stream_path("/dev/stdout"));
   EXPECT_TRUE(is_stream_path("/proc/self/fd/1"));
   EXPECT_FALSE(is_stream_path(dir / "target.txt"));
+  // Nothing is created under /dev; a descriptor is written through itself, at its own offset and
+  // without truncating what it wrote before (as a redirected stdout must be).
+  EXPECT_THROW(write_file_atomically("/dev/mintime-no-such-device", "x"), IoError);
+  EXPECT_FALSE(fs::exists("/dev/mintime-no-such-device"));
+  {
+    const fs::path log = dir / "descriptor.txt";
+    std::FILE* file = std::fopen(log.c_str(), "w");
+    ASSERT_NE(file, nullptr);
+    std::fputs("before ", file);
+    std::fflush(file);
+    write_file_atomically("/proc/self/fd/" + std::to_string(fileno(file)), "json ");
+    std::fputs("after", file);
+    std::fclose(file);
+    EXPECT_EQ(read(log), "before json after");
+    fs::remove(log);
+  }
   write_file_atomically(dir / "target.txt", "old");
   fs::create_symlink("target.txt", dir / "link.txt");
   write_file_atomically(dir / "link.txt", "new");
   EXPECT_TRUE(fs::is_symlink(dir / "link.txt"));
   EXPECT_EQ(read(dir / "target.txt"), "new");
+  // Two spellings of one file, relative or absolute, through a missing directory and back.
+  EXPECT_TRUE(same_file(dir / "missing" / ".." / "target.txt", dir / "target.txt"));
+  EXPECT_TRUE(same_file(dir / "link.txt", dir / "target.txt"));
+  EXPECT_TRUE(same_file(fs::relative(dir / "target.txt"), dir / "target.txt"));
+  EXPECT_FALSE(same_file(dir / "target.txt", dir / "other.txt"));
+  // A replaced file keeps its permissions.
+  fs::permissions(dir / "target.txt", fs::perms::owner_read | fs::perms::owner_write);
+  write_file_atomically(dir / "target.txt", "private");
+  EXPECT_EQ(fs::status(dir / "target.txt").permissions(),
+            fs::perms::owner_read | fs::perms::owner_write);
   fs::create_symlink("missing.txt", dir / "dangling.txt");
   EXPECT_THROW(write_file_atomically(dir / "dangling.txt", "x"), IoError);
   EXPECT_FALSE(fs::exists(dir / "missing.txt"));
@@ -101,6 +128,8 @@ TEST(AtomicFile, SpecialFilesAreNotReplacedAndLinksAreFollowed) {
   EXPECT_EQ(prepare_outputs(dir / "sub", dir / "link.txt"), fs::canonical(dir / "target.txt"));
   EXPECT_EQ(prepare_outputs(dir / "sub", {}), fs::path());
   EXPECT_THROW(prepare_outputs(dir / "sub", dir / "sub"), IoError);
+  EXPECT_THROW(prepare_outputs(dir / "made", dir / "sub"), IoError);
+  EXPECT_FALSE(fs::exists(dir / "made"));  // made for a refused file, and removed again
   EXPECT_THROW(prepare_outputs(dir / "target.txt" / "under_a_file", {}), IoError);
   int entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;

@@ -298,6 +298,12 @@ TEST(BadInput, MalformedAndNonSerialUrdf) {
                   "link=\"tool\"/><origin xyz=\"0.5 0 0\"/></joint></robot>");
   EXPECT_EQ(error_of(carried), "");
   EXPECT_DOUBLE_EQ(from_urdf_string(carried).bodies[0].mass, 2.0);
+  // So is one without <inertial> at all (massless, as URDF has it).
+  std::string bare = carried;
+  const std::size_t inertial = bare.find("<inertial>");
+  bare.erase(inertial, bare.find("</inertial>") + 11 - inertial);
+  EXPECT_EQ(error_of(bare), "");
+  EXPECT_DOUBLE_EQ(from_urdf_string(bare).bodies[0].mass, 2.0);
 }
 
 TEST(Dh, ModifiedAndStandardConventionsDescribeTheSameArm) {

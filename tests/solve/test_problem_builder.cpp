@@ -609,6 +609,12 @@ TEST(SolveFiles, OutputsAreCheckedBeforeTheSolve) {
   const std::vector<fs::path> inputs{problem, model};
   EXPECT_THROW(check_outputs(dir / "refused", problem, inputs), IoError);
   EXPECT_FALSE(fs::exists(dir / "refused"));  // a refused --json leaves no directory behind
+  // Spelled through a directory not made yet, or relative against absolute: the same files.
+  EXPECT_THROW(check_outputs(dir / "fresh", dir / "fresh" / ".." / "p.yaml", inputs), IoError);
+  EXPECT_THROW(check_outputs(fs::relative(dir / "rel"), dir / "rel" / "summary.json", inputs),
+               IoError);
+  EXPECT_FALSE(fs::exists(dir / "fresh"));
+  EXPECT_FALSE(fs::exists(dir / "rel"));
   EXPECT_NO_THROW(check_outputs(dir / "out", dir / "summary_copy.json", inputs));
   EXPECT_TRUE(fs::is_directory(dir / "out"));
   EXPECT_NO_THROW(check_outputs(dir / "out", "", inputs));
