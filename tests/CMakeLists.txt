@@ -81,6 +81,12 @@ if(MINTIME_BUILD_APPS)
                    --json ${CMAKE_CURRENT_BINARY_DIR}/cli_json_in_results/records.txt -q)
   set_tests_properties(cli.reproduce_json_in_results PROPERTIES LABELS cli
                        PASS_REGULAR_EXPRESSION "inside the output directory")
+  # An empty path option would silently mean "not given": a bad command line.
+  add_test(NAME cli.empty_json_path
+           COMMAND ${cli} solve ${PROJECT_SOURCE_DIR}/examples/problems/double_integrator.yaml
+                   --json "" -q)
+  set_tests_properties(cli.empty_json_path PROPERTIES LABELS cli
+                       PASS_REGULAR_EXPRESSION "--json: expected a path, got an empty one")
   add_test(NAME cli.unknown_command_exit
            COMMAND sh -c "\"$0\" solv problem.yaml 2>/dev/null; test $? -eq 2" ${cli})
   set_tests_properties(cli.unknown_command_exit PROPERTIES LABELS cli)

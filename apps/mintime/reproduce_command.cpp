@@ -15,6 +15,7 @@
 #include "mintime/reproduce/kim_shin.hpp"
 #include "mintime/reproduce/pedro.hpp"
 #include "mintime/reproduce/reproduction_files.hpp"
+#include "path_option.hpp"
 #include "plot_script.hpp"
 
 namespace mintime::cli {
@@ -101,8 +102,10 @@ std::function<int()> add_reproduce_command(CLI::App& app) {
   sub->add_option("paper", args->paper, "Which paper")
       ->required()
       ->check(CLI::IsMember(paper_names()));
-  sub->add_option("--json", args->json, "Also write the records as JSON to this file");
-  sub->add_option("--out", args->out, "Directory for CSV, records and figures (results/<paper>)");
+  sub->add_option("--json", args->json, "Also write the records as JSON to this file")
+      ->check(non_empty_path());
+  sub->add_option("--out", args->out, "Directory for CSV, records and figures (results/<paper>)")
+      ->check(non_empty_path());
   sub->add_flag("--no-plots", args->no_plots, "Do not draw the figures");
   sub->add_flag("--no-tuning", args->no_tuning,
                 "Skip the optional optimisations (fanni: settling-time tuning)");

@@ -13,6 +13,7 @@
 #include "mintime/solve/problem_builder.hpp"
 #include "mintime/solve/solve_files.hpp"
 #include "mintime/solve/solve_problem.hpp"
+#include "path_option.hpp"
 #include "plot_script.hpp"
 
 namespace mintime::cli {
@@ -151,8 +152,10 @@ std::function<int()> add_solve_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   sub->add_option("--out", args->out,
                   "Directory for summary.json, CSV and figures (default: the file's "
-                  "output.directory, else results/<file name>)");
-  sub->add_option("--json", args->json, "Also write the summary to this file");
+                  "output.directory, else results/<file name>)")
+      ->check(non_empty_path());
+  sub->add_option("--json", args->json, "Also write the summary to this file")
+      ->check(non_empty_path());
   sub->add_flag("--no-plots", args->no_plots, "Do not draw the figures");
   sub->add_flag("--check", args->check_only,
                 "Only validate the problem file and build the model; solve and write nothing");
