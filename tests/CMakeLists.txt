@@ -73,7 +73,7 @@ if(MINTIME_BUILD_APPS)
   # A misspelt command is named, and exits 2 (a bad command line).
   add_test(NAME cli.unknown_command COMMAND ${cli} solv problem.yaml)
   set_tests_properties(cli.unknown_command PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
-                       "unknown command 'solv' \\(expected reproduce or solve")
+                       "unknown command 'solv' \\(expected a command, reproduce or solve")
   # reproduce --json inside its output directory, whose files are the reproduction's: refused
   # before anything runs or is written.
   add_test(NAME cli.reproduce_json_in_results
@@ -81,6 +81,9 @@ if(MINTIME_BUILD_APPS)
                    --json ${CMAKE_CURRENT_BINARY_DIR}/cli_json_in_results/records.txt -q)
   set_tests_properties(cli.reproduce_json_in_results PROPERTIES LABELS cli
                        PASS_REGULAR_EXPRESSION "inside the output directory")
+  add_test(NAME cli.unknown_leading_option COMMAND ${cli} --bogus solve problem.yaml)
+  set_tests_properties(cli.unknown_leading_option PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
+                       "unknown option '--bogus'")
   # An empty path option would silently mean "not given": a bad command line.
   add_test(NAME cli.empty_json_path
            COMMAND ${cli} solve ${PROJECT_SOURCE_DIR}/examples/problems/double_integrator.yaml

@@ -15,17 +15,19 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::function<int()> commands[] = {mintime::cli::add_reproduce_command(app),
                                            mintime::cli::add_solve_command(app)};
-  // CLI11 says only "A subcommand is required" for a misspelt one: name it, and the commands.
-  if (argc > 1 && argv[1][0] != '-') {
+  // CLI11 says only "A subcommand is required" for a misspelt command or an option before it:
+  // name it, and the commands.
+  if (argc > 1) {
+    const std::string first = argv[1];
     std::string names;
-    bool known = false;
+    bool known = first == "-h" || first == "--help" || first == "--version";
     for (const CLI::App* sub : app.get_subcommands({})) {
-      known = known || sub->get_name() == argv[1];
+      known = known || sub->get_name() == first;
       names += (names.empty() ? "" : " or ") + sub->get_name();
     }
     if (!known) {
-      std::cerr << "mintime: unknown command '" << argv[1] << "' (expected " << names
-                << "; --help lists them)\n";
+      std::cerr << "mintime: unknown " << (first[0] == '-' ? "option" : "command") << " '" << first
+                << "' (expected a command, " << names << "; --help lists them)\n";
       return 2;
     }
   }

@@ -239,6 +239,10 @@ double any_number(const Parser& p, const Entry& e) {
   if (ec != std::errc() || end != body.data() + body.size() || body.empty() ||
       !(std::isdigit(static_cast<unsigned char>(body[0])) || body[0] == '.'))
     p.fail(e, "a number");
+  // !!int says an integer: 1.5 tagged so is a contradiction, not a number.
+  if (e.node.Tag() == "tag:yaml.org,2002:int" &&
+      body.find_first_not_of("0123456789") != std::string::npos)
+    p.fail(e, "an integer (it is tagged !!int)");
   return negative ? -v : v;
 }
 

@@ -177,6 +177,8 @@ TEST(ProblemFile, WrongTypesAndSizes) {
   expect_error(di_with(3, "bounds: {lower: -1, upper: !!bool 1}"), 3, "bounds.upper", "a number");
   expect_error(di_with(5, "target: {x: [1, !!str free]}"), 5, "target.x[1]", "got !!str free");
   expect_error(di_with(7, "solver: {max_nodes: !!float 500}"), 7, "solver.max_nodes", "integer");
+  expect_error(di_with(3, "bounds: {lower: -1, upper: !!int 1.5}"), 3, "bounds.upper",
+               "tagged !!int");
   expect_error(di_with(7, "solver: {max_nodes: !!str 500}"), 7, "solver.max_nodes", "an integer");
   expect_error(di_with(7, "output: {plots: !!str true}"), 7, "output.plots", "true or false");
   expect_error(di_with(3, "bounds: {lower: -1, upper: !custom 1}"), 3, "bounds.upper", "a number");
