@@ -16,8 +16,10 @@ namespace {
 /// the whole row, in a loop of fixed length: the columns right of the pivot get the same
 /// operations in the same order as an update of the tail alone, those left of it subtract
 /// multiples of the exact zeros the pivot row has there, and the pivot's own column is set to an
-/// exact zero. So U comes out with exact zeros left of its diagonal. False on a zero pivot, or one
-/// so small (below about 1e-308) that its reciprocal overflows.
+/// exact zero. So U comes out with exact zeros left of its diagonal, which holds the pivots'
+/// reciprocals (back substitution then multiplies: a division's latency on every link of its
+/// chain otherwise). False on a zero pivot, or one so small (below about 1e-308) that its
+/// reciprocal overflows.
 template <int Width>
 MINTIME_VECTOR_CLONES bool eliminate(double* __restrict data, double* __restrict multipliers,
                                      int* perm, int rows, int n, int width_at_run_time) {
@@ -51,6 +53,7 @@ MINTIME_VECTOR_CLONES bool eliminate(double* __restrict data, double* __restrict
       for (int i = 0; i < width; ++i) row[i] -= l * pivot_row[i];
       row[c] = 0.0;
     }
+    pivot_row[c] = reciprocal;  // the later columns update only the rows below
   }
   return true;
 }
@@ -253,9 +256,6 @@ AlmostBlockDiagonalLu::Outcome AlmostBlockDiagonalLu::factorize(int n, int k, in
     for (int r = 1; r < n; ++r)
       std::copy(multipliers_.data() + r * n, multipliers_.data() + r * n + r,
                 stage_pivots + r * stride);
-    // U's diagonal as reciprocals: back substitution then multiplies (a division's latency on
-    // every link of its chain otherwise).
-    for (int r = 0; r < n; ++r) stage_pivots[r * stride + r] = 1.0 / stage_pivots[r * stride + r];
     std::copy(multipliers_.data() + n * n, multipliers_.data() + window_rows * n,
               carry_multipliers_[j]);
     carry.leftCols(n) = W.bottomRows(left_).middleCols(n, n);
