@@ -17,6 +17,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+fs::path directory_of(const fs::path& file) {
+  return file.has_parent_path() ? file.parent_path() : fs::path(".");
+}
+
 /// A name for a temporary file beside `target` that no other writer picks.
 fs::path temporary_beside(const fs::path& target) {
   std::random_device seed;
@@ -25,17 +29,18 @@ fs::path temporary_beside(const fs::path& target) {
   name += target.filename().string();
   name += ".tmp";
   name += std::to_string(seed());
-  return (target.has_parent_path() ? target.parent_path() : fs::path(".")) / name;
+  return directory_of(target) / name;
 }
 
-fs::path directory_of(const fs::path& file) {
-  return file.has_parent_path() ? file.parent_path() : fs::path(".");
+/// `path` absolute with `.` and `..` taken out (no link followed).
+fs::path absolute_normal(const fs::path& path) {
+  std::error_code ec;
+  return fs::absolute(path, ec).lexically_normal();
 }
 
 /// The descriptor a path names (/dev/stdout, /dev/stderr, /dev/fd/N, /proc/self/fd/N), or -1.
 int descriptor_of(const fs::path& path) {
-  std::error_code ec;
-  const std::string s = fs::absolute(path, ec).lexically_normal().string();
+  const std::string s = absolute_normal(path).string();
   if (s == "/dev/stdout") return 1;
   if (s == "/dev/stderr") return 2;
   for (const std::string prefix : {"/dev/fd/", "/proc/self/fd/"})
@@ -43,6 +48,16 @@ int descriptor_of(const fs::path& path) {
         s.find_first_not_of("0123456789", prefix.size()) == std::string::npos)
       return std::stoi(s.substr(prefix.size()));
   return -1;
+}
+
+/// Throws IoError unless the stream path can be written now: its descriptor is open, or the
+/// device opens for appending (nothing written).
+void check_stream_writable(const fs::path& path) {
+  const int fd = descriptor_of(path);
+  const bool open = fd >= 0
+                        ? ::fcntl(fd, F_GETFD) != -1
+                        : static_cast<bool>(std::ofstream(path, std::ios::binary | std::ios::app));
+  if (!open) throw IoError("cannot write " + path.string() + ": " + std::strerror(errno));
 }
 
 /// Writes `content` to a stream path: through the descriptor itself when it names one (opening
@@ -70,8 +85,8 @@ void write_in_place(const fs::path& path, std::string_view content) {
 }  // namespace
 
 fs::path resolved_path(const fs::path& path) {
+  const fs::path absolute = absolute_normal(path);
   std::error_code ec;
-  const fs::path absolute = fs::absolute(path, ec).lexically_normal();
   const fs::path canonical = fs::weakly_canonical(absolute, ec);
   return ec ? absolute : canonical;
 }
@@ -81,9 +96,8 @@ bool same_file(const fs::path& a, const fs::path& b) {
 }
 
 bool is_stream_path(const fs::path& path) {
-  std::error_code ec;
-  const std::string absolute = fs::absolute(path, ec).lexically_normal().string();
-  return !ec && (absolute.rfind("/dev/", 0) == 0 || absolute.rfind("/proc/", 0) == 0);
+  const std::string absolute = absolute_normal(path).string();
+  return absolute.rfind("/dev/", 0) == 0 || absolute.rfind("/proc/", 0) == 0;
 }
 
 fs::path writable_file(const fs::path& path) {
@@ -139,11 +153,10 @@ fs::path prepare_outputs(const fs::path& directory, const fs::path& also) {
     check_can_create_files_in(directory);
     if (also.empty()) return {};
     const fs::path target = writable_file(also);
-    const int fd = descriptor_of(also);
-    if (fd >= 0 ? ::fcntl(fd, F_GETFD) == -1
-                : is_stream_path(also) && !std::ofstream(also, std::ios::binary | std::ios::app))
-      throw IoError("cannot write " + also.string() + ": " + std::strerror(errno));
-    if (!is_stream_path(also)) check_can_create_files_in(directory_of(target));
+    if (is_stream_path(also))
+      check_stream_writable(also);
+    else
+      check_can_create_files_in(directory_of(target));
     return target;
   } catch (const IoError&) {
     if (!existed) fs::remove(directory, ec);  // made here and still empty: not left behind
