@@ -92,6 +92,15 @@ std::string suggestion(const std::string& word, const std::vector<std::string>& 
   return match.empty() ? "" : " (did you mean " + match + "?)";
 }
 
+/// The prefix of YAML's own tags (!!int is "tag:yaml.org,2002:int").
+const std::string kYamlTag = "tag:yaml.org,2002:";
+
+/// Where a mark is in `source` (the file alone when the mark is unknown).
+SourceLocation location_of(const std::string& source, const YAML::Mark& m) {
+  return m.is_null() ? SourceLocation{source, 0, 0}
+                     : SourceLocation{source, m.line + 1, m.column + 1};
+}
+
 /// How a node reads in a message: its text for scalars (quoted when it was a quoted string).
 std::string describe(const Node& node) {
   switch (node.Type()) {
@@ -103,8 +112,8 @@ std::string describe(const Node& node) {
       const std::string& tag = node.Tag();
       if (tag == "!") return "\"" + node.Scalar() + "\"";
       if (tag.empty() || tag == "?") return node.Scalar();
-      const std::string yaml = "tag:yaml.org,2002:";
-      const std::string shown = tag.rfind(yaml, 0) == 0 ? "!!" + tag.substr(yaml.size()) : tag;
+      const std::string shown =
+          tag.rfind(kYamlTag, 0) == 0 ? "!!" + tag.substr(kYamlTag.size()) : tag;
       return shown + " " + node.Scalar();
     }
     case YAML::NodeType::Sequence:
@@ -127,10 +136,7 @@ class Parser {
  public:
   explicit Parser(ProblemFile& out) : out_(out) {}
 
-  SourceLocation at(const YAML::Mark& m) const {
-    return m.is_null() ? SourceLocation{out_.source, 0, 0}
-                       : SourceLocation{out_.source, m.line + 1, m.column + 1};
-  }
+  SourceLocation at(const YAML::Mark& m) const { return location_of(out_.source, m); }
   [[noreturn]] void fail(const Entry& e, const std::string& expected,
                          const std::string& got) const {
     throw InvalidArgument(at(e.mark).to_string() + ": " + e.path + ": expected " + expected +
@@ -208,14 +214,13 @@ bool untyped_scalar(const Node& node, ScalarKind kind) {
   if (!node.IsScalar()) return false;
   const std::string& tag = node.Tag();
   if (tag.empty() || tag == "?") return true;
-  const std::string yaml = "tag:yaml.org,2002:";
   switch (kind) {
     case ScalarKind::number:
-      return tag == yaml + "float" || tag == yaml + "int";
+      return tag == kYamlTag + "float" || tag == kYamlTag + "int";
     case ScalarKind::integer:
-      return tag == yaml + "int";
+      return tag == kYamlTag + "int";
     case ScalarKind::flag:
-      return tag == yaml + "bool";
+      return tag == kYamlTag + "bool";
     case ScalarKind::word:
       return false;
   }
@@ -240,8 +245,7 @@ double any_number(const Parser& p, const Entry& e) {
       !(std::isdigit(static_cast<unsigned char>(body[0])) || body[0] == '.'))
     p.fail(e, "a number");
   // !!int says an integer: 1.5 tagged so is a contradiction, not a number.
-  if (e.node.Tag() == "tag:yaml.org,2002:int" &&
-      body.find_first_not_of("0123456789") != std::string::npos)
+  if (e.node.Tag() == kYamlTag + "int" && body.find_first_not_of("0123456789") != std::string::npos)
     p.fail(e, "an integer (it is tagged !!int)");
   return negative ? -v : v;
 }
@@ -789,8 +793,7 @@ std::string position_of(const std::string& text, std::size_t offset, const std::
 void check_decoded_text(const Node& node, const std::string& source) {
   if (node.IsScalar()) {
     if (invalid_utf8(node.Scalar()) != std::string::npos)
-      throw InvalidArgument(source + ":" + std::to_string(node.Mark().line + 1) + ":" +
-                            std::to_string(node.Mark().column + 1) +
+      throw InvalidArgument(location_of(source, node.Mark()).to_string() +
                             ": (YAML): expected Unicode text, got a value that is not (a lone "
                             "surrogate in UTF-16?)");
   } else if (node.IsSequence()) {
@@ -823,15 +826,13 @@ Node load(const std::string& text, const std::string& source) {
   try {
     documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
-    throw InvalidArgument(source + ":" + std::to_string(e.mark.line + 1) + ":" +
-                          std::to_string(e.mark.column + 1) +
+    throw InvalidArgument(location_of(source, e.mark).to_string() +
                           ": (YAML): expected valid YAML, got " + e.msg);
   }
   // A second document would be ignored, its keys unchecked: one document per problem.
   for (std::size_t k = 1; k < documents.size(); ++k)
     if (!documents[k].IsNull())
-      throw InvalidArgument(source + ":" + std::to_string(documents[k].Mark().line + 1) + ":" +
-                            std::to_string(documents[k].Mark().column + 1) +
+      throw InvalidArgument(location_of(source, documents[k].Mark()).to_string() +
                             ": (YAML): expected one document, got a second one (after ---)");
   if (wide && !documents.empty()) check_decoded_text(documents.front(), source);
   return documents.empty() ? Node() : documents.front();
