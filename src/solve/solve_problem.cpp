@@ -69,19 +69,35 @@ bool solve_again(BuiltProblem& built, SolveOutcome& out, double tolerance) {
   return true;
 }
 
+/// Where a row of the solution goes furthest beyond [lower, upper]: by how much (0: never), its
+/// value, the bound it passes and the time.
+struct Excess {
+  double amount = 0.0, value = 0.0, bound = 0.0, time = 0.0;
+};
+Excess worst_excess(const indirect::IndirectSolution& s, int row, double lower, double upper) {
+  Excess worst;
+  for (Eigen::Index i = 0; i < s.states.cols(); ++i) {
+    const double x = s.states(row, i), below = lower - x, above = x - upper;
+    if (std::max(below, above) > worst.amount)
+      worst = {std::max(below, above), x, below > above ? lower : upper,
+               s.time[static_cast<std::size_t>(i)]};
+  }
+  return worst;
+}
+
 /// A warning for each joint whose position or speed leaves its limits along the solution (at the
 /// mesh nodes): the problem constrains only the start and target to them.
 void warn_about_joint_limits(const BuiltProblem& built, SolveOutcome& out) {
   if (!built.joint_limits) return;
   const models::JointLimits& limits = *built.joint_limits;
-  const indirect::IndirectSolution& s = out.solution;
-  const auto report = [&](const std::string& what, int j, double value, double bound, double t) {
+  const auto report = [&](const std::string& what, int j, const Excess& e) {
+    if (!(e.amount > 0.0)) return;
     std::ostringstream w;
     w.precision(6);
     w << "the motion takes the " << what << " of joint " << j + 1;
     if (static_cast<std::size_t>(j) < built.joint_names.size())
       w << " ('" << built.joint_names[static_cast<std::size_t>(j)] << "')";
-    w << " to " << value << " at t = " << t << " s, beyond its limit " << bound
+    w << " to " << e.value << " at t = " << e.time << " s, beyond its limit " << e.bound
       << " (SI units): joint limits are not constraints of the problem (only the start and "
          "target are held to them)";
     out.warnings.push_back(w.str());
@@ -89,27 +105,9 @@ void warn_about_joint_limits(const BuiltProblem& built, SolveOutcome& out) {
   // An arm's state begins (q, dq), one of each per joint.
   const int n = static_cast<int>(limits.position_lower.size());
   for (int j = 0; j < n; ++j) {
-    const int q = j, dq = n + j;
-    double worst = 0.0, value = 0.0, bound = 0.0, at = 0.0;
-    double worst_speed = 0.0, speed = 0.0, speed_at = 0.0;
-    for (Eigen::Index i = 0; i < s.states.cols(); ++i) {
-      const double x = s.states(q, i), v = s.states(dq, i);
-      const double below = limits.position_lower[j] - x, above = x - limits.position_upper[j];
-      if (std::max(below, above) > worst) {
-        worst = std::max(below, above);
-        value = x;
-        bound = below > above ? limits.position_lower[j] : limits.position_upper[j];
-        at = s.time[static_cast<std::size_t>(i)];
-      }
-      if (std::abs(v) - limits.velocity[j] > worst_speed) {
-        worst_speed = std::abs(v) - limits.velocity[j];
-        speed = v;
-        speed_at = s.time[static_cast<std::size_t>(i)];
-      }
-    }
-    if (worst > 0.0) report("position", j, value, bound, at);
-    if (worst_speed > 0.0)
-      report("speed", j, speed, speed > 0 ? limits.velocity[j] : -limits.velocity[j], speed_at);
+    report("position", j,
+           worst_excess(out.solution, j, limits.position_lower[j], limits.position_upper[j]));
+    report("speed", j, worst_excess(out.solution, n + j, -limits.velocity[j], limits.velocity[j]));
   }
 }
 
