@@ -68,12 +68,9 @@ int run(const ReproduceArguments& args) {
   const std::string out = args.out.empty() ? "results/" + args.paper : args.out;
   // Where the results go is checked before the reproduction runs, not found unwritable after it;
   // the output directory's files are the reproduction's (their names depend on the paper).
-  if (!args.json.empty()) {
-    const auto json_dir = io::resolved_path(args.json).parent_path();
-    if (io::same_file(json_dir, out) || io::same_file(args.json, out))
-      throw IoError("--json " + args.json + ": inside the output directory " + out +
-                    ", whose files are the reproduction's; choose a file elsewhere");
-  }
+  if (!args.json.empty() && io::same_file(io::resolved_path(args.json).parent_path(), out))
+    throw IoError("--json " + args.json + ": inside the output directory " + out +
+                  ", whose files are the reproduction's; choose a file elsewhere");
   io::prepare_outputs(out, args.json);
   const reproduce::Reproduction reproduction = reproducers().at(args.paper)(args);
   if (!args.quiet) {

@@ -90,8 +90,8 @@ int run(const SolveArguments& args) {
   }
 
   // Where the results go is checked before the solve, not found unwritable after it.
-  std::vector<std::filesystem::path> inputs{args.problem};
-  if (file.model.kind == io::ModelKind::urdf) inputs.push_back(file.model.urdf_file);
+  std::vector<std::filesystem::path> inputs = file.model_files();
+  inputs.push_back(args.problem);
   solve::check_outputs(out, args.json, inputs);
   const solve::SolveOutcome outcome = solve::solve_problem(built);
   const auto& s = outcome.solution;

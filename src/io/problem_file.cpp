@@ -22,6 +22,11 @@ std::string SourceLocation::to_string() const {
   return file + ":" + std::to_string(line) + ":" + std::to_string(column);
 }
 
+std::vector<std::filesystem::path> ProblemFile::model_files() const {
+  if (model.kind == ModelKind::urdf) return {model.urdf_file};
+  return {};
+}
+
 SourceLocation ProblemFile::location(const std::string& field) const {
   // "model.dh.links[1].mass" -> "model.dh.links[1]" -> "model.dh.links" -> ... -> "model".
   std::string path = field;

@@ -142,6 +142,8 @@ struct ProblemFile {
 
   /// The location of `field`, else of its nearest written parent, else the file alone.
   SourceLocation location(const std::string& field) const;
+  /// The files the problem reads besides itself (its URDF model), which no output may replace.
+  std::vector<std::filesystem::path> model_files() const;
   /// Throws InvalidArgument "file:line:column: field: message" at `field`'s location.
   [[noreturn]] void fail(const std::string& field, const std::string& message) const;
 };
