@@ -23,15 +23,16 @@ class SwitchingRoots {
     for (Eigen::Index i = 0; i < y.cols(); ++i) P.switching(mesh[i], y.col(i), p, g.col(i));
   }
 
-  /// Roots inside (t0, t1), at least 1 % of the interval from its ends and from each other; roots
-  /// closer than that (of any components, each within 1 % of the next) count as one, at their
-  /// mean. A saturated control's two kinks (where the free
-  /// minimiser crosses each bound) can be far closer than 1 % at small eps: one node at their
-  /// mean is where u is free, while a node at either kink can leave every collocation point with
-  /// u saturated, and then the Newton matrix loses the costates (it is singular).
+  /// The nodes to insert for the roots inside (t0, t1): each root and a node 5 % of the interval
+  /// either side, at least 1 % of the interval from its ends and from each other. Roots closer
+  /// than that (of any components, each within 1 % of the next) count as one, at their mean. A
+  /// saturated control's two kinks (where the free minimiser crosses each bound) can be far
+  /// closer than 1 % at small eps: one node at their mean is where u is free, while a node at
+  /// either kink can leave every collocation point with u saturated, and then the Newton matrix
+  /// loses the costates (it is singular).
   const std::vector<double>& inside(const HermiteSegment& seg, int i, const Eigen::MatrixXd& y,
                                     const Eigen::MatrixXd& f) {
-    roots.clear();
+    nodes.clear();
     kinks.clear();
     const double h = seg.length(), gap = 1e-2 * h;
     for (int c = 0; c < P.switching_dim; ++c) {
@@ -58,13 +59,13 @@ class SwitchingRoots {
       // The root and two close neighbours: the next Newton solve moves the kink a little, and it
       // should stay inside a short interval.
       for (double x : {root - 0.05 * h, root, root + 0.05 * h})
-        if (x > seg.t0 + gap && x < seg.t1 - gap) roots.push_back(x);
+        if (x > seg.t0 + gap && x < seg.t1 - gap) nodes.push_back(x);
     }
-    std::sort(roots.begin(), roots.end());
-    roots.erase(
-        std::unique(roots.begin(), roots.end(), [gap](double l, double r) { return r - l < gap; }),
-        roots.end());
-    return roots;
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(
+        std::unique(nodes.begin(), nodes.end(), [gap](double l, double r) { return r - l < gap; }),
+        nodes.end());
+    return nodes;
   }
 
  private:
@@ -72,7 +73,7 @@ class SwitchingRoots {
   const Eigen::VectorXd& p;
   Eigen::MatrixXd g;
   Eigen::VectorXd gx;
-  std::vector<double> roots, kinks;  // the nodes to insert; the sign changes alone
+  std::vector<double> nodes, kinks;  // the nodes to insert; the sign changes alone
 };
 
 }  // namespace
