@@ -25,6 +25,7 @@ mintime_test(test_bvp LABEL unit SOURCES ${bvp_tests} LIBS mintime::bvp)
 target_include_directories(test_bvp PRIVATE ${PROJECT_SOURCE_DIR}/src)
 mintime_test(test_indirect LABEL unit
              SOURCES indirect/test_time_energy_solver.cpp indirect/test_pmp_jacobian.cpp
+                     indirect/test_solution_samples.cpp
              LIBS mintime::indirect mintime::models)
 # The continuations' secant guess is private to the solver: its test sees src/.
 target_include_directories(test_indirect PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -125,6 +126,8 @@ if(MINTIME_BUILD_APPS)
                "unknown_option|2|reproduce fanni --bogus"
                "unwritable_json|4|reproduce fanni --no-plots --no-tuning -q --out ${out}_x --json /nonexistent/dir/r.json"
                "solve_missing_file|2|solve /nonexistent/problem.yaml"
+               "solve_nan_sample_period|2|solve ${PROJECT_SOURCE_DIR}/examples/problems/double_integrator.yaml --check --sample-period nan"
+               "solve_zero_sample_period|2|solve ${PROJECT_SOURCE_DIR}/examples/problems/double_integrator.yaml --check --sample-period 0"
                "solve_unwritable_out|4|solve ${PROJECT_SOURCE_DIR}/examples/problems/double_integrator.yaml -q --no-plots --out /proc/mintime_no_such_dir")
     string(REPLACE "|" ";" parts "${case}")
     list(GET parts 0 name)
@@ -138,10 +141,14 @@ if(MINTIME_BUILD_APPS)
   # mintime solve (docs/problem_file.md). The fast examples solve and check themselves.
   set(problems ${PROJECT_SOURCE_DIR}/examples/problems)
   set(check_solve ${MINTIME_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_solve.py)
+  # The double integrator's file asks for samples (output.sample_period), the two-link arm's
+  # run on the command line.
+  set(solve_options_two_link_torque --sample-period 0.002)
   foreach(example double_integrator two_link_torque harmonic_oscillator)
     set(dir ${CMAKE_CURRENT_BINARY_DIR}/cli_solve_${example})
     add_test(NAME cli.solve_${example}
-             COMMAND ${cli} solve ${problems}/${example}.yaml --out ${dir} --json ${dir}.json)
+             COMMAND ${cli} solve ${problems}/${example}.yaml --out ${dir} --json ${dir}.json
+                     ${solve_options_${example}})
     add_test(NAME cli.solve_${example}_files COMMAND ${check_solve} success ${dir}.json ${dir} 5)
     set_tests_properties(cli.solve_${example}_files PROPERTIES DEPENDS cli.solve_${example})
     set_tests_properties(cli.solve_${example} cli.solve_${example}_files PROPERTIES
@@ -196,7 +203,8 @@ if(MINTIME_BUILD_APPS)
                "nan|nan.yaml:4:[0-9]+: target.q.1.: expected a finite number"
                "tolerance|tolerance.yaml:6:[0-9]+: solver.tolerance: expected"
                "wrong_size|wrong_size.yaml:4:[0-9]+: target.q: expected 2 values"
-               "negative_mass|negative_mass.yaml:4:[0-9]+: model.dh.links.0..mass: expected")
+               "negative_mass|negative_mass.yaml:4:[0-9]+: model.dh.links.0..mass: expected"
+               "sample_period|sample_period.yaml:8:[0-9]+: output.sample_period: expected a finite number > 0 .s.")
     string(REPLACE "|" ";" parts "${case}")
     list(GET parts 0 name)
     list(GET parts 1 pattern)

@@ -15,7 +15,7 @@
 #include "mintime/reproduce/kim_shin.hpp"
 #include "mintime/reproduce/pedro.hpp"
 #include "mintime/reproduce/reproduction_files.hpp"
-#include "path_option.hpp"
+#include "option_checks.hpp"
 #include "plot_script.hpp"
 
 namespace mintime::cli {

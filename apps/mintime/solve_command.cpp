@@ -13,7 +13,7 @@
 #include "mintime/solve/problem_builder.hpp"
 #include "mintime/solve/solve_files.hpp"
 #include "mintime/solve/solve_problem.hpp"
-#include "path_option.hpp"
+#include "option_checks.hpp"
 #include "plot_script.hpp"
 
 namespace mintime::cli {
@@ -24,6 +24,7 @@ struct SolveArguments {
   std::string out;
   std::string json;
   bool no_plots = false;
+  double sample_period = 0.0;  ///< > 0: overrides the file's output.sample_period
   bool quiet = false;
   bool check_only = false;
 };
@@ -64,6 +65,7 @@ int run(const SolveArguments& args) {
   // Everything that can be wrong with the input is found here, before anything is written.
   const io::ProblemFile file = io::parse_problem_file(args.problem);
   solve::BuiltProblem built = solve::build_problem(file);
+  if (args.sample_period > 0.0) built.sample_period = args.sample_period;
   const std::filesystem::path out =
       !args.out.empty() ? std::filesystem::path(args.out)
       : !file.output_directory.empty()
@@ -157,6 +159,10 @@ std::function<int()> add_solve_command(CLI::App& app) {
   sub->add_option("--json", args->json, "Also write the summary to this file")
       ->check(non_empty_path());
   sub->add_flag("--no-plots", args->no_plots, "Do not draw the figures");
+  sub->add_option("--sample-period", args->sample_period,
+                  "Also write samples.csv: the solution every this many seconds (overrides the "
+                  "file's output.sample_period)")
+      ->check(positive_seconds());
   sub->add_flag("--check", args->check_only,
                 "Only validate the problem file and build the model; solve and write nothing");
   sub->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");

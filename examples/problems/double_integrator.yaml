@@ -8,4 +8,5 @@ start: {x: [0, 0]}
 target: {x: [1, 0]}
 cost: {type: time_energy, eps_start: 1, eps_end: 0.001}
 solver: {tolerance: 1e-6, final_time_guess: 3.0}
-output: {directory: results/double_integrator}
+# Also samples.csv: the solution every 10 ms, as a controller at 100 Hz takes it.
+output: {directory: results/double_integrator, sample_period: 0.01}

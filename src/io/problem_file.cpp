@@ -721,12 +721,13 @@ void checks_section(Parser& p, const Entry& e) {
 }
 
 void output_section(Parser& p, const Entry& e) {
-  const Map m(p, e, {"directory", "plots"});
+  const Map m(p, e, {"directory", "plots", "sample_period"});
   if (m.has("directory")) {
     p.out().output_directory = text(p, m.get("directory"));
     if (p.out().output_directory.empty()) p.fail(m.get("directory"), "a directory name");
   }
   if (m.has("plots")) p.out().plots = boolean(p, m.get("plots"));
+  if (m.has("sample_period")) p.out().sample_period = positive(p, m.get("sample_period"), " [s]");
 }
 
 ProblemFile parse(const Node& root, const std::string& source,

@@ -437,6 +437,7 @@ BuiltProblem build_problem(const io::ProblemFile& f) {
   o.collocation.max_newton_iterations = f.solver.max_newton_iterations;
   o.collocation.max_mesh_iterations = f.solver.max_mesh_iterations;
   out.check_limits = f.checks;
+  out.sample_period = f.sample_period;
   return out;
 }
 

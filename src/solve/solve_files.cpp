@@ -181,6 +181,11 @@ std::string summary_json(const io::ProblemFile& f, const BuiltProblem& built,
   j["newton_iterations"] = s.bvp.newton_iterations;
   j["solve_seconds"] = outcome.solve_seconds;
   if (!outcome.warnings.empty()) j["warnings"] = outcome.warnings;
+  if (built.sample_period > 0.0)
+    j["samples"] = outcome.samples ? Json{{"file", "samples.csv"},
+                                          {"period", built.sample_period},
+                                          {"count", outcome.samples->time.size()}}
+                                   : Json(nullptr);
   if (outcome.checked) {
     const auto& c = outcome.checks;
     const auto& l = built.check_limits;
@@ -220,24 +225,37 @@ std::string summary_json(const io::ProblemFile& f, const BuiltProblem& built,
   return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
-io::CsvTable trajectory_table(const BuiltProblem& built, const SolveOutcome& outcome) {
-  const indirect::IndirectSolution& s = outcome.solution;
+namespace {
+
+/// t, states, lam_<state>, controls, sigma_<control>: one row per instant.
+io::CsvTable solution_table(const BuiltProblem& built, const std::vector<double>& time,
+                            const Eigen::MatrixXd& states, const Eigen::MatrixXd& costates,
+                            const Eigen::MatrixXd& controls, const Eigen::MatrixXd& switching) {
   io::CsvTable table;
   table.columns.push_back("t");
   for (const auto& v : built.states) table.columns.push_back(v.name);
   for (const auto& v : built.states) table.columns.push_back("lam_" + v.name);
   for (const auto& v : built.controls) table.columns.push_back(v.name);
   for (const auto& v : built.controls) table.columns.push_back("sigma_" + v.name);
-  for (std::size_t i = 0; i < s.time.size(); ++i) {
+  for (std::size_t i = 0; i < time.size(); ++i) {
     const auto c = static_cast<Eigen::Index>(i);
-    std::vector<double> row{s.time[i]};
-    for (Eigen::Index r = 0; r < s.states.rows(); ++r) row.push_back(s.states(r, c));
-    for (Eigen::Index r = 0; r < s.costates.rows(); ++r) row.push_back(s.costates(r, c));
-    for (Eigen::Index r = 0; r < s.controls.rows(); ++r) row.push_back(s.controls(r, c));
-    for (Eigen::Index r = 0; r < s.switching.rows(); ++r) row.push_back(s.switching(r, c));
+    std::vector<double> row{time[i]};
+    for (const Eigen::MatrixXd* part : {&states, &costates, &controls, &switching})
+      for (Eigen::Index r = 0; r < part->rows(); ++r) row.push_back((*part)(r, c));
     table.add_row(std::move(row));
   }
   return table;
+}
+
+}  // namespace
+
+io::CsvTable trajectory_table(const BuiltProblem& built, const SolveOutcome& outcome) {
+  const indirect::IndirectSolution& s = outcome.solution;
+  return solution_table(built, s.time, s.states, s.costates, s.controls, s.switching);
+}
+
+io::CsvTable samples_table(const BuiltProblem& built, const indirect::SolutionSamples& s) {
+  return solution_table(built, s.time, s.states, s.costates, s.controls, s.switching);
 }
 
 io::CsvTable continuation_table(const SolveOutcome& outcome) {
@@ -256,8 +274,8 @@ io::CsvTable continuation_table(const SolveOutcome& outcome) {
 
 const std::vector<std::string>& result_file_names() {
   static const std::vector<std::string> names{
-      "summary.json", "trajectory.csv", "continuation.csv", "states.png",
-      "controls.png", "costates.png",   "switching.png",    "continuation.png"};
+      "summary.json", "trajectory.csv", "samples.csv",   "continuation.csv", "states.png",
+      "controls.png", "costates.png",   "switching.png", "continuation.png"};
   return names;
 }
 
@@ -308,6 +326,7 @@ std::vector<std::filesystem::path> write_solve_results(const std::filesystem::pa
   if (outcome.success() && !outcome.trivial) {
     write("trajectory.csv", trajectory_table(built, outcome).to_csv());
     write("continuation.csv", continuation_table(outcome).to_csv());
+    if (outcome.samples) write("samples.csv", samples_table(built, *outcome.samples).to_csv());
   }
   // Last: a summary that says success is only ever next to complete results.
   write("summary.json", summary_json(file, built, outcome));

@@ -111,6 +111,21 @@ void warn_about_joint_limits(const BuiltProblem& built, SolveOutcome& out) {
   }
 }
 
+/// out.samples at built.sample_period, or a warning when there would be too many.
+void sample(const BuiltProblem& built, SolveOutcome& out) {
+  const double T = out.solution.final_time;
+  const std::size_t count = indirect::sample_count(T, built.sample_period);
+  if (count > kMaxSamples) {
+    std::ostringstream w;
+    w << "no samples.csv: the sample period " << built.sample_period << " s would take " << count
+      << " samples over T = " << T << " s, more than " << kMaxSamples;
+    out.warnings.push_back(w.str());
+    return;
+  }
+  out.samples = indirect::sample_solution(*built.dynamics, built.problem, out.solution,
+                                          built.sample_period, kMaxSamples);
+}
+
 }  // namespace
 
 SolveOutcome solve_problem(BuiltProblem& built) {
@@ -150,6 +165,7 @@ SolveOutcome solve_problem(BuiltProblem& built) {
   }
   if (!out.checks_passed) out.message += "; the solution fails its independent checks (see checks)";
   warn_about_joint_limits(built, out);
+  if (built.sample_period > 0.0 && out.success()) sample(built, out);
   return out;
 }
 

@@ -11,7 +11,7 @@ import math
 import os
 import sys
 
-RESULTS = ("trajectory.csv", "continuation.csv", "states.png", "controls.png", "costates.png",
+RESULTS = ("trajectory.csv", "samples.csv", "continuation.csv", "states.png", "controls.png", "costates.png",
            "switching.png", "continuation.png")
 KEYS = {"success", "status", "message", "problem_file", "trivial", "final_time", "eps_requested",
         "eps_reached", "nodes", "checks", "cost", "continuation", "problem"}
@@ -52,6 +52,27 @@ def check_cost(summary, values, nx):
     print(f"cost J = {cost['objective']:.6g}, energy integral {energy:.6g} by the trapezoidal rule")
 
 
+def check_samples(summary, out_dir, header, nodes):
+    """samples.csv: the trajectory's columns every period from 0, then at T; its first and last
+    rows are the trajectory's end nodes (the cubic passes through them)."""
+    spec = summary["samples"]
+    with open(os.path.join(out_dir, "samples.csv")) as f:
+        rows = list(csv.reader(f))
+    assert rows[0] == header, rows[0]
+    values = [[float(v) for v in row] for row in rows[1:]]
+    assert len(values) == spec["count"], (len(values), spec)
+    assert all(math.isfinite(v) for row in values for v in row)
+    period, T = spec["period"], summary["final_time"]
+    assert values[0][0] == 0 and values[-1][0] == T, (values[0][0], values[-1][0], T)
+    steps = [b[0] - a[0] for a, b in zip(values, values[1:])]
+    assert all(abs(s - period) <= 1e-9 * max(1.0, T) for s in steps[:-1]), steps
+    assert 0 < steps[-1] <= period * (1 + 1e-9), steps[-1]
+    for node, sample in ((nodes[0], values[0]), (nodes[-1], values[-1])):
+        assert all(math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-9) for a, b in zip(node, sample)), (
+            node, sample)
+    print(f"{len(values)} samples every {period:g} s: ok")
+
+
 def success(summary, out_dir, min_figures):
     assert summary["success"] is True and summary["status"] == "success", summary["message"]
     assert summary["eps_reached"] <= summary["eps_requested"] * (1 + 1e-12)
@@ -88,6 +109,10 @@ def success(summary, out_dir, min_figures):
         assert int(float(row["factorisations"])) == step["factorisations"], (row, step)
         assert abs(float(row["seconds"]) - step["seconds"]) <= 1e-9 + 1e-9 * step["seconds"]
     check_cost(summary, values, len(names))
+    if summary.get("samples") is not None:
+        check_samples(summary, out_dir, header, values)
+    else:
+        assert not os.path.exists(os.path.join(out_dir, "samples.csv"))
     pngs = [n for n in os.listdir(out_dir) if n.endswith(".png")]
     assert len(pngs) >= min_figures, f"only {len(pngs)} figures"
     for name in pngs:

@@ -25,7 +25,7 @@ target: {q: [45, 60], dq: [0, 0]}
 cost: {type: time_energy, eps_start: 5, eps_end: 0.01, weights: [1, 2]}
 solver: {tolerance: 1e-7, max_nodes: 5000, initial_nodes: 31, final_time_guess: 1.5}
 checks: {final_state_error: 1e-7}
-output: {directory: out/pedro, plots: false}
+output: {directory: out/pedro, plots: false, sample_period: 0.001}
 )";
 
 /// The message of the InvalidArgument that parsing `text` throws ("" if none).
@@ -90,6 +90,7 @@ TEST(ProblemFile, ParsesEverySection) {
   EXPECT_EQ(f.checks.hamiltonian, 1e-6);  // default
   EXPECT_EQ(f.output_directory, "out/pedro");
   EXPECT_FALSE(f.plots);
+  EXPECT_EQ(f.sample_period, 0.001);
   EXPECT_EQ(f.location("target.q").to_string(), "p.yaml:8:13");
   EXPECT_EQ(f.location("target.q[1]").to_string(), "p.yaml:8:13");  // the nearest parent
 }
@@ -104,6 +105,7 @@ TEST(ProblemFile, DefaultsOfAMinimalFile) {
   EXPECT_EQ(f.solver.max_nodes, defaults.max_nodes);
   EXPECT_TRUE(f.plots);
   EXPECT_TRUE(f.output_directory.empty());
+  EXPECT_EQ(f.sample_period, 0.0);  // no samples.csv
 }
 
 TEST(ProblemFile, DhTableAnglesAndBodies) {
@@ -164,6 +166,11 @@ TEST(ProblemFile, WrongTypesAndSizes) {
   expect_error(di_with(4, "start: [0, 0]"), 4, "start", "a mapping");
   expect_error(di_with(7, "solver: {max_nodes: 55.5}"), 7, "solver.max_nodes", "an integer");
   expect_error(di_with(7, "output: {plots: maybe}"), 7, "output.plots", "true or false");
+  for (const char* period : {"0", "-1e-3", ".nan", ".inf"})
+    expect_error(di_with(7, std::string("output: {sample_period: ") + period + "}"), 7,
+                 "output.sample_period", "a finite number > 0 [s]");
+  expect_error(di_with(7, "output: {sample_period: 1 ms}"), 7, "output.sample_period",
+               "a number, got 1 ms");
   expect_error(di_with(3, "bounds: {lower: [-1, -1, -1], upper: [1, 1]}"), 3, "bounds.upper",
                "3 values");
   expect_error(di_with(2, "  linear: {A: [[0, 1]], B: [[0], [1]]}"), 2, "model.linear.A", "square");

@@ -497,6 +497,49 @@ TEST(SolveProblem, DoubleIntegratorSolvesAndChecksItself) {
   EXPECT_EQ(j["problem"]["model"]["kind"], "double_integrator");
 }
 
+// output.sample_period: the solution every 10 ms in samples.csv, beside the nodes' trajectory;
+// a period that would take more than kMaxSamples rows gives a warning and no file, not a failure.
+TEST(SolveFiles, SamplesAtTheFilesPeriod) {
+  const fs::path dir = fs::temp_directory_path() / "mintime_test_solve_samples";
+  fs::remove_all(dir);
+  const io::ProblemFile file = io::parse_problem_string(
+      std::string(kDoubleIntegrator) + "output: {sample_period: 0.01}\n", "p.yaml");
+  BuiltProblem b = build_problem(file);
+  EXPECT_EQ(b.sample_period, 0.01);
+  const SolveOutcome o = solve_problem(b);
+  ASSERT_TRUE(o.success()) << o.message;
+  ASSERT_TRUE(o.samples);
+  const double T = o.solution.final_time;
+  EXPECT_EQ(o.samples->time.size(), indirect::sample_count(T, 0.01));
+  EXPECT_EQ(write_solve_results(dir, file, b, o).size(), 4u);
+  const io::CsvTable nodes = trajectory_table(b, o), samples = samples_table(b, *o.samples);
+  EXPECT_EQ(samples.columns, nodes.columns);
+  EXPECT_EQ(slurp(dir / "samples.csv"), samples.to_csv());
+  EXPECT_EQ(samples.rows.back()[0], T);
+  // x1 at each sample against the integral of x2 over the samples before it (trapezoidal, to
+  // the rule's h^2 error): the cubic's states are consistent with its rates.
+  double x1 = 0.0;
+  for (std::size_t k = 1; k < samples.rows.size(); ++k) {
+    const auto &a = samples.rows[k - 1], &c = samples.rows[k];
+    x1 += 0.5 * (c[0] - a[0]) * (a[2] + c[2]);
+    EXPECT_NEAR(c[1], x1, 2e-5) << "t = " << c[0];
+  }
+  const auto j = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_EQ(j["samples"]["count"], samples.rows.size());
+  EXPECT_EQ(j["samples"]["period"], 0.01);
+
+  b.sample_period = 1e-7;  // 2e7 samples over 2 s
+  const SolveOutcome many = solve_problem(b);
+  ASSERT_TRUE(many.success()) << many.message;
+  EXPECT_FALSE(many.samples);
+  ASSERT_FALSE(many.warnings.empty());
+  EXPECT_NE(many.warnings.back().find("no samples.csv"), std::string::npos);
+  EXPECT_EQ(write_solve_results(dir, file, b, many).size(), 3u);
+  EXPECT_FALSE(fs::exists(dir / "samples.csv"));  // the earlier run's is gone too
+  EXPECT_TRUE(nlohmann::json::parse(slurp(dir / "summary.json"))["samples"].is_null());
+  fs::remove_all(dir);
+}
+
 // Free final velocity: full thrust all the way, T -> sqrt(2) s; the summary says which are free.
 TEST(SolveProblem, FreeTargetComponent) {
   std::string text = kDoubleIntegrator;

@@ -136,6 +136,7 @@ struct ProblemFile {
 
   std::string output_directory;  ///< empty: results/<file stem>; relative to the working dir
   bool plots = true;
+  double sample_period = 0.0;  ///< > 0: also samples.csv at this period [s]; 0: none
 
   /// Where each field was written, by path ("start.q", "model.dh.links[1].mass", "bounds"...).
   std::map<std::string, SourceLocation> locations;

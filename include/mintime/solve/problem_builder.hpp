@@ -30,6 +30,8 @@ struct BuiltProblem {
   /// > 0: cost type energy, minimum energy in this time [s] (eps fixed at 1); 0: time_energy.
   double fixed_final_time = 0.0;
   io::ProblemChecks check_limits;
+  /// > 0: the solution is also sampled at this period (SolveOutcome::samples) [s].
+  double sample_period = 0.0;
   std::vector<Variable> states;
   std::vector<Variable> controls;
   std::vector<std::string> joint_names;  ///< arm models only

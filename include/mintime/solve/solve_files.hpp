@@ -19,6 +19,8 @@ std::string summary_json(const io::ProblemFile& file, const BuiltProblem& built,
 /// t, states, costates (lam_<state>), controls and switching functions (sigma_<control>) at the
 /// mesh nodes, SI units.
 io::CsvTable trajectory_table(const BuiltProblem& built, const SolveOutcome& outcome);
+/// The same columns at the sampled instants (samples.csv).
+io::CsvTable samples_table(const BuiltProblem& built, const indirect::SolutionSamples& samples);
 /// eps, accepted (0/1), final_time, nodes, max_rms_residual, fixed_time (0/1: a fixed-time BVP
 /// of the start or of a fold followed in T, whose T is given) per continuation attempt.
 io::CsvTable continuation_table(const SolveOutcome& outcome);
@@ -35,10 +37,10 @@ void check_outputs(const std::filesystem::path& directory, const std::filesystem
 
 /// Writes a run's results to `directory` (created if missing), each file atomically. Files of an
 /// earlier run with the names of result_file_names() are removed first, so the directory never
-/// mixes runs. A success writes trajectory.csv and continuation.csv (not for a trivial problem)
-/// and then summary.json; a failure writes only summary.json, whose "success" is false and
-/// "status" names the reason. Returns the paths written. Throws IoError when a file cannot be
-/// written or a stale one removed.
+/// mixes runs. A success writes trajectory.csv, continuation.csv and, with samples, samples.csv
+/// (not for a trivial problem) and then summary.json; a failure writes only summary.json, whose
+/// "success" is false and "status" names the reason. Returns the paths written. Throws IoError when
+/// a file cannot be written or a stale one removed.
 std::vector<std::filesystem::path> write_solve_results(const std::filesystem::path& directory,
                                                        const io::ProblemFile& file,
                                                        const BuiltProblem& built,

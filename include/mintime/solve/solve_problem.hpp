@@ -1,10 +1,12 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "mintime/core/status.hpp"
 #include "mintime/indirect/solution_checks.hpp"
+#include "mintime/indirect/solution_samples.hpp"
 #include "mintime/indirect/time_energy_solver.hpp"
 #include "mintime/solve/problem_builder.hpp"
 
@@ -24,10 +26,17 @@ struct SolveOutcome {
   /// About the solution, not failures: e.g. a motion that leaves the joints' position or velocity
   /// limits, which are not constraints of the problem.
   std::vector<std::string> warnings;
+  /// The solution at BuiltProblem::sample_period, when one is set and the run succeeded (and
+  /// the samples are not more than kMaxSamples: otherwise a warning says why there are none).
+  std::optional<indirect::SolutionSamples> samples;
 
   /// Converged and checked within the limits (or trivial).
   bool success() const { return status == Status::success && (trivial || checks_passed); }
 };
+
+/// Most samples a run writes (samples.csv, about 100 bytes a value): 10^6 rows at a millisecond
+/// is a motion of 1000 s.
+inline constexpr std::size_t kMaxSamples = 1'000'000;
 
 /// Runs the continuation (reporting through built.options.progress) and, when it converged, the
 /// independent checks of indirect::check_solution against built.check_limits.
