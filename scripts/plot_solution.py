@@ -4,7 +4,8 @@
 Usage: python3 scripts/plot_solution.py <dir>
 
 Reads <dir>/summary.json (names, units, bounds), <dir>/trajectory.csv (t, states, lam_<state>,
-controls, sigma_<control>) and <dir>/continuation.csv, and writes states.png, controls.png,
+controls, sigma_<control>; samples.csv instead when it was written and has more rows) and
+<dir>/continuation.csv, and writes states.png, controls.png,
 costates.png, switching.png and continuation.png to <dir>. Revolute-joint angles are drawn in
 degrees (the CSV stays in SI units). Exit codes: 0 success, 1 missing or failed results, 2 usage.
 """
@@ -69,6 +70,12 @@ def main(directory):
         print(f"{summary_path}: the run did not succeed; nothing to draw", file=sys.stderr)
         return 1
     traj = load_csv(os.path.join(directory, "trajectory.csv"))
+    if summary.get("samples"):
+        # The samples follow the C1 solution and the control law between the nodes: drawn
+        # instead of the nodes when they are the finer of the two.
+        samples = load_csv(os.path.join(directory, summary["samples"]["file"]))
+        if samples.size > traj.size:
+            traj = samples
     problem = summary["problem"]
     states, controls = problem["states"], problem["controls"]
     t = traj["t"]
