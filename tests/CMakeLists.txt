@@ -128,6 +128,8 @@ if(MINTIME_BUILD_APPS)
                "solve_missing_file|2|solve /nonexistent/problem.yaml"
                "solve_nan_sample_period|2|solve ${PROJECT_SOURCE_DIR}/examples/problems/double_integrator.yaml --check --sample-period nan"
                "solve_zero_sample_period|2|solve ${PROJECT_SOURCE_DIR}/examples/problems/double_integrator.yaml --check --sample-period 0"
+               "solve_hex_sample_period|2|solve ${PROJECT_SOURCE_DIR}/examples/problems/double_integrator.yaml --check --sample-period 0x10"
+               "solve_underflow_sample_period|2|solve ${PROJECT_SOURCE_DIR}/examples/problems/double_integrator.yaml --check --sample-period 1e-310"
                "solve_unwritable_out|4|solve ${PROJECT_SOURCE_DIR}/examples/problems/double_integrator.yaml -q --no-plots --out /proc/mintime_no_such_dir")
     string(REPLACE "|" ";" parts "${case}")
     list(GET parts 0 name)

@@ -4,6 +4,7 @@
 // (an empty path, NaN) or reject with an unreadable range.
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -19,13 +20,17 @@ inline CLI::Validator non_empty_path() {
       "PATH");
 }
 
-/// A duration in seconds: a finite number > 0, written whole (no trailing text).
+/// A duration in seconds: a decimal number > 0 (as a problem file takes it: no hexadecimal, no
+/// spaces), written whole, within the range of doubles (no overflow or underflow).
 inline CLI::Validator positive_seconds() {
   return CLI::Validator(
       [](std::string& value) {
+        const bool decimal =
+            !value.empty() && value.find_first_not_of("0123456789.eE+-") == std::string::npos;
         char* end = nullptr;
-        const double v = std::strtod(value.c_str(), &end);
-        const bool whole = !value.empty() && end == value.c_str() + value.size();
+        errno = 0;
+        const double v = decimal ? std::strtod(value.c_str(), &end) : 0.0;
+        const bool whole = decimal && end == value.c_str() + value.size() && errno != ERANGE;
         return whole && std::isfinite(v) && v > 0.0
                    ? std::string()
                    : "expected a finite number of seconds > 0, got '" + value + "'";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "mintime/core/error.hpp"
@@ -20,10 +21,13 @@ std::size_t sample_count(double final_time, double period) {
   check::non_negative("final time [s]", final_time);
   check::positive("sample period [s]", period);
   const double steps = std::floor(final_time / period + kSameInstant);
-  if (!std::isfinite(steps) || steps > 1e18)
-    throw InvalidArgument("sample period [s]: too small for the final time");
+  // Past any count a caller could take (and past what size_t holds exactly): saturated.
+  if (!(steps < 1e18)) return std::numeric_limits<std::size_t>::max();
   const auto count = static_cast<std::size_t>(steps) + 1;
-  return final_time - steps * period > kSameInstant * period ? count + 1 : count;
+  // A period longer than T takes T itself after t = 0, however much longer.
+  const bool end_is_a_sample =
+      steps == 0.0 ? final_time == 0.0 : final_time - steps * period <= kSameInstant * period;
+  return end_is_a_sample ? count : count + 1;
 }
 
 SolutionSamples sample_solution(ocp::DifferentiableDynamics& dynamics,

@@ -117,8 +117,10 @@ void sample(const BuiltProblem& built, SolveOutcome& out) {
   const std::size_t count = indirect::sample_count(T, built.sample_period);
   if (count > kMaxSamples) {
     std::ostringstream w;
-    w << "no samples.csv: the sample period " << built.sample_period << " s would take " << count
-      << " samples over T = " << T << " s, more than " << kMaxSamples;
+    // T / period, not the count, which saturates for the tiniest periods.
+    w << "no samples.csv: the sample period " << built.sample_period << " s would take "
+      << T / built.sample_period + 1.0 << " samples over T = " << T << " s, more than "
+      << kMaxSamples;
     out.warnings.push_back(w.str());
     return;
   }

@@ -16,12 +16,16 @@ TEST(SolutionSamples, CountCoversZeroToTheFinalTime) {
   EXPECT_EQ(sample_count(0.9, 0.3), 4u);   // 0.9 / 0.3 rounds below 3: still 0.9 itself
   EXPECT_EQ(sample_count(0.0, 0.1), 1u);
   EXPECT_EQ(sample_count(0.05, 0.1), 2u);  // 0 and T
+  EXPECT_EQ(sample_count(2.0, 1e10), 2u);  // however long the period
+  EXPECT_EQ(sample_count(2.0, 1e300), 2u);
+  // More than anyone can take: saturated, for the caller's limit to refuse.
+  EXPECT_EQ(sample_count(1.0, 1e-300), std::numeric_limits<std::size_t>::max());
+  EXPECT_EQ(sample_count(1.0, 4.9e-324), std::numeric_limits<std::size_t>::max());
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   for (const double period : {0.0, -0.1, nan, inf})
     EXPECT_THROW(sample_count(1.0, period), InvalidArgument) << period;
   EXPECT_THROW(sample_count(nan, 0.1), InvalidArgument);
-  EXPECT_THROW(sample_count(1.0, 1e-300), InvalidArgument);
 }
 
 // x1' = x2, x2' = u, |u| <= 1 from rest at 0 to rest at 1: near eps = 0 the optimum is
@@ -94,6 +98,11 @@ TEST(SolutionSamples, RefusesWhatItCannotSample) {
   ASSERT_EQ(s.status, Status::success) << s.message;
   EXPECT_THROW(sample_solution(dynamics, problem, s, -1.0), InvalidArgument);
   EXPECT_THROW(sample_solution(dynamics, problem, s, 1e-6, 1000), InvalidArgument);
+  EXPECT_THROW(sample_solution(dynamics, problem, s, 1e-300), InvalidArgument);
+  const SolutionSamples two = sample_solution(dynamics, problem, s, 1e10);
+  ASSERT_EQ(two.time.size(), 2u);
+  EXPECT_EQ(two.time[0], 0.0);
+  EXPECT_EQ(two.time[1], s.final_time);
   EXPECT_NO_THROW(sample_solution(dynamics, problem, s, 0.01, 1000));
 }
 

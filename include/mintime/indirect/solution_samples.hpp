@@ -21,8 +21,9 @@ struct SolutionSamples {
 };
 
 /// How many samples sample_solution takes over [0, T] at `period`: floor(T / period) + 1, one
-/// more when T is not a multiple of the period (to 1e-9 of a period). Throws InvalidArgument
-/// unless T >= 0 and the period are finite and the period positive.
+/// more when T is not a multiple of the period (to 1e-9 of a period: the last two instants may
+/// be closer than a period, never closer than that), the largest size_t when the count passes
+/// 10^18. Throws InvalidArgument unless T >= 0 and the period are finite and the period positive.
 std::size_t sample_count(double final_time, double period);
 
 /// The solution at t_k = k period over [0, T] and at T. Throws InvalidArgument for a period that
