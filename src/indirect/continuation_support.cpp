@@ -2,11 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "mintime/core/error.hpp"
 #include "pmp_point.hpp"
 
 namespace mintime::indirect::detail {
+
+std::string weights_text(const Eigen::VectorXd& w) {
+  std::ostringstream text;
+  text.precision(3);
+  text << '[';
+  for (Eigen::Index j = 0; j < w.size(); ++j) text << (j ? ", " : "") << w[j];
+  text << ']';
+  return text.str();
+}
 
 void validate_step_options(const ContinuationOptions& options) {
   if (options.max_steps < 1) throw InvalidArgument("ContinuationOptions.max_steps: expected >= 1");

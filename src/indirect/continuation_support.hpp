@@ -4,6 +4,7 @@
 // acceptance of a free-time step, its log entry, the solution read off a BVP, and the scaling of a
 // fixed-time solution into an exact free-time one (docs/derivations/pmp_time_energy.md).
 
+#include <string>
 #include <vector>
 
 #include "mintime/bvp/collocation_solver.hpp"
@@ -12,6 +13,9 @@
 #include "mintime/ocp/time_energy_problem.hpp"
 
 namespace mintime::indirect::detail {
+
+/// "[w1, w2, ...]" to three significant digits, for messages.
+std::string weights_text(const Eigen::VectorXd& w);
 
 /// The options a fixed-time start and its steps use (solve_minimum_energy's too).
 void validate_step_options(const ContinuationOptions& options);

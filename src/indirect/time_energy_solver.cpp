@@ -25,6 +25,7 @@ using detail::step_of;
 using detail::trivial_transfer;
 using detail::validate_continuation;
 using detail::validate_step_options;
+using detail::weights_text;
 
 namespace {
 
@@ -319,15 +320,6 @@ IndirectSolution solve_with_given_weights(ocp::DifferentiableDynamics& dynamics,
   IndirectSolution out;
   if (trivial_transfer(problem, out)) return out;
   return search_starts_and_continue(dynamics, problem, options, warm, std::move(earlier));
-}
-
-std::string weights_text(const Eigen::VectorXd& w) {
-  std::ostringstream text;
-  text.precision(3);
-  text << '[';
-  for (Eigen::Index j = 0; j < w.size(); ++j) text << (j ? ", " : "") << w[j];
-  text << ']';
-  return text.str();
 }
 
 /// The log of `earlier` followed by the steps `later` added after `from_size` entries of its own.

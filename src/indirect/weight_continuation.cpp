@@ -6,6 +6,7 @@
 #include <sstream>
 #include <utility>
 
+#include "continuation_support.hpp"
 #include "homotopy_steps.hpp"
 #include "mintime/core/error.hpp"
 
@@ -70,9 +71,12 @@ IndirectSolution continue_in_weights(ocp::DifferentiableDynamics& dynamics,
             << " s on " << out.bvp.mesh.size() << " nodes";
   } else {
     out.status = Status::not_converged;
+    // The weights of the last solution, which a user may take instead of the problem's.
+    const Eigen::VectorXd reached = ((1.0 - s) * log_from + s * log_to).exp().matrix();
     message << "the continuation in the weights stalled at s = " << s
             << " of 1 (T = " << out.final_time << " s at eps = " << out.eps
-            << ", for weights between the start's and the problem's)";
+            << " for W = " << detail::weights_text(reached)
+            << ", between the start's and the problem's)";
     if (!out.log.empty()) message << ": " << out.log.back().message;
   }
   out.message = message.str();
