@@ -113,6 +113,13 @@ TEST(ContinueInWeights, ReachesTheClosedFormOfTheTargetWeights) {
   const IndirectSolution short_of = continue_in_weights(dynamics, target, start, from, options);
   EXPECT_EQ(short_of.status, Status::not_converged);
   EXPECT_NE(short_of.message.find("stalled at s = 0.25"), std::string::npos) << short_of.message;
+  // It names the weights of its last solution, W(1/4) = (8^(1/4), 0.05^(1/4)), and that
+  // solution is the closed form's for them.
+  EXPECT_NE(short_of.message.find("for W = [1.68, 0.473]"), std::string::npos) << short_of.message;
+  EXPECT_NEAR(
+      short_of.final_time,
+      closed_form_time(0.1, b, d, Eigen::Vector2d(std::pow(8.0, 0.25), std::pow(0.05, 0.25))),
+      1e-6);
   testing::expect_checks_pass(dynamics, target, s);
 }
 
