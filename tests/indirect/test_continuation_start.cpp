@@ -12,6 +12,7 @@
 #include "support/double_integrator_dynamics.hpp"
 #include "support/puma_problem.hpp"
 #include "support/solution_expectations.hpp"
+#include "support/unit_move.hpp"
 
 namespace mintime::indirect {
 namespace {
@@ -24,14 +25,7 @@ testing::DoubleIntegratorDynamics under_gravity() {
   return testing::DoubleIntegratorDynamics(g);
 }
 
-/// Rest to rest over a unit distance under |u| <= 1.
-ocp::TimeEnergyProblem unit_move() {
-  return {Eigen::Vector2d(0, 0),
-          Eigen::Vector2d(1, 0),
-          Eigen::VectorXd::Constant(1, -1.0),
-          Eigen::VectorXd::Constant(1, 1.0),
-          {}};
-}
+using testing::unit_move;  // rest to rest over a unit distance under |u| <= 1
 
 /// Bang-bang minimum time of the unit move: accelerate at 1 - g, brake at 1 + g.
 double minimum_time() {

@@ -6,9 +6,13 @@
 #include "mintime/core/error.hpp"
 #include "mintime/indirect/solution_samples.hpp"
 #include "support/double_integrator_dynamics.hpp"
+#include "support/unit_move.hpp"
 
 namespace mintime::indirect {
 namespace {
+
+using testing::from_eps_one;
+using testing::unit_move;
 
 TEST(SolutionSamples, CountCoversZeroToTheFinalTime) {
   EXPECT_EQ(sample_count(1.0, 0.25), 5u);  // 0, 0.25, ..., 1
@@ -28,22 +32,14 @@ TEST(SolutionSamples, CountCoversZeroToTheFinalTime) {
   EXPECT_THROW(sample_count(nan, 0.1), InvalidArgument);
 }
 
-// x1' = x2, x2' = u, |u| <= 1 from rest at 0 to rest at 1: near eps = 0 the optimum is
+// The unit move: near eps = 0 the optimum is
 // bang-bang, u = +1 then -1 switching at T/2 = 1 s, x1 = t^2 / 2 before the switch and
 // 1 - (T - t)^2 / 2 after it. The samples must show that motion at every instant, the switch
 // included, where the mesh's nodes cluster but the samples do not.
 TEST(SolutionSamples, BangBangDoubleIntegratorAtEverySample) {
   testing::DoubleIntegratorDynamics dynamics;
-  const ocp::TimeEnergyProblem problem{Eigen::Vector2d(0, 0),
-                                       Eigen::Vector2d(1, 0),
-                                       Eigen::VectorXd::Constant(1, -1.0),
-                                       Eigen::VectorXd::Constant(1, 1.0),
-                                       {}};
-  ContinuationOptions options;
-  options.eps_start = 1.0;
-  options.eps_end = 1e-5;
-  options.final_time_guess = 3.0;
-  const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+  const ocp::TimeEnergyProblem problem = unit_move();
+  const IndirectSolution s = solve_time_energy(dynamics, problem, from_eps_one(1e-5));
   ASSERT_EQ(s.status, Status::success) << s.message;
   const double T = s.final_time, period = 0.001;
   const SolutionSamples samples = sample_solution(dynamics, problem, s, period);
@@ -84,17 +80,9 @@ TEST(SolutionSamples, BangBangDoubleIntegratorAtEverySample) {
 
 TEST(SolutionSamples, RefusesWhatItCannotSample) {
   testing::DoubleIntegratorDynamics dynamics;
-  const ocp::TimeEnergyProblem problem{Eigen::Vector2d(0, 0),
-                                       Eigen::Vector2d(1, 0),
-                                       Eigen::VectorXd::Constant(1, -1.0),
-                                       Eigen::VectorXd::Constant(1, 1.0),
-                                       {}};
+  const ocp::TimeEnergyProblem problem = unit_move();
   EXPECT_THROW(sample_solution(dynamics, problem, IndirectSolution{}, 0.1), InvalidArgument);
-  ContinuationOptions options;
-  options.eps_start = 1.0;
-  options.eps_end = 0.5;
-  options.final_time_guess = 3.0;
-  const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+  const IndirectSolution s = solve_time_energy(dynamics, problem, from_eps_one(0.5));
   ASSERT_EQ(s.status, Status::success) << s.message;
   EXPECT_THROW(sample_solution(dynamics, problem, s, -1.0), InvalidArgument);
   EXPECT_THROW(sample_solution(dynamics, problem, s, 1e-6, 1000), InvalidArgument);

@@ -10,19 +10,15 @@
 #include "mintime/indirect/time_energy_solver.hpp"
 #include "support/double_integrator_dynamics.hpp"
 #include "support/solution_expectations.hpp"
+#include "support/unit_move.hpp"
 
 namespace mintime::indirect {
 namespace {
 
 using DoubleIntegrator = testing::DoubleIntegratorDynamics;
 
-ocp::TimeEnergyProblem unit_move() {
-  return {Eigen::Vector2d(0, 0),
-          Eigen::Vector2d(1, 0),
-          Eigen::VectorXd::Constant(1, -1.0),
-          Eigen::VectorXd::Constant(1, 1.0),
-          {}};
-}
+using testing::from_eps_one;
+using testing::unit_move;
 
 /// The unit move with bounds that never become active.
 ocp::TimeEnergyProblem unbounded_unit_move() {
@@ -30,15 +26,6 @@ ocp::TimeEnergyProblem unbounded_unit_move() {
   problem.control_lower[0] = -100.0;
   problem.control_upper[0] = 100.0;
   return problem;
-}
-
-/// The continuation from eps = 1 with T = 3 s as the first guess.
-ContinuationOptions from_eps_one(double eps_end) {
-  ContinuationOptions options;
-  options.eps_start = 1.0;
-  options.eps_end = eps_end;
-  options.final_time_guess = 3.0;
-  return options;
 }
 
 // As eps -> 0 the time-energy optimum tends to the bang-bang minimum time 2 sqrt(d / a) = 2 s,
