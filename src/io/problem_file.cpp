@@ -100,10 +100,22 @@ std::string suggestion(const std::string& word, const std::vector<std::string>& 
 /// The prefix of YAML's own tags (!!int is "tag:yaml.org,2002:int").
 const std::string kYamlTag = "tag:yaml.org,2002:";
 
-/// Where a mark is in `source` (the file alone when the mark is unknown).
-SourceLocation location_of(const std::string& source, const YAML::Mark& m) {
-  return m.is_null() ? SourceLocation{source, 0, 0}
-                     : SourceLocation{source, m.line + 1, m.column + 1};
+/// Where a mark is in `source` (the file alone when the mark is unknown). Given the UTF-8 `text`
+/// the mark came from, the column counts characters, as editors do, not yaml-cpp's bytes.
+SourceLocation location_of(const std::string& source, const YAML::Mark& m,
+                           const std::string* text = nullptr) {
+  if (m.is_null()) return {source, 0, 0};
+  int column = m.column;
+  // yaml-cpp's positions start after a UTF-8 byte-order mark.
+  const std::size_t start = text && text->rfind("\xef\xbb\xbf", 0) == 0 ? 3 : 0;
+  if (text && m.column >= 0 && m.pos >= m.column &&
+      start + static_cast<std::size_t>(m.pos) <= text->size()) {
+    column = 0;  // the bytes that start a character, from the line's start to the mark
+    const char* const line = text->data() + start + (m.pos - m.column);
+    for (int b = 0; b < m.column; ++b)
+      if ((static_cast<unsigned char>(line[b]) & 0xC0) != 0x80) ++column;
+  }
+  return {source, m.line + 1, column + 1};
 }
 
 /// How a node reads in a message: its text for scalars (quoted when it was a quoted string).
@@ -139,9 +151,10 @@ struct Entry {
 
 class Parser {
  public:
-  explicit Parser(ProblemFile& out) : out_(out) {}
+  /// `text`: the UTF-8 text parsed, for columns in characters (null: yaml-cpp's own columns).
+  Parser(ProblemFile& out, const std::string* text) : out_(out), text_(text) {}
 
-  SourceLocation at(const YAML::Mark& m) const { return location_of(out_.source, m); }
+  SourceLocation at(const YAML::Mark& m) const { return location_of(out_.source, m, text_); }
   [[noreturn]] void fail(const Entry& e, const std::string& expected,
                          const std::string& got) const {
     throw InvalidArgument(at(e.mark).to_string() + ": " + e.path + ": expected " + expected +
@@ -155,6 +168,7 @@ class Parser {
 
  private:
   ProblemFile& out_;
+  const std::string* text_;
 };
 
 /// A mapping whose keys are checked: each must be allowed and appear once.
@@ -731,11 +745,11 @@ void output_section(Parser& p, const Entry& e) {
 }
 
 ProblemFile parse(const Node& root, const std::string& source,
-                  const std::filesystem::path& directory) {
+                  const std::filesystem::path& directory, const std::string* utf8_text) {
   ProblemFile f;
   f.source = source;
   f.directory = directory;
-  Parser p(f);
+  Parser p(f, utf8_text);
   const Entry top{root, root.IsNull() ? YAML::Mark() : root.Mark(), ""};
   if (!root.IsMap()) {
     throw InvalidArgument(p.at(top.mark).to_string() +
@@ -812,13 +826,17 @@ void check_decoded_text(const Node& node, const std::string& source) {
   }
 }
 
+/// A UTF-16 or UTF-32 text (by its byte-order mark), which yaml-cpp converts itself.
+bool is_wide(const std::string& text) {
+  return text.size() >= 2 &&
+         ((text[0] == '\xff' && text[1] == '\xfe') || (text[0] == '\xfe' && text[1] == '\xff') ||
+          (text.size() >= 4 && text.compare(0, 4, std::string("\0\0\xfe\xff", 4)) == 0));
+}
+
 Node load(const std::string& text, const std::string& source) {
-  // YAML text is Unicode; a UTF-16 or UTF-32 file (with its byte-order mark) yaml-cpp converts
-  // itself, anything else must be UTF-8 (the summary, JSON, carries the names on).
-  const bool wide =
-      text.size() >= 2 &&
-      ((text[0] == '\xff' && text[1] == '\xfe') || (text[0] == '\xfe' && text[1] == '\xff') ||
-       (text.size() >= 4 && text.compare(0, 4, std::string("\0\0\xfe\xff", 4)) == 0));
+  // YAML text is Unicode; a UTF-16 or UTF-32 file yaml-cpp converts itself, anything else must
+  // be UTF-8 (the summary, JSON, carries the names on).
+  const bool wide = is_wide(text);
   if (!wide) {
     const std::size_t bad = invalid_utf8(text);
     if (bad != std::string::npos) {
@@ -832,14 +850,15 @@ Node load(const std::string& text, const std::string& source) {
   try {
     documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
-    throw InvalidArgument(location_of(source, e.mark).to_string() +
+    throw InvalidArgument(location_of(source, e.mark, wide ? nullptr : &text).to_string() +
                           ": (YAML): expected valid YAML, got " + e.msg);
   }
   // A second document would be ignored, its keys unchecked: one document per problem.
   for (std::size_t k = 1; k < documents.size(); ++k)
     if (!documents[k].IsNull())
-      throw InvalidArgument(location_of(source, documents[k].Mark()).to_string() +
-                            ": (YAML): expected one document, got a second one (after ---)");
+      throw InvalidArgument(
+          location_of(source, documents[k].Mark(), wide ? nullptr : &text).to_string() +
+          ": (YAML): expected one document, got a second one (after ---)");
   if (wide && !documents.empty()) check_decoded_text(documents.front(), source);
   return documents.empty() ? Node() : documents.front();
 }
@@ -848,7 +867,7 @@ Node load(const std::string& text, const std::string& source) {
 
 ProblemFile parse_problem_string(const std::string& text, const std::string& source,
                                  const std::filesystem::path& directory) {
-  return parse(load(text, source), source, directory);
+  return parse(load(text, source), source, directory, is_wide(text) ? nullptr : &text);
 }
 
 ProblemFile parse_problem_file(const std::filesystem::path& path) {

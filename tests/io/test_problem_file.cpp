@@ -345,6 +345,24 @@ TEST(ProblemFile, NonUtf8TextAndASecondDocument) {
             std::string::npos);
 }
 
+// Columns count characters, as an editor shows them, not the bytes of UTF-8 (a leading
+// byte-order mark is no column either); the locations kept for later errors count the same.
+TEST(ProblemFile, ColumnsCountCharacters) {
+  const std::string two_byte = "{name: \"\xc3\xa9\xc3\xa9\xc3\xa9\", bogus: 1}\n";  // "ééé"
+  EXPECT_NE(error_of(two_byte).find("p.yaml:1:15: bogus"), std::string::npos) << error_of(two_byte);
+  const std::string bom = "\xef\xbb\xbf" + two_byte;
+  EXPECT_NE(error_of(bom).find("p.yaml:1:15: bogus"), std::string::npos) << error_of(bom);
+  const std::string four_byte = "{name: \"\xf0\x9f\xa4\x96\", bogus: 1}\n";  // a robot emoji
+  EXPECT_NE(error_of(four_byte).find("p.yaml:1:13: bogus"), std::string::npos)
+      << error_of(four_byte);
+  // A whole file on one line: target.q's position after the name's three two-byte characters.
+  const ProblemFile f = parse_problem_string(
+      "{name: \"\xc3\xa9\xc3\xa9\xc3\xa9\", model: {double_integrator: {}}, bounds: {lower: -1, "
+      "upper: 1}, start: {x: [0, 0]}, target: {x: [1, 0]}}\n",
+      "p.yaml");
+  EXPECT_EQ(f.location("target.x").to_string(), "p.yaml:1:110");
+}
+
 TEST(ProblemFile, MissingFileIsAnIoError) {
   EXPECT_THROW(parse_problem_file("/nonexistent/problem.yaml"), IoError);
 }
