@@ -163,7 +163,7 @@ class Parser {
   [[noreturn]] void fail(const Entry& e, const std::string& expected) const {
     fail(e, expected, describe(e.node));
   }
-  void record(const Entry& e) { out_.locations[e.path] = at(e.mark); }
+  void record(const Entry& e) const { out_.locations[e.path] = at(e.mark); }
   ProblemFile& out() { return out_; }
 
  private:
@@ -553,6 +553,7 @@ Eigen::VectorXd state_values(const Parser& p, const Entry& e) {
   Eigen::VectorXd v(static_cast<Eigen::Index>(e.node.size()));
   for (std::size_t k = 0; k < e.node.size(); ++k) {
     const Entry entry = item(e, k);
+    p.record(entry);  // for the builder's checks of one joint against its limits
     const bool free = untyped_scalar(entry.node, ScalarKind::word) && entry.node.Scalar() == "free";
     double value = std::numeric_limits<double>::quiet_NaN();
     if (!free) {

@@ -163,19 +163,19 @@ Eigen::VectorXd arm_state(const io::ProblemFile& f, const io::ProblemBoundary& b
   const auto& lim = arm.chain.limits;
   for (int j = 0; j < n; ++j)
     if (!std::isnan(q[j]) && !(q[j] >= lim.position_lower[j] && q[j] <= lim.position_upper[j]))
-      f.fail(section + ".q", "expected joint " + std::to_string(j + 1) + " within its limits [" +
-                                 number(lim.position_lower[j]) + ", " +
-                                 number(lim.position_upper[j]) + "] (SI units), got " +
-                                 number(q[j]));
+      f.fail(section + ".q[" + std::to_string(j) + "]",
+             "expected joint " + std::to_string(j + 1) + " within its limits [" +
+                 number(lim.position_lower[j]) + ", " + number(lim.position_upper[j]) +
+                 "] (SI units), got " + number(q[j]));
   Eigen::VectorXd dq = Eigen::VectorXd::Zero(n);
   if (b.dq.size()) {
     check_size(f, b.dq, section + ".dq", n, "one per joint");
     dq = to_si(f, arm.chain, b.dq);
     for (int j = 0; j < n; ++j)
       if (!std::isnan(dq[j]) && !(std::abs(dq[j]) <= lim.velocity[j]))
-        f.fail(section + ".dq", "expected joint " + std::to_string(j + 1) +
-                                    " within its speed limit " + number(lim.velocity[j]) +
-                                    " (SI units), got " + number(dq[j]));
+        f.fail(section + ".dq[" + std::to_string(j) + "]",
+               "expected joint " + std::to_string(j + 1) + " within its speed limit " +
+                   number(lim.velocity[j]) + " (SI units), got " + number(dq[j]));
   }
   const bool has_current = form == ArmStateForm::voltage_current;
   const bool has_acceleration = form == ArmStateForm::voltage_jerk;

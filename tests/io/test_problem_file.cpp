@@ -92,7 +92,8 @@ TEST(ProblemFile, ParsesEverySection) {
   EXPECT_FALSE(f.plots);
   EXPECT_EQ(f.sample_period, 0.001);
   EXPECT_EQ(f.location("target.q").to_string(), "p.yaml:8:13");
-  EXPECT_EQ(f.location("target.q[1]").to_string(), "p.yaml:8:13");  // the nearest parent
+  EXPECT_EQ(f.location("target.q[1]").to_string(), "p.yaml:8:18");  // each state value's own
+  EXPECT_EQ(f.location("cost.weights[1]").to_string(), "p.yaml:9:65");  // else the nearest parent
 }
 
 TEST(ProblemFile, DefaultsOfAMinimalFile) {

@@ -412,8 +412,9 @@ TEST(ProblemBuilder, JointLimitsAndUrdf) {
     build(with("200"), dir);  // the elbow is limited to [-3, 3] rad
     ADD_FAILURE() << "no error";
   } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find("p.yaml:4:"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("target.q: expected joint 2 within its limits"),
+    // At the joint's own value: line 4, column 18.
+    EXPECT_NE(std::string(e.what()).find("p.yaml:4:18: target.q[1]: expected joint 2 within its "
+                                         "limits"),
               std::string::npos)
         << e.what();
   }
@@ -424,7 +425,8 @@ TEST(ProblemBuilder, JointLimitsAndUrdf) {
     build(urdf.substr(0, urdf.find("target")) + "target: {q: [30, 60], dq: [0, 300]}\n", dir);
     ADD_FAILURE() << "no error";
   } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find("target.dq: expected joint 2 within its speed limit 5"),
+    EXPECT_NE(std::string(e.what()).find("p.yaml:4:31: target.dq[1]: expected joint 2 within its "
+                                         "speed limit 5"),
               std::string::npos)
         << e.what();
   }
