@@ -55,11 +55,13 @@ class Linearisation {
 namespace {
 
 /// P's rhs Jacobians df/dy and df/dp at (t, y, p) into J and Jp. Callbacks may write only the
-/// non-zeros: they get zeroed buffers.
+/// non-zeros: they get zeroed buffers, unless they write every entry.
 void rhs_jacobian_at(const BvpProblem& P, double t, ConstVectorRef y, ConstVectorRef p,
                      Eigen::Ref<Eigen::MatrixXd> J, Eigen::Ref<Eigen::MatrixXd> Jp) {
-  J.setZero();
-  Jp.setZero();
+  if (!P.rhs_jacobian_writes_all) {
+    J.setZero();
+    Jp.setZero();
+  }
   P.rhs_jacobian(t, y, p, J, Jp);
 }
 

@@ -45,6 +45,8 @@ bvp::BvpProblem pmp_boundary_value_problem(ocp::DifferentiableDynamics& dynamics
       Jp.col(0).tail(nx) = -point->adjoint;
     }
   };
+  // Every entry of J (all four blocks) and of Jp (f and -fx' lam) is written above.
+  P.rhs_jacobian_writes_all = true;
   // The unclamped minimiser minus each bound, and with a fuel term sigma -+ F at the edges of
   // its dead zone: u* has a kink where one of them changes sign.
   const bool fuel = problem.has_fuel();

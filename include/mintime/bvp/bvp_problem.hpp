@@ -28,6 +28,9 @@ struct BvpProblem {
   std::function<void(double t, ConstVectorRef y, ConstVectorRef p,
                      Eigen::Ref<Eigen::MatrixXd> df_dy, Eigen::Ref<Eigen::MatrixXd> df_dp)>
       rhs_jacobian;
+  /// rhs_jacobian writes every entry of df_dy and df_dp: the solver then hands it its buffers
+  /// as they are instead of zeroed (a dense PMP Jacobian at every node and midpoint).
+  bool rhs_jacobian_writes_all = false;
   /// bc(ya, yb, p) written into `residual` (state_dim + parameter_dim).
   std::function<void(ConstVectorRef ya, ConstVectorRef yb, ConstVectorRef p,
                      Eigen::Ref<Eigen::VectorXd> residual)>
