@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "mintime/indirect/pmp_boundary_value_problem.hpp"
@@ -52,8 +53,14 @@ void expect_jacobian_matches(ocp::DifferentiableDynamics& dynamics, const Eigen:
                                : (saturation == Saturation::none ? nu : (nu + 1) / 2));
   const bvp::BvpProblem P = pmp_boundary_value_problem(dynamics, problem, eps);
   const int n = 2 * nx;
-  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, n), Jp = Eigen::MatrixXd::Zero(n, 1);
+  // It writes every entry (the solver then skips zeroing them): buffers of NaN must come back
+  // all finite.
+  ASSERT_TRUE(P.rhs_jacobian_writes_all);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Eigen::MatrixXd J = Eigen::MatrixXd::Constant(n, n, nan),
+                  Jp = Eigen::MatrixXd::Constant(n, 1, nan);
   P.rhs_jacobian(0.0, y, p, J, Jp);
+  ASSERT_TRUE(J.allFinite() && Jp.allFinite());
   Eigen::VectorXd rhs(n), plus(n), minus(n);
   P.rhs(0.0, y, p, rhs);
   double worst = 0.0;  // the largest column error relative to the column's and the rhs's size
