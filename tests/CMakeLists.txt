@@ -25,7 +25,7 @@ mintime_test(test_bvp LABEL unit SOURCES ${bvp_tests} LIBS mintime::bvp)
 target_include_directories(test_bvp PRIVATE ${PROJECT_SOURCE_DIR}/src)
 mintime_test(test_indirect LABEL unit
              SOURCES indirect/test_time_energy_solver.cpp indirect/test_pmp_jacobian.cpp
-                     indirect/test_solution_samples.cpp
+                     indirect/test_solution_samples.cpp indirect/test_small_moves.cpp
              LIBS mintime::indirect mintime::models)
 # The continuations' secant guess is private to the solver: its test sees src/.
 target_include_directories(test_indirect PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -42,7 +42,7 @@ mintime_test(test_continuation_start_slow LABEL slow
 file(GLOB models_tests CONFIGURE_DEPENDS models/test_*.cpp)
 mintime_test(test_models LABEL unit SOURCES ${models_tests} LIBS mintime::models mintime::ode)
 file(GLOB ocp_tests CONFIGURE_DEPENDS ocp/test_*.cpp)
-mintime_test(test_ocp LABEL unit SOURCES ${ocp_tests} LIBS mintime::ocp mintime::ode)
+mintime_test(test_ocp LABEL unit SOURCES ${ocp_tests} LIBS mintime::ocp mintime::models mintime::ode)
 file(GLOB control_tests CONFIGURE_DEPENDS control/test_*.cpp)
 mintime_test(test_control LABEL unit SOURCES ${control_tests} LIBS mintime::control NLopt::nlopt)
 mintime_test(test_control_slow LABEL slow SOURCES control/slow/test_nmtf_robustness_full.cpp

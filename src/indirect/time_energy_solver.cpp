@@ -12,6 +12,7 @@
 #include "homotopy_steps.hpp"
 #include "mintime/core/error.hpp"
 #include "mintime/indirect/weight_continuation.hpp"
+#include "small_moves.hpp"
 
 namespace mintime::indirect {
 
@@ -417,11 +418,10 @@ IndirectSolution through_balanced_weights(ocp::DifferentiableDynamics& dynamics,
   return out;
 }
 
-}  // namespace
-
-IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
-                                   const ocp::TimeEnergyProblem& problem,
-                                   const ContinuationOptions& options) {
+/// solve_time_energy on the problem as it is given (no scaling).
+IndirectSolution solve_time_energy_as_posed(ocp::DifferentiableDynamics& dynamics,
+                                            const ocp::TimeEnergyProblem& problem,
+                                            const ContinuationOptions& options) {
   // The routes from the cheapest: starts from guessed paths with the problem's weights, then with
   // input-balanced ones, then starts from moving targets, with either.
   IndirectSolution out = solve_with_given_weights(dynamics, problem, options, false);
@@ -467,9 +467,10 @@ IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
   return out;
 }
 
-IndirectSolution solve_minimum_energy(ocp::DifferentiableDynamics& dynamics,
-                                      const ocp::TimeEnergyProblem& problem, double final_time,
-                                      const ContinuationOptions& options) {
+/// solve_minimum_energy on the problem as it is given (no scaling).
+IndirectSolution minimum_energy_as_posed(ocp::DifferentiableDynamics& dynamics,
+                                         const ocp::TimeEnergyProblem& problem, double final_time,
+                                         const ContinuationOptions& options) {
   problem.validate(dynamics.state_dim(), dynamics.control_dim());
   check::positive("solve_minimum_energy final_time [s]", final_time);
   if (problem.has_fuel())
@@ -511,6 +512,25 @@ IndirectSolution solve_minimum_energy(ocp::DifferentiableDynamics& dynamics,
           : "the minimum-energy BVP (T = " + T.str() + " s) failed: " + out.bvp.message + moving;
   fill_from_bvp(dynamics, problem, out);
   return out;
+}
+
+}  // namespace
+
+IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,
+                                   const ocp::TimeEnergyProblem& problem,
+                                   const ContinuationOptions& options) {
+  return detail::with_small_moves_scaled(dynamics, problem, options, solve_time_energy_as_posed);
+}
+
+IndirectSolution solve_minimum_energy(ocp::DifferentiableDynamics& dynamics,
+                                      const ocp::TimeEnergyProblem& problem, double final_time,
+                                      const ContinuationOptions& options) {
+  return detail::with_small_moves_scaled(
+      dynamics, problem, options,
+      [final_time](ocp::DifferentiableDynamics& d, const ocp::TimeEnergyProblem& p,
+                   const ContinuationOptions& o) {
+        return minimum_energy_as_posed(d, p, final_time, o);
+      });
 }
 
 }  // namespace mintime::indirect
