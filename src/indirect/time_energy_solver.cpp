@@ -126,6 +126,16 @@ class FinalTimeSearch {
   void failed(double T) { failures_.push_back(T); }
   /// Every T handed out, the guess first.
   const std::vector<double>& tried() const { return tried_; }
+  /// After the walk, further out: x64, /64, x256, /256, x1024, /1024 of the guess (inside the
+  /// bounds, not tried yet); 0 when those are used up.
+  double far() {
+    while (far_ < 6) {
+      const double factor = std::ldexp(1.0, 6 + 2 * (far_ / 2));
+      const double T = far_++ % 2 == 0 ? guess_ * factor : guess_ / factor;
+      if (fresh(T)) return take(T);
+    }
+    return 0.0;
+  }
 
   double next() {
     double above = kInf, below = 0.0;  // the nearest failures between the bounds
@@ -180,7 +190,7 @@ class FinalTimeSearch {
 
   double guess_, low_ = 0.0, high_ = kInf;
   std::vector<double> failures_, tried_;
-  int walk_ = 0;
+  int walk_ = 0, far_ = 0;
   bool low_turn_ = true;  // whose bisection comes next, with failures between the bounds
 };
 
@@ -208,8 +218,14 @@ IndirectSolution search_starts_and_continue(ocp::DifferentiableDynamics& dynamic
   std::vector<double> straight_line;     // T whose start came from the straight line
   detail::FixedTimeSolutions converged;  // warm: the fixed-time solutions found, guesses at other T
   bool falling = false;                  // start scaled above eps_end
-  for (int attempt = 0; attempt <= options.final_time_search; ++attempt) {
-    const double T = attempt == 0 ? options.final_time_guess : search.next();
+  for (int attempt = 0;; ++attempt) {
+    // Past the search's budget with nothing converged at any T from the guessed paths: further
+    // out (a long move under weak bounds, or a short one, takes a T the walk did not reach). Not
+    // with warm starts, whose moving targets at such T cost far more than a guess.
+    const bool within_budget = attempt <= options.final_time_search;
+    if (!within_budget && (start || warm || options.final_time_search == 0)) break;
+    const double T =
+        attempt == 0 ? options.final_time_guess : within_budget ? search.next() : search.far();
     if (!(T > 0.0)) break;
     detail::FixedTimeGuess source{};
     const bvp::CollocationOptions collocation = collocation_at(options, false);

@@ -188,6 +188,24 @@ std::vector<double> searched_fixed_times(const IndirectSolution& s) {
   return T;
 }
 
+// A move of 1000 under |u| <= 1 takes 2 sqrt(1000) = 63.2 s, beyond the walk's 32 s from the 1 s
+// guess, where every T fails: the search goes further out (x64 reaches it) instead of giving up.
+TEST(ContinuationStart, ALongMoveBeyondTheWalkIsFoundFurtherOut) {
+  auto dynamics = testing::DoubleIntegratorDynamics();
+  auto problem = unit_move();
+  problem.final_state[0] = 1000.0;
+  ContinuationOptions options = options_from(1.0);
+  options.eps_end = 1e-4;
+  const IndirectSolution s = solve_time_energy(dynamics, problem, options);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  const double T = 2.0 * std::sqrt(1000.0);
+  EXPECT_GT(s.final_time, T);
+  EXPECT_LT(s.final_time - T, 1e-8 * T);
+  const std::vector<double> tried = searched_fixed_times(s);
+  ASSERT_EQ(tried.size(), 12u);  // the guess, the walk's 10, then x64
+  EXPECT_EQ(tried.back(), 64.0);
+}
+
 // (0, 0, 0) -> (-62, 5, 30) deg: the start at the 1 s guess is too long to scale, the walk's 0.5 s
 // too short (eps' = 3.3e-4), and the bisection point 0.71 s between them fails from both guesses.
 // The search goes on around that failure: between the too-short bound and it, then between it and

@@ -46,6 +46,8 @@ struct ContinuationOptions {
   /// with scaled_start, cannot be scaled into a free-time solution above eps_end: T walks
   /// outwards (x2, /2, x4, ...) and bisects between the converged starts that bound it, and
   /// between each of them and the nearest T that failed (docs/derivations/pmp_time_energy.md).
+  /// When none of them converged from the guessed paths, six more further out (x64, /64, x256,
+  /// /256, x1024, /1024); none with 0.
   int final_time_search = 10;
   /// Start the free-time continuation where the fixed-time start is already an exact free-time
   /// solution: eps and the costates scaled together until H = 0 (see solve_time_energy). False
