@@ -1,5 +1,7 @@
 #include "mintime/solve/problem_builder.hpp"
 
+#include <Eigen/LU>
+
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -377,6 +379,29 @@ void build_linear(const io::ProblemFile& f, BuiltProblem& out) {
   mark_free_components(out.problem);
   out.problem.control_lower = per_control(f, f.lower, "bounds.lower", nu);
   out.problem.control_upper = per_control(f, f.upper, "bounds.upper", nu);
+  if (B.isZero(0.0))
+    f.fail("model.linear.B",
+           "expected an input matrix with an entry that is not 0 (no input "
+           "acts on the states), got all zeros");
+  // Kalman's test: [B, AB, ..., A^(n-1) B] of full rank. Off the controllable subspace no target
+  // is reachable, and on it the costates along the uncontrollable directions are not unique: the
+  // Newton matrix of the indirect method is singular either way.
+  Eigen::MatrixXd reach(nx, nx * nu), power = B;
+  for (int k = 0; k < nx; ++k) {
+    reach.middleCols(k * nu, nu) = power;
+    power = A * power;
+  }
+  Eigen::FullPivLU<Eigen::MatrixXd> kalman(reach);
+  kalman.setThreshold(1e-10);
+  if (kalman.rank() < nx) {
+    std::ostringstream w;  // (a stream: GCC 12 warns falsely on "literal" + std::string)
+    w << "the linear model is not controllable ([B, AB, ..., A^" << nx - 1 << " B] has rank "
+      << kalman.rank() << " of " << nx
+      << "): a target off its controllable subspace cannot be reached, and on it the costates "
+         "along the other directions are not unique, which the indirect method's Newton matrix "
+         "cannot take there: the solve may fail (remove the uncontrollable states)";
+    out.warnings.push_back(w.str());
+  }
   out.dynamics = std::make_unique<LinearDynamics>(A, B);
   for (int k = 0; k < nx; ++k) out.states.push_back({"x" + std::to_string(k + 1), "-"});
   for (int k = 0; k < nu; ++k) out.controls.push_back({"u" + std::to_string(k + 1), "-"});

@@ -280,6 +280,22 @@ TEST(ProblemBuilder, DefaultCurrentsHoldTheArmStill) {
 
 // The link's gravity moment at q = 0 is m |g| r = 2 * 9.81 * 0.25 = 4.905 N m, and none at 90 deg:
 // bounds below it cannot hold the start at rest (a warning, not an error).
+// A linear model whose inputs act on nothing is invalid; one that is not controllable (Kalman's
+// rank test) gets a warning, since its costates are not unique there; a controllable one none.
+TEST(ProblemBuilder, LinearModelsControllability) {
+  const auto linear = [](const std::string& A, const std::string& B) {
+    return "model:\n  linear: {A: " + A + ", B: " + B +
+           "}\nbounds: {lower: -1, upper: 1}\nstart: {x: [0, 0]}\ntarget: {x: [1, 0]}\n";
+  };
+  expect_error(linear("[[0, 1], [0, 0]]", "[[0], [0]]"), 2, "model.linear.B", "all zeros");
+  const BuiltProblem decoupled = build(linear("[[0, 0], [0, -1]]", "[[1], [0]]"));
+  ASSERT_EQ(decoupled.warnings.size(), 1u);
+  EXPECT_NE(decoupled.warnings[0].find("not controllable"), std::string::npos);
+  EXPECT_NE(decoupled.warnings[0].find("rank 1 of 2"), std::string::npos);
+  EXPECT_TRUE(build(linear("[[0, 1], [0, 0]]", "[[0], [1]]")).warnings.empty());   // x'' = u
+  EXPECT_TRUE(build(linear("[[0, 1], [-4, 0]]", "[[0], [1]]")).warnings.empty());  // oscillator
+}
+
 TEST(ProblemBuilder, WarnsWhenTheBoundsCannotHoldARestState) {
   const std::string vertical = "gravity: [0, -9.81, 0]";
   const auto replaced = [](std::string text, const std::string& from, const std::string& to) {
