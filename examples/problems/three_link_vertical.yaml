@@ -16,5 +16,8 @@ model:
   state_form: torque
 start: {q: [0, 0, 0], dq: [0, 0, 0]}
 target: {q: [45, -30, 60], dq: [0, 0, 0]}
-cost: {eps_start: 0.1, eps_end: 0.01}    # eps weighs u^2 in (N m)^2
+# eps weighs u^2 in (N m)^2: at eps_end = 0.01 the energy at full torque outweighs time (mintime
+# warns), T = 0.764 s; the same arm at 1e-4 takes 0.382 s (and its start then converges without
+# moving the target).
+cost: {eps_start: 0.1, eps_end: 0.01}
 solver: {tolerance: 1e-6, final_time_guess: 2.0}

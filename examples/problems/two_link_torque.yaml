@@ -16,5 +16,7 @@ model:
   state_form: torque
 start: {q: [0, 0], dq: [0, 0]}
 target: {q: [60, -30], dq: [0, 0]}
-cost: {eps_start: 0.1, eps_end: 0.01}    # eps weighs u^2 in (N m)^2
+# eps weighs u^2 in (N m)^2: at 0.01 the energy with both torques at 20 N m would cost 4 per
+# second against the time term's 1, and T = 0.606 s; at 1e-4 it is 0.3495 s, near minimum time.
+cost: {eps_start: 0.1, eps_end: 1e-4}
 solver: {tolerance: 1e-6, final_time_guess: 2.0}   # the zero-costate start needs a T guess that is not too short

@@ -412,6 +412,28 @@ void build_linear(const io::ProblemFile& f, BuiltProblem& out) {
                               std::to_string(nu) + " inputs";
 }
 
+/// eps weighs the controls in their own units: where eps_end / 2 sum_j W_j u_max,j^2, the energy
+/// rate with every control at its larger bound, exceeds the time term's rate c, the optimum
+/// stays inside the bounds and T well above the minimum time, which a user asking for it by a
+/// small-looking eps_end would not expect.
+void warn_if_energy_outweighs_time(BuiltProblem& out) {
+  const ocp::TimeEnergyProblem& p = out.problem;
+  const Eigen::VectorXd W = p.weight_vector(static_cast<int>(p.control_lower.size()));
+  const double full =
+      W.dot(p.control_lower.cwiseAbs().cwiseMax(p.control_upper.cwiseAbs()).cwiseAbs2());
+  const double rate = 0.5 * out.options.eps_end * full;
+  if (!(rate > p.time_weight)) return;
+  std::ostringstream w;
+  w.precision(3);
+  w << "at eps_end = " << out.options.eps_end
+    << " the energy term with the controls at their bounds, eps/2 sum W u_max^2 = " << rate
+    << " per second, outweighs the time term (" << p.time_weight
+    << " per second): the optimum stays inside the bounds and T above the minimum time; an "
+       "eps_end below "
+    << 2.0 * p.time_weight / full << " approaches it (eps weighs the controls in their own units)";
+  out.warnings.push_back(w.str());
+}
+
 }  // namespace
 
 bool BuiltProblem::trivial() const {
@@ -463,6 +485,7 @@ BuiltProblem build_problem(const io::ProblemFile& f) {
   o.collocation.max_mesh_iterations = f.solver.max_mesh_iterations;
   out.check_limits = f.checks;
   out.sample_period = f.sample_period;
+  if (!energy) warn_if_energy_outweighs_time(out);
   return out;
 }
 

@@ -280,6 +280,28 @@ TEST(ProblemBuilder, DefaultCurrentsHoldTheArmStill) {
 
 // The link's gravity moment at q = 0 is m |g| r = 2 * 9.81 * 0.25 = 4.905 N m, and none at 90 deg:
 // bounds below it cannot hold the start at rest (a warning, not an error).
+// eps weighs the controls in their own units: where the energy at the bounds, eps_end / 2 sum W
+// u_max^2, outweighs the time term, a warning says so and gives the eps_end that does not.
+TEST(ProblemBuilder, WarnsWhenEnergyOutweighsTime) {
+  const auto di = [](const std::string& cost) {
+    return "model: {double_integrator: {gain: 1}}\nbounds: {lower: -20, upper: 10}\n"
+           "start: {x: [0, 0]}\ntarget: {x: [1, 0]}\ncost: " +
+           cost + "\n";
+  };
+  // 0.01 / 2 * 20^2 = 2 per second against 1.
+  const BuiltProblem heavy = build(di("{eps_start: 1, eps_end: 0.01}"));
+  ASSERT_EQ(heavy.warnings.size(), 1u);
+  EXPECT_NE(heavy.warnings[0].find("eps/2 sum W u_max^2 = 2 per second"), std::string::npos)
+      << heavy.warnings[0];
+  EXPECT_NE(heavy.warnings[0].find("an eps_end below 0.005"), std::string::npos)
+      << heavy.warnings[0];
+  EXPECT_TRUE(build(di("{eps_start: 1, eps_end: 0.004}")).warnings.empty());
+  // A time weight of 5 per second outweighs the same energy; minimum energy has no time term.
+  EXPECT_TRUE(
+      build(di("{type: time_fuel, time_weight: 5, eps_start: 1, eps_end: 0.01}")).warnings.empty());
+  EXPECT_TRUE(build(di("{type: energy, final_time: 3}")).warnings.empty());
+}
+
 // A linear model whose inputs act on nothing is invalid; one that is not controllable (Kalman's
 // rank test) gets a warning, since its costates are not unique there; a controllable one none.
 TEST(ProblemBuilder, LinearModelsControllability) {
