@@ -9,6 +9,22 @@
 
 namespace mintime::indirect::detail {
 
+ode::DenseIntegrator motion_under(ocp::DifferentiableDynamics& dynamics, const Eigen::VectorXd& u,
+                                  const Eigen::VectorXd& x0) {
+  const int n = dynamics.state_dim();
+  ode::DenseIntegrator motion(
+      [&dynamics, u, x = Eigen::VectorXd(n), f = Eigen::VectorXd(n)](
+          double, const Eigen::Ref<const Eigen::VectorXd>& state,
+          Eigen::Ref<Eigen::VectorXd> rate) mutable {
+        x = state;
+        dynamics.value(x, u, f);
+        rate = f;
+      },
+      n);
+  motion.initialize(0.0, x0);
+  return motion;
+}
+
 std::string weights_text(const Eigen::VectorXd& w) {
   std::ostringstream text;
   text.precision(3);

@@ -11,8 +11,13 @@
 #include "mintime/indirect/time_energy_solver.hpp"
 #include "mintime/ocp/dynamics_interface.hpp"
 #include "mintime/ocp/time_energy_problem.hpp"
+#include "mintime/ode/dense_integrator.hpp"
 
 namespace mintime::indirect::detail {
+
+/// The motion x' = f(x, u) from x0 under the constant control u, initialised at t = 0.
+ode::DenseIntegrator motion_under(ocp::DifferentiableDynamics& dynamics, const Eigen::VectorXd& u,
+                                  const Eigen::VectorXd& x0);
 
 /// "[w1, w2, ...]" to three significant digits, for messages.
 std::string weights_text(const Eigen::VectorXd& w);

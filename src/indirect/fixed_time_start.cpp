@@ -136,15 +136,7 @@ bool holding_motion(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergy
                                        .cwiseMax(problem.control_lower)
                                        .cwiseMin(problem.control_upper);
   Eigen::VectorXd x(nx), f(nx);
-  ode::DenseIntegrator integrator(
-      [&](double, const Eigen::Ref<const Eigen::VectorXd>& state,
-          Eigen::Ref<Eigen::VectorXd> rate) {
-        x = state;
-        dynamics.value(x, u0, f);
-        rate = f;
-      },
-      nx);
-  integrator.initialize(0.0, problem.initial_state);
+  ode::DenseIntegrator integrator = motion_under(dynamics, u0, problem.initial_state);
   motion.mesh.resize(m);
   motion.y.resize(2 * nx, m);
   for (int i = 0; i < m; ++i) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "continuation_support.hpp"
 #include "mintime/core/status.hpp"
 #include "mintime/ocp/scaled_states.hpp"
 #include "mintime/ode/dense_integrator.hpp"
@@ -28,16 +29,8 @@ Eigen::VectorXd small_move_scales(ocp::DifferentiableDynamics& dynamics,
     push[j] = std::abs(problem.control_upper[j]) >= std::abs(problem.control_lower[j])
                   ? problem.control_upper[j]
                   : problem.control_lower[j];
-  Eigen::VectorXd x(n), f(n), reach = Eigen::VectorXd::Zero(n);
-  ode::DenseIntegrator probe(
-      [&](double, const Eigen::Ref<const Eigen::VectorXd>& state,
-          Eigen::Ref<Eigen::VectorXd> rate) {
-        x = state;
-        dynamics.value(x, push, f);
-        rate = f;
-      },
-      n);
-  probe.initialize(0.0, x0);
+  Eigen::VectorXd reach = Eigen::VectorXd::Zero(n);
+  ode::DenseIntegrator probe = motion_under(dynamics, push, x0);
   // Doubling horizons from far below any motion's time until the move is covered.
   constexpr double kFirstHorizon = 1e-9, kLastHorizon = 1e3;
   for (double t = kFirstHorizon; t <= kLastHorizon; t *= 2.0) {

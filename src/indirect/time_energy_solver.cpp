@@ -224,8 +224,9 @@ IndirectSolution search_starts_and_continue(ocp::DifferentiableDynamics& dynamic
     // with warm starts, whose moving targets at such T cost far more than a guess.
     const bool within_budget = attempt <= options.final_time_search;
     if (!within_budget && (start || warm || options.final_time_search == 0)) break;
-    const double T =
-        attempt == 0 ? options.final_time_guess : within_budget ? search.next() : search.far();
+    const double T = attempt == 0    ? options.final_time_guess
+                     : within_budget ? search.next()
+                                     : search.far();
     if (!(T > 0.0)) break;
     detail::FixedTimeGuess source{};
     const bvp::CollocationOptions collocation = collocation_at(options, false);
