@@ -86,9 +86,13 @@ void map_back(const ocp::ScaledStates& scaled, IndirectSolution& s) {
 IndirectSolution with_small_moves_scaled(ocp::DifferentiableDynamics& dynamics,
                                          const ocp::TimeEnergyProblem& problem,
                                          const ContinuationOptions& options, const Solver& solve) {
-  const Eigen::VectorXd scale =
-      options.scale_small_moves ? small_move_scales(dynamics, problem) : Eigen::VectorXd();
-  if (scale.size() == 0) return solve(dynamics, problem, options);
+  problem.validate(dynamics.state_dim(), dynamics.control_dim());  // before reading its states
+  // As posed first: in scaled states the tolerance holds relative to the move, which near
+  // bang-bang can take more than the absolute one a move of 1e-5 still meets.
+  IndirectSolution posed = solve(dynamics, problem, options);
+  if (posed.status == Status::success || !options.scale_small_moves) return posed;
+  const Eigen::VectorXd scale = small_move_scales(dynamics, problem);
+  if (scale.size() == 0) return posed;
   ocp::ScaledStates scaled(dynamics, problem.initial_state, scale);
   ocp::TimeEnergyProblem in_scaled = problem;
   in_scaled.initial_state = scaled.scaled_state(problem.initial_state);
@@ -101,15 +105,25 @@ IndirectSolution with_small_moves_scaled(ocp::DifferentiableDynamics& dynamics,
       rate = rate.cwiseQuotient(scale);
     };
   }
+  scaled_options.step_label = options.step_label + "scaled states: ";
   IndirectSolution out = solve(scaled, in_scaled, scaled_options);
   map_back(scaled, out);
-  std::ostringstream note;
-  note.precision(3);
-  note << "; solved in states shifted to the start and scaled to their sizes in a move this "
-          "small (largest move below "
-       << kSmallMove << ")";
-  out.message += note.str();
-  return out;
+  std::ostringstream how;
+  how << "in states shifted to the start and scaled to their sizes in a move this small (largest "
+         "move below "
+      << kSmallMove << ")";
+  // Both routes' steps, as posed first; the answer is the scaled route's when it succeeded.
+  std::vector<ContinuationStep> log = std::move(posed.log);
+  log.insert(log.end(), out.log.begin(), out.log.end());
+  if (out.status == Status::success) {
+    out.message +=
+        "; solved " + how.str() + ", as the problem as posed failed (" + posed.message + ")";
+    out.log = std::move(log);
+    return out;
+  }
+  posed.message += "; " + how.str() + " it failed too: " + out.message;
+  posed.log = std::move(log);
+  return posed;
 }
 
 }  // namespace mintime::indirect::detail

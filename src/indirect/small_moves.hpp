@@ -1,8 +1,9 @@
 #pragma once
 
-// Small moves solved in states scaled to them (ocp::ScaledStates): the collocation's residuals
-// are relative to 1 + |f|, nearly absolute for a state that moves by 1e-4, where a solution of
-// the wrong motion meets the tolerance (docs/derivations/pmp_time_energy.md).
+// Small moves that fail as posed, solved again in states scaled to them (ocp::ScaledStates): the
+// collocation's residuals are relative to 1 + |f|, nearly absolute for a state that moves by
+// 1e-6, where a solution of the wrong motion meets the tolerance
+// (docs/derivations/pmp_time_energy.md).
 
 #include <Eigen/Core>
 #include <functional>
@@ -26,10 +27,11 @@ Eigen::VectorXd small_move_scales(ocp::DifferentiableDynamics& dynamics,
 using Solver = std::function<IndirectSolution(
     ocp::DifferentiableDynamics&, const ocp::TimeEnergyProblem&, const ContinuationOptions&)>;
 
-/// `solve` on the problem in states shifted to the start and scaled by small_move_scales (the
-/// guess path with them), its solution mapped back to the original states and costates; `solve`
-/// as it is when options.scale_small_moves is false or no move is small. The solution's
-/// residuals are then those of the scaled problem, and it keeps no linearisation.
+/// `solve` on the problem as posed; where that fails (and options.scale_small_moves, and
+/// small_move_scales is not empty), `solve` again in states shifted to the start and scaled by
+/// small_move_scales (the guess path with them), its solution mapped back to the original states
+/// and costates (its residuals those of the scaled problem, no linearisation kept) when it
+/// succeeds, both routes' steps in the log.
 IndirectSolution with_small_moves_scaled(ocp::DifferentiableDynamics& dynamics,
                                          const ocp::TimeEnergyProblem& problem,
                                          const ContinuationOptions& options, const Solver& solve);

@@ -1,4 +1,5 @@
-// Small moves, solved in states scaled to their sizes (ContinuationOptions::scale_small_moves):
+// Small moves, solved in states scaled to their sizes where the problem as posed fails
+// (ContinuationOptions::scale_small_moves):
 // checked against closed forms and by the independent checks in the original states, with the
 // final-state error measured against the move itself.
 #include <gtest/gtest.h>
@@ -33,7 +34,10 @@ TEST(SmallMoves, DoubleIntegratorAtEveryScale) {
     const ocp::TimeEnergyProblem problem = move_by(d);
     const IndirectSolution s = solve_time_energy(dynamics, problem, options);
     ASSERT_EQ(s.status, Status::success) << s.message;
-    EXPECT_NE(s.message.find("scaled"), std::string::npos) << s.message;
+    // From 1e-6 down the problem as posed fails; the scaled states solve it.
+    if (d <= 1e-6) {
+      EXPECT_NE(s.message.find("as the problem as posed failed"), std::string::npos) << s.message;
+    }
     const double T = 2.0 * std::sqrt(d);
     EXPECT_GT(s.final_time, T);
     EXPECT_LT(s.final_time - T, 1e-8 * T);

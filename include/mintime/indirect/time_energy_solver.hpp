@@ -94,9 +94,10 @@ struct ContinuationOptions {
   /// then continue in the weights to W at eps_end (continue_in_weights). Skipped where the
   /// balanced weights are W up to a factor 10 in shape.
   bool balanced_weights_start = true;
-  /// Solve in states shifted to the start and scaled to their moves where a state moves by less
-  /// than 0.01 (its units): the collocation's residuals are relative to 1 + |f|, nearly absolute
-  /// for such a state, and would accept the wrong motion (ocp::ScaledStates). The solution is
+  /// Where the problem as posed fails and every state moves by less than 0.01 (its units): solve
+  /// again in states shifted to the start and scaled to their sizes in the move
+  /// (ocp::ScaledStates). The collocation's residuals are relative to 1 + |f|, nearly absolute for
+  /// such states, where fixed-time starts "converge" at T no control reaches. The solution is
   /// returned in the original states.
   bool scale_small_moves = true;
   /// Called after every attempt (eps, T, nodes, residual); empty for quiet.
