@@ -31,9 +31,10 @@ BuiltProblem build(const std::string& text, const fs::path& dir = ".") {
   return build_problem(io::parse_problem_string(text, "p.yaml", dir));
 }
 
-std::string error_of(const std::string& text) {
+/// The message of the InvalidArgument that building `text` throws; empty when it builds.
+std::string error_of(const std::string& text, const fs::path& dir = ".") {
   try {
-    build(text);
+    build(text, dir);
   } catch (const InvalidArgument& e) {
     return e.what();
   }
@@ -446,39 +447,26 @@ TEST(ProblemBuilder, JointLimitsAndUrdf) {
   EXPECT_EQ(b.dynamics->state_dim(), 4);
   EXPECT_EQ(b.joint_names, (std::vector<std::string>{"shoulder", "elbow"}));
   EXPECT_NEAR(b.problem.final_state[1], 60 * kDeg, 1e-15);
-  try {
-    build(with("200"), dir);  // the elbow is limited to [-3, 3] rad
-    ADD_FAILURE() << "no error";
-  } catch (const InvalidArgument& e) {
-    // At the joint's own value: line 4, column 18.
-    EXPECT_NE(std::string(e.what()).find("p.yaml:4:18: target.q[1]: expected joint 2 within its "
-                                         "limits"),
-              std::string::npos)
-        << e.what();
-  }
+  // The elbow is limited to [-3, 3] rad; reported at the joint's own value, line 4, column 18.
+  const std::string beyond = error_of(with("200"), dir);
+  EXPECT_NE(beyond.find("p.yaml:4:18: target.q[1]: expected joint 2 within its limits"),
+            std::string::npos)
+      << beyond;
   expect_error("model: {urdf: nosuch.urdf}\nstart: {q: [0, 0]}\ntarget: {q: [1, 1]}\n", 1,
                "model.urdf", "readable URDF file");
   // Speeds at either end are held to the limits as positions are (the elbow's is 5 rad/s).
-  try {
-    build(urdf.substr(0, urdf.find("target")) + "target: {q: [30, 60], dq: [0, 300]}\n", dir);
-    ADD_FAILURE() << "no error";
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find("p.yaml:4:31: target.dq[1]: expected joint 2 within its "
-                                         "speed limit 5"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string too_fast =
+      error_of(urdf.substr(0, urdf.find("target")) + "target: {q: [30, 60], dq: [0, 300]}\n", dir);
+  EXPECT_NE(too_fast.find("p.yaml:4:31: target.dq[1]: expected joint 2 within its speed limit 5"),
+            std::string::npos)
+      << too_fast;
   EXPECT_NO_THROW(
       build(urdf.substr(0, urdf.find("target")) + "target: {q: [30, 60], dq: [0, 280]}\n", dir));
   // Without bounds the efforts must give them: the continuous shoulder has none, and is named.
-  try {
-    build("model: {urdf: planar_two_link.urdf}\nstart: {q: [0, 0]}\ntarget: {q: [30, 60]}\n", dir);
-    ADD_FAILURE() << "no error";
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find("the model gives none for joint 1 ('shoulder')"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string unbounded = error_of(
+      "model: {urdf: planar_two_link.urdf}\nstart: {q: [0, 0]}\ntarget: {q: [30, 60]}\n", dir);
+  EXPECT_NE(unbounded.find("the model gives none for joint 1 ('shoulder')"), std::string::npos)
+      << unbounded;
 }
 
 TEST(ProblemBuilder, TargetEqualToStartIsTrivial) {
