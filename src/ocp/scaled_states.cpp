@@ -25,25 +25,27 @@ Eigen::VectorXd ScaledStates::costate(const Eigen::VectorXd& scaled) const {
   return scaled.cwiseQuotient(scale_);
 }
 
+// Into the workspaces (no allocation once sized: this runs at every collocation point).
 void ScaledStates::to_original(const Eigen::VectorXd& x, const Eigen::VectorXd* lam) {
-  x_ = state(x);
-  if (lam) lam_ = costate(*lam);
+  x_ = origin_ + scale_.cwiseProduct(x);
+  if (lam) lam_ = lam->cwiseQuotient(scale_);
 }
 
 // f~ = S^-1 f, fx~ = S^-1 fx S, fu~ = S^-1 fu.
 void ScaledStates::scale_first_order(Eigen::VectorXd& f, Eigen::MatrixXd& fx,
                                      Eigen::MatrixXd& fu) const {
   f.array() /= scale_.array();
-  fx = scale_.cwiseInverse().asDiagonal() * fx * scale_.asDiagonal();
-  fu = scale_.cwiseInverse().asDiagonal() * fu;
+  fx.array().colwise() /= scale_.array();
+  fx.array().rowwise() *= scale_.array().transpose();
+  fu.array().colwise() /= scale_.array();
 }
 
 // Over z = (x, u): d/dx~ = S d/dx, d/du unchanged; the Hessian's state rows and columns by S.
 void ScaledStates::scale_second_order(Eigen::VectorXd& gradient, Eigen::MatrixXd& hessian) const {
   const Eigen::Index n = scale_.size();
   gradient.head(n).array() *= scale_.array();
-  hessian.topRows(n) = scale_.asDiagonal() * hessian.topRows(n);
-  hessian.leftCols(n) = hessian.leftCols(n) * scale_.asDiagonal();
+  hessian.topRows(n).array().colwise() *= scale_.array();
+  hessian.leftCols(n).array().rowwise() *= scale_.array().transpose();
 }
 
 void ScaledStates::jacobians(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& f,
@@ -80,7 +82,7 @@ void ScaledStates::lagrangian_hessian(const Eigen::VectorXd& x, const Eigen::Vec
 void ScaledStates::input_matrix(const Eigen::VectorXd& x, Eigen::MatrixXd& fu) {
   to_original(x, nullptr);
   inner_.input_matrix(x_, fu);
-  fu = scale_.cwiseInverse().asDiagonal() * fu;
+  fu.array().colwise() /= scale_.array();
 }
 
 void ScaledStates::second_order(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
