@@ -129,12 +129,8 @@ class FinalTimeSearch {
   /// After the walk, further out: x64, /64, x256, /256, x1024, /1024 of the guess (inside the
   /// bounds, not tried yet); 0 when those are used up.
   double far() {
-    while (far_ < 6) {
-      const double factor = std::ldexp(1.0, 6 + 2 * (far_ / 2));
-      const double T = far_++ % 2 == 0 ? guess_ * factor : guess_ / factor;
-      if (fresh(T)) return take(T);
-    }
-    return 0.0;
+    const double T = outwards(far_, 6, 2, 6);
+    return T > 0.0 ? take(T) : 0.0;
   }
 
   double next() {
@@ -178,11 +174,14 @@ class FinalTimeSearch {
     return T;
   }
   /// The next fresh T of x2, /2, x4, /4, ... around the guess; 0 past 2^100 either way.
-  double walk() {
-    while (walk_ < 200) {
-      ++walk_;
-      const double factor = std::ldexp(1.0, (walk_ + 1) / 2);
-      const double T = walk_ % 2 ? guess_ * factor : guess_ / factor;
+  double walk() { return outwards(walk_, 1, 1, 200); }
+  /// The next fresh T of guess x 2^e, guess / 2^e for e = first, first + step, ..., `count` of
+  /// them in all; `index` counts those handed out or skipped. 0 when they are used up.
+  double outwards(int& index, int first, int step, int count) const {
+    while (index < count) {
+      const int k = index++;
+      const double factor = std::ldexp(1.0, first + step * (k / 2));
+      const double T = k % 2 == 0 ? guess_ * factor : guess_ / factor;
       if (fresh(T)) return T;
     }
     return 0.0;
