@@ -86,7 +86,6 @@ void map_back(const ocp::ScaledStates& scaled, IndirectSolution& s) {
 IndirectSolution with_small_moves_scaled(ocp::DifferentiableDynamics& dynamics,
                                          const ocp::TimeEnergyProblem& problem,
                                          const ContinuationOptions& options, const Solver& solve) {
-  problem.validate(dynamics.state_dim(), dynamics.control_dim());  // before reading its states
   // As posed first: in scaled states the tolerance holds relative to the move, which near
   // bang-bang can take more than the absolute one a move of 1e-5 still meets.
   IndirectSolution posed = solve(dynamics, problem, options);
