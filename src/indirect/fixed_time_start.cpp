@@ -1,6 +1,7 @@
 #include "fixed_time_start.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -216,6 +217,74 @@ bvp::BvpSolution fixed_time_by_moving_target(ocp::DifferentiableDynamics& dynami
   return out;
 }
 
+namespace {
+
+/// fixed_time_by_stretching_time from the solution `now` over T = from.
+bvp::BvpSolution stretch_time(ocp::DifferentiableDynamics& dynamics,
+                              const ocp::TimeEnergyProblem& problem,
+                              const ContinuationOptions& options, double eps, double from, double T,
+                              bvp::BvpSolution now, const bvp::CollocationOptions& collocation,
+                              const std::string& label, std::vector<ContinuationStep>& log) {
+  const auto time_at = [&](double s) {
+    return s >= 1.0 ? T : std::pow(from, 1.0 - s) * std::pow(T, s);
+  };
+  std::optional<bvp::BvpSolution> failed;  // the last refused step, for the message
+  const double reached = follow_homotopy(
+      now, options.max_steps,
+      [&](double s, const bvp::BvpSolution& guess) -> std::optional<bvp::BvpSolution> {
+        bvp::CollocationOptions step = collocation;
+        step.stop_without_descent = false;
+        cap_step_mesh(options, guess.mesh.size(), step, true);
+        bvp::BvpSolution solved =
+            solve_fixed_time(dynamics, problem, eps, time_at(s), guess.mesh, guess.y, step);
+        std::ostringstream text;
+        text.precision(6);
+        text << label << " over T = " << time_at(s) << " s, on the way from " << from
+             << " s: " << solved.message;
+        options.record(log, fixed_time_step(eps, time_at(s), solved, text.str()));
+        if (solved.status == Status::success) return solved;
+        failed = std::move(solved);
+        return std::nullopt;
+      });
+  if (reached >= 1.0) return now;
+  std::ostringstream why;
+  why.precision(6);
+  why << "stretching T from " << from << " s stopped at " << time_at(reached) << " s: "
+      << (failed ? "the next step failed: " + failed->message : "max_steps attempts used");
+  now.status = failed ? Status::not_converged : Status::max_iterations;
+  now.message = why.str();
+  return now;
+}
+
+}  // namespace
+
+bvp::BvpSolution fixed_time_by_stretching_time(ocp::DifferentiableDynamics& dynamics,
+                                               const ocp::TimeEnergyProblem& problem,
+                                               const ContinuationOptions& options, double eps,
+                                               double T, const bvp::CollocationOptions& collocation,
+                                               const std::string& label,
+                                               std::vector<ContinuationStep>& log) {
+  std::string stops;  // why each stretch that started stopped
+  for (const double factor : {0.5, 2.0, 0.25, 4.0, 0.125, 8.0}) {
+    FixedTimeGuess source{};
+    std::ostringstream text;
+    text.precision(6);
+    text << label << " over T = " << factor * T << " s";
+    bvp::BvpSolution start = fixed_time_from_guesses(dynamics, problem, options, eps, factor * T,
+                                                     collocation, text.str(), log, source);
+    if (start.status != Status::success) continue;
+    bvp::BvpSolution s = stretch_time(dynamics, problem, options, eps, factor * T, T,
+                                      std::move(start), collocation, label, log);
+    if (s.status == Status::success) return s;
+    stops += (stops.empty() ? "" : "; ") + s.message;
+  }
+  bvp::BvpSolution out;
+  out.status = Status::not_converged;
+  out.message =
+      stops.empty() ? "no fixed-time problem over T/8 ... 8T converged from the guesses" : stops;
+  return out;
+}
+
 bvp::BvpSolution fixed_time_attempt(ocp::DifferentiableDynamics& dynamics,
                                     const ocp::TimeEnergyProblem& problem,
                                     const ContinuationOptions& options, double eps, double T,
@@ -236,6 +305,40 @@ bvp::BvpSolution fixed_time_attempt(ocp::DifferentiableDynamics& dynamics,
   return s;
 }
 
+namespace {
+
+/// Nodes of an equally spaced mesh over T on which h |lambda| <= kStiffStep for the fastest
+/// eigenvalue lambda of f_x along the straight line from start to target (under the control in
+/// the box nearest zero): Lobatto IIIa is A-stable but not L-stable, and on a mesh too coarse for
+/// a fast mode (a motor's L/R of a millisecond in a move of seconds) Newton converges to a
+/// collocation solution far from the true one, from which the refined meshes diverge.
+int stiff_mesh_nodes(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergyProblem& problem,
+                     const ContinuationOptions& options, double T) {
+  constexpr double kStiffStep = 4.0;
+  constexpr int kSamples = 9;
+  const Eigen::VectorXd u = Eigen::VectorXd::Zero(dynamics.control_dim())
+                                .cwiseMax(problem.control_lower)
+                                .cwiseMin(problem.control_upper);
+  Eigen::VectorXd f;
+  Eigen::MatrixXd fx, fu;
+  double fastest = 0.0;
+  for (int k = 0; k < kSamples; ++k) {
+    const double s = static_cast<double>(k) / (kSamples - 1);
+    const Eigen::VectorXd x =
+        problem.initial_state + s * (problem.final_state - problem.initial_state);
+    dynamics.jacobians(x, u, f, fx, fu);
+    if (!fx.allFinite()) continue;
+    Eigen::EigenSolver<Eigen::MatrixXd> eigen(fx, false);
+    if (eigen.info() == Eigen::Success)
+      fastest = std::max(fastest, eigen.eigenvalues().cwiseAbs().maxCoeff());
+  }
+  const double intervals = std::ceil(T * fastest / kStiffStep);
+  const double cap = options.collocation.max_nodes / 2;
+  return static_cast<int>(std::min(intervals + 1.0, cap));
+}
+
+}  // namespace
+
 bvp::BvpSolution fixed_time_from_guesses(ocp::DifferentiableDynamics& dynamics,
                                          const ocp::TimeEnergyProblem& problem,
                                          const ContinuationOptions& options, double eps, double T,
@@ -243,14 +346,24 @@ bvp::BvpSolution fixed_time_from_guesses(ocp::DifferentiableDynamics& dynamics,
                                          const std::string& label,
                                          std::vector<ContinuationStep>& log,
                                          FixedTimeGuess& source) {
-  bvp::BvpSolution s;
-  for (const bool use_path : {false, true}) {
-    if (use_path && !options.guess_path) break;
-    s = fixed_time_attempt(dynamics, problem, options, eps, T, use_path, collocation, label, log);
-    source = use_path ? FixedTimeGuess::guess_path : FixedTimeGuess::straight_line;
-    if (s.status == Status::success) break;
-  }
-  return s;
+  const auto from_guesses = [&](const ContinuationOptions& on, const std::string& text) {
+    bvp::BvpSolution s;
+    for (const bool use_path : {false, true}) {
+      if (use_path && !on.guess_path) break;
+      s = fixed_time_attempt(dynamics, problem, on, eps, T, use_path, collocation, text, log);
+      source = use_path ? FixedTimeGuess::guess_path : FixedTimeGuess::straight_line;
+      if (s.status == Status::success) break;
+    }
+    return s;
+  };
+  bvp::BvpSolution s = from_guesses(options, label);
+  if (s.status == Status::success) return s;
+  // Only after the guesses failed on the initial mesh, so that what solves there keeps its answer.
+  const int fine = stiff_mesh_nodes(dynamics, problem, options, T);
+  if (fine < 2 * options.initial_nodes) return s;
+  ContinuationOptions finer = options;
+  finer.initial_nodes = fine;
+  return from_guesses(finer, label + " on " + std::to_string(fine) + " nodes for its fastest mode");
 }
 
 bvp::BvpSolution fixed_time_from_nearby_or_moving_target(

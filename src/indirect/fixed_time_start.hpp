@@ -56,8 +56,11 @@ bvp::BvpSolution fixed_time_attempt(ocp::DifferentiableDynamics& dynamics,
                                     const std::string& label, std::vector<ContinuationStep>& log);
 
 /// The fixed-time problem at (eps, T) from the straight line, then from options.guess_path where
-/// that fails (Newton's region of convergence from any one guess is a matter of luck); `source`
-/// says which guess the result comes from.
+/// that fails (Newton's region of convergence from any one guess is a matter of luck), and where
+/// both fail both again on an equally spaced mesh fine enough for the fastest mode of f_x along
+/// the straight line (h |lambda| <= 4), if that is at least twice initial_nodes: on a mesh too
+/// coarse for a fast mode Newton converges to a collocation solution far from the true one.
+/// `source` says which guess the result comes from.
 bvp::BvpSolution fixed_time_from_guesses(ocp::DifferentiableDynamics& dynamics,
                                          const ocp::TimeEnergyProblem& problem,
                                          const ContinuationOptions& options, double eps, double T,
@@ -80,6 +83,23 @@ bvp::BvpSolution fixed_time_by_moving_target(ocp::DifferentiableDynamics& dynami
                                              double T, const bvp::CollocationOptions& collocation,
                                              const std::string& label,
                                              std::vector<ContinuationStep>& log);
+
+/// The fixed-time problem at (eps, T) reached through other final times: the guesses of
+/// fixed_time_from_guesses at T/2, 2T, T/4, 4T, T/8, 8T until one converges (at `collocation`,
+/// without a moving target), then T itself approached geometrically from there, T(s) =
+/// T0^(1-s) T^s, each step a fixed-time BVP from the secant through the last two solutions
+/// (HomotopySteps) on a continuation step's node budget; when a stretch stops, the next T0 of
+/// that list whose guesses converge starts another. Where the motion over T strays far from
+/// every guess (minimum energy over a long T under gravity swings the arm down and back) but not
+/// over a shorter one, and where saturation over a short T stops Newton from the guesses but not
+/// from the solution over a longer one. Not converged when no other T converged or T was not
+/// reached from any, with why each stretch stopped (no solution: only the final T's would do).
+bvp::BvpSolution fixed_time_by_stretching_time(ocp::DifferentiableDynamics& dynamics,
+                                               const ocp::TimeEnergyProblem& problem,
+                                               const ContinuationOptions& options, double eps,
+                                               double T, const bvp::CollocationOptions& collocation,
+                                               const std::string& label,
+                                               std::vector<ContinuationStep>& log);
 
 /// The fixed-time problem at (eps, T) from the solution in `nearby` (same eps) whose T is
 /// nearest in ratio, then by moving the target from where the holding motion ends (each step a

@@ -501,21 +501,29 @@ IndirectSolution minimum_energy_as_posed(ocp::DifferentiableDynamics& dynamics,
   detail::FixedTimeGuess source{};
   out.bvp = detail::fixed_time_from_guesses(dynamics, problem, options, 1.0, final_time,
                                             options.collocation, "minimum energy", out.log, source);
-  std::string moving;  // what moving the target gave, where it was tried
+  std::string route;  // how the slower routes went, where they were tried
   if (out.bvp.status != Status::success && options.moving_target_start) {
-    // The target moved at the intermediate tolerance, then the answer at the final one.
-    const bvp::BvpSolution moved = detail::fixed_time_by_moving_target(
+    // Each route at the intermediate tolerance, then the answer at the final one: the target
+    // moved from where the holding motion ends, then T stretched from a shorter or longer one.
+    bvp::BvpSolution reached = detail::fixed_time_by_moving_target(
         dynamics, problem, options, 1.0, final_time, collocation_at(options, false),
         "minimum energy", out.log);
-    if (moved.status == Status::success) {
+    route = "; from a moving target, as the guessed paths failed";
+    if (reached.status != Status::success) {
+      bvp::BvpSolution stretched = detail::fixed_time_by_stretching_time(
+          dynamics, problem, options, 1.0, final_time, collocation_at(options, false),
+          "minimum energy", out.log);
+      route = stretched.status == Status::success
+                  ? "; through other final times, as the guessed paths and a moving target failed"
+                  : "; " + reached.message + "; " + stretched.message;
+      reached = std::move(stretched);
+    }
+    if (reached.status == Status::success) {
       out.bvp = bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, 1.0, final_time),
-                               moved.mesh, moved.y, Eigen::VectorXd(0), options.collocation);
+                               reached.mesh, reached.y, Eigen::VectorXd(0), options.collocation);
       options.record(out.log, detail::fixed_time_step(
                                   1.0, final_time, out.bvp,
                                   "minimum energy at the final tolerance: " + out.bvp.message));
-      moving = "; from a moving target, as the guessed paths failed";
-    } else {
-      moving = "; " + moved.message;
     }
   }
   out.status = out.bvp.status;
@@ -524,8 +532,8 @@ IndirectSolution minimum_energy_as_posed(ocp::DifferentiableDynamics& dynamics,
   T << final_time;
   out.message =
       out.status == Status::success
-          ? "minimum energy in T = " + T.str() + " s: " + out.bvp.message + moving
-          : "the minimum-energy BVP (T = " + T.str() + " s) failed: " + out.bvp.message + moving;
+          ? "minimum energy in T = " + T.str() + " s: " + out.bvp.message + route
+          : "the minimum-energy BVP (T = " + T.str() + " s) failed: " + out.bvp.message + route;
   fill_from_bvp(dynamics, problem, out);
   return out;
 }

@@ -12,10 +12,13 @@
 #include <numbers>
 
 #include "indirect/continuation_support.hpp"
+#include "indirect/fixed_time_start.hpp"
 #include "mintime/core/error.hpp"
 #include "mintime/indirect/solution_checks.hpp"
 #include "mintime/indirect/time_energy_solver.hpp"
+#include "mintime/models/serial_chain_algorithms.hpp"
 #include "support/double_integrator_dynamics.hpp"
+#include "support/puma_problem.hpp"
 #include "support/solution_expectations.hpp"
 
 namespace mintime::indirect {
@@ -125,6 +128,86 @@ TEST(FixedTimeStart, MovingTargetReachesASaturatedMinimumEnergyMove) {
       << too_short.message;
   options.max_steps = 0;
   EXPECT_THROW(solve_minimum_energy(dynamics, problem, 4.0, options), InvalidArgument);
+}
+
+// Stretching T alone, on the double integrator's unit move without bounds: from the guesses over
+// T/2 = 1.5 s to T = 3 s, where the minimum-energy control is u = (6 / T^2)(1 - 2 t / T) and
+// u = -lam_v (eps = W = 1).
+TEST(FixedTimeStart, StretchingTLandsOnTheClosedFormMinimumEnergyMove) {
+  testing::DoubleIntegratorDynamics dynamics(0.0, 0.0);
+  ocp::TimeEnergyProblem problem = to_rest_from(0.0, 0.0);
+  problem.final_state << 1.0, 0.0;
+  problem.control_lower[0] = -100.0;
+  problem.control_upper[0] = 100.0;
+  ContinuationOptions options;
+  bvp::CollocationOptions collocation;
+  collocation.tolerance = 1e-8;
+  std::vector<ContinuationStep> log;
+  const double T = 3.0;
+  const bvp::BvpSolution s = detail::fixed_time_by_stretching_time(
+      dynamics, problem, options, 1.0, T, collocation, "minimum energy", log);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  ASSERT_GE(log.size(), 2u);
+  EXPECT_NE(log.front().message.find("over T = 1.5 s"), std::string::npos) << log.front().message;
+  EXPECT_NE(log.back().message.find("over T = 3 s, on the way from 1.5 s"), std::string::npos)
+      << log.back().message;
+  for (std::size_t i = 0; i < s.mesh.size(); ++i) {
+    const double t = s.mesh[i] * T;  // the mesh is in s = t / T
+    EXPECT_NEAR(-s.y(3, static_cast<Eigen::Index>(i)), 6.0 / (T * T) * (1.0 - 2.0 * t / T), 1e-6)
+        << t;
+  }
+  // Where no other T converges from the guesses (far shorter than the bounds allow), it says so.
+  problem.control_lower[0] = -1.0;
+  problem.control_upper[0] = 1.0;
+  const bvp::BvpSolution none = detail::fixed_time_by_stretching_time(
+      dynamics, problem, options, 1.0, 0.01, collocation, "minimum energy", log);
+  EXPECT_NE(none.status, Status::success);
+  EXPECT_NE(none.message.find("T/8 ... 8T"), std::string::npos) << none.message;
+}
+
+// Under gravity, holding still is no extremal of minimum energy (lam_dq = -M W g would have to be
+// constant while lam_q' = -H_q grows). Over 1 s the PUMA's cheapest move of joint 1 by 0.5 deg
+// swings the arm about, far from every guess: Newton diverges from the guessed paths and from a
+// moving target. Over 0.5 s they converge, and T stretched from there reaches 1 s. The answer
+// costs less than two admissible controls computed independently: holding the arm at q = 0, and
+// the quintic joint path's inverse-dynamics torques.
+TEST(FixedTimeStart, StretchingTReachesAMinimumEnergyMoveFarFromTheGuesses) {
+  auto dynamics = testing::puma_torques();
+  const ocp::TimeEnergyProblem problem = testing::puma_move_to(0.5, 0.0, 0.0);
+  ContinuationOptions options = testing::puma_options(problem);
+  options.collocation.tolerance = 1e-6;
+  const double T = 1.0;
+  const IndirectSolution s = solve_minimum_energy(dynamics, problem, T, options);
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  EXPECT_NE(s.message.find("through other final times"), std::string::npos) << s.message;
+  EXPECT_TRUE(logged(s, "over T = 1 s, on the way from 0.5 s")) << s.message;
+  testing::expect_checks_pass(dynamics, problem, s);
+  const double energy = check_solution(dynamics, problem, s).cost.energy_term;
+
+  const models::ArmDynamics arm = testing::puma_model();
+  models::SerialChainData<double> data(arm.chain());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(3);
+  const double holding = 0.5 * inverse_dynamics(arm.chain(), data, zero, zero, zero).squaredNorm();
+  const models::GuessPath quintic =
+      models::quintic_arm_path(arm, problem.initial_state, problem.final_state);
+  constexpr int kIntervals = 2000;  // Simpson's rule
+  double path_energy = 0.0;
+  Eigen::VectorXd x, rate;
+  for (int k = 0; k <= kIntervals; ++k) {
+    const double sk = static_cast<double>(k) / kIntervals;
+    quintic(sk, T, x, rate);
+    const Eigen::VectorXd tau =
+        inverse_dynamics(arm.chain(), data, Eigen::VectorXd(x.head(3)), Eigen::VectorXd(x.tail(3)),
+                         Eigen::VectorXd(rate.tail(3)));
+    ASSERT_TRUE((tau.array().abs() <= problem.control_upper.array()).all()) << tau.transpose();
+    const double weight = k == 0 || k == kIntervals ? 1.0 : k % 2 == 1 ? 4.0 : 2.0;
+    path_energy += weight * 0.5 * tau.squaredNorm() * T / (3.0 * kIntervals);
+  }
+  EXPECT_LT(energy, holding * T);
+  EXPECT_LT(energy, path_energy);
+
+  options.moving_target_start = false;  // the slower routes off: the guesses alone fail
+  EXPECT_NE(solve_minimum_energy(dynamics, problem, T, options).status, Status::success);
 }
 
 // From (3, 1) the branch of time-energy extremals folds several times (T(eps) turns back where

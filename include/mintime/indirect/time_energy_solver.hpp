@@ -160,8 +160,10 @@ IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
 /// Minimum energy in a given time T: J = integral of (1/2) u'Wu dt over [0, T] with the problem's
 /// bounds and end conditions (paper 001's cost without its time term; eps = 1 in the result). One
 /// fixed-time BVP from the straight line with fitted costates, from options.guess_path if that
-/// fails, and by moving the target if that fails too (options.moving_target_start, its steps at
-/// options.intermediate_tolerance); options.collocation sets the tolerance of the answer
+/// fails (both again on a mesh fine enough for the fastest mode of f_x where that is much finer
+/// than initial_nodes), and where those fail (options.moving_target_start) by moving the target,
+/// then through other final times (from T/2, 2T, ... to T), their steps at
+/// options.intermediate_tolerance; options.collocation sets the tolerance of the answer
 /// (initial_nodes, guess_path, max_steps, step_mesh_growth/slack and progress are the other
 /// options used). The status is not success when no route converges (a T too short for the
 /// bounds has no solution).
