@@ -136,6 +136,30 @@ IndirectSolution solve_from_guess(ocp::DifferentiableDynamics& dynamics,
   return out;
 }
 
+IndirectSolution solve_minimum_energy_from_guess(ocp::DifferentiableDynamics& dynamics,
+                                                 const ocp::TimeEnergyProblem& problem,
+                                                 double final_time, const bvp::BvpSolution& guess,
+                                                 const bvp::CollocationOptions& collocation) {
+  problem.validate(dynamics.state_dim(), dynamics.control_dim());
+  check::positive("solve_minimum_energy_from_guess final_time [s]", final_time);
+  if (guess.mesh.size() < 2 || guess.y.rows() != 2 * dynamics.state_dim() || guess.p.size() != 0)
+    throw InvalidArgument(
+        "solve_minimum_energy_from_guess: expected a fixed-time PMP solution (2 nx rows, no "
+        "parameter)");
+  IndirectSolution out;
+  out.fixed_time = true;
+  out.eps = 1.0;
+  out.final_time = final_time;
+  out.bvp = bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, 1.0, final_time),
+                           guess.mesh, guess.y, Eigen::VectorXd(0), collocation);
+  out.log.push_back(detail::fixed_time_step(1.0, final_time, out.bvp, out.bvp.message));
+  out.status = out.bvp.status;
+  out.message = out.status == Status::success ? out.bvp.message
+                                              : "the BVP from the guess failed: " + out.bvp.message;
+  fill_from_bvp(dynamics, problem, out);
+  return out;
+}
+
 IndirectSolution continue_time_energy(ocp::DifferentiableDynamics& dynamics,
                                       const ocp::TimeEnergyProblem& problem,
                                       const IndirectSolution& from,

@@ -23,7 +23,7 @@ bool passes(const indirect::SolutionChecks& c, const io::ProblemChecks& limit) {
          within(c.max_minimum_condition_violation, limit.minimum_condition);
 }
 
-/// Tighter collocation tolerances tried when a free-time solution misses its checks: the
+/// Tighter collocation tolerances tried when a solution misses its checks: the
 /// forward integration of the control amplifies the collocation error where the motion is
 /// unstable open-loop (an arm under gravity), so the tolerance that meets the residual can leave
 /// the final state 1e-6 away.
@@ -46,8 +46,13 @@ bool solve_again(BuiltProblem& built, SolveOutcome& out, double tolerance) {
   bvp::CollocationOptions collocation = built.options.collocation;
   collocation.tolerance = tolerance;
   const auto start = std::chrono::steady_clock::now();
-  indirect::IndirectSolution again = indirect::solve_from_guess(
-      *built.dynamics, built.problem, out.solution.eps, out.solution.bvp, collocation);
+  indirect::IndirectSolution again =
+      out.solution.fixed_time
+          ? indirect::solve_minimum_energy_from_guess(*built.dynamics, built.problem,
+                                                      out.solution.final_time, out.solution.bvp,
+                                                      collocation)
+          : indirect::solve_from_guess(*built.dynamics, built.problem, out.solution.eps,
+                                       out.solution.bvp, collocation);
   out.solve_seconds += seconds_since(start);
   std::ostringstream label;
   label << "at tolerance " << tolerance << " for the checks: ";
@@ -152,12 +157,12 @@ SolveOutcome solve_problem(BuiltProblem& built) {
   if (out.status != Status::success || out.solution.bvp.mesh.size() < 2) return out;
 
   check(built, out);
-  // A free-time solution that misses a check is solved again from itself at a tighter tolerance
-  // (the minimum condition holds at the nodes by construction: no tolerance changes it).
+  // A solution that misses a check is solved again from itself at a tighter tolerance (the
+  // minimum condition holds at the nodes by construction: no tolerance changes it).
   const io::ProblemChecks& limit = built.check_limits;
   double tolerance = built.options.collocation.tolerance;
   for (int attempt = 0;
-       attempt < kTighterTries && !out.checks_passed && !out.solution.fixed_time &&
+       attempt < kTighterTries && !out.checks_passed &&
        within(out.checks.max_minimum_condition_violation, limit.minimum_condition) &&
        tolerance / kTighterBy >= kTightestTolerance;
        ++attempt) {

@@ -741,5 +741,27 @@ TEST(SolveProblem, AMissedCheckIsSolvedAgainAtATighterTolerance) {
   EXPECT_NEAR(o.solution.final_time, direct.solution.final_time, 1e-7);
 }
 
+// The same for minimum energy in a given T: the example's two-link move, with a final-state limit
+// of 1e-10 that the tolerance 1e-6 misses (its final state is 6.5e-10 away) and 1e-7 meets.
+TEST(SolveProblem, AMissedCheckOfMinimumEnergyIsSolvedAgainInTheSameTime) {
+  const std::string example =
+      slurp(fs::path(MINTIME_SOURCE_DIR) / "examples/problems/two_link_minimum_energy.yaml");
+  BuiltProblem b = build(example + "checks: {final_state_error: 1e-10}\n");
+  const SolveOutcome o = solve_problem(b);
+  ASSERT_TRUE(o.success()) << o.message;
+  EXPECT_NE(o.message.find("solved again at tolerance 1e-07"), std::string::npos) << o.message;
+  EXPECT_TRUE(o.solution.fixed_time);
+  EXPECT_EQ(o.solution.final_time, 1.5);
+  EXPECT_LT(o.checks.final_state_error, 1e-10);
+
+  std::string tighter = example;
+  tighter.replace(tighter.find("tolerance: 1e-6"), 15, "tolerance: 1e-7");
+  BuiltProblem tight = build(tighter);
+  const SolveOutcome direct = solve_problem(tight);
+  ASSERT_TRUE(direct.success()) << direct.message;
+  EXPECT_NEAR(o.checks.cost.objective, direct.checks.cost.objective,
+              1e-7 * direct.checks.cost.objective);
+}
+
 }  // namespace
 }  // namespace mintime::solve

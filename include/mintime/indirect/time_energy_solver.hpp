@@ -178,4 +178,12 @@ IndirectSolution solve_from_guess(ocp::DifferentiableDynamics& dynamics,
                                   const bvp::BvpSolution& guess,
                                   const bvp::CollocationOptions& collocation = {});
 
+/// One minimum-energy BVP over the given final_time started from an earlier fixed-time PMP
+/// solution (its mesh and y): solve_minimum_energy's answer again at another tolerance, or for a
+/// nearby problem.
+IndirectSolution solve_minimum_energy_from_guess(ocp::DifferentiableDynamics& dynamics,
+                                                 const ocp::TimeEnergyProblem& problem,
+                                                 double final_time, const bvp::BvpSolution& guess,
+                                                 const bvp::CollocationOptions& collocation = {});
+
 }  // namespace mintime::indirect
