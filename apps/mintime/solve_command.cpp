@@ -49,8 +49,11 @@ void print_checks(const solve::SolveOutcome& o, const io::ProblemChecks& limit) 
     std::cout << "  " << what << format("%10.3e", value) << "  (limit " << format("%.1e", bound)
               << (value <= bound ? ", ok)" : ", FAILED)") << "\n";
   };
-  std::cout << "checks (forward integration of the control at 1e-12, H, minimum condition):\n";
+  std::cout << "checks (forward integration of the control at 1e-12, from the start and piecewise "
+               "from "
+            << indirect::kPiecewiseSegments << " points of the solution; H; minimum condition):\n";
   line("final-state error   ", o.checks.final_state_error, limit.final_state_error);
+  line("  piecewise         ", o.checks.piecewise_final_state_error, limit.final_state_error);
   line("max |H|             ", o.checks.max_abs_hamiltonian, limit.hamiltonian);
   line("min-condition error ", o.checks.max_minimum_condition_violation, limit.minimum_condition);
   const indirect::CostIntegrals& c = o.checks.cost;

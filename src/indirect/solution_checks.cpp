@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "mintime/core/error.hpp"
 #include "mintime/ode/dense_integrator.hpp"
@@ -55,11 +56,30 @@ SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
   integrator.initialize(0.0, start);
   integrator.run(T);
   SolutionChecks checks{};
-  const Eigen::VectorXd end = integrator.state();
-  for (int i = 0; i < nx; ++i)
-    if (!problem.final_is_free(i))
-      checks.final_state_error =
-          std::max(checks.final_state_error, std::abs(end[i] - problem.final_state[i]));
+  // The largest gap between `end` and the target over the fixed final components.
+  const auto miss = [&](const Eigen::VectorXd& end) {
+    double gap = 0.0;
+    for (int i = 0; i < nx; ++i)
+      if (!problem.final_is_free(i)) gap = std::max(gap, std::abs(end[i] - problem.final_state[i]));
+    return gap;
+  };
+  checks.final_state_error = miss(integrator.state());
+  checks.piecewise_final_state_error = 0.0;
+  for (int k = 0; k < kPiecewiseSegments; ++k) {
+    const double from = static_cast<double>(k) / kPiecewiseSegments,
+                 to = static_cast<double>(k + 1) / kPiecewiseSegments;
+    integrator.initialize(from * T, k == 0 ? start : e.trajectory.state(from).head(nx));
+    const bool reached = integrator.run(to * T).status == Status::success;
+    const double gap =
+        !reached ? std::numeric_limits<double>::infinity()
+        : k + 1 == kPiecewiseSegments
+            ? miss(integrator.state())
+            : (integrator.state() - e.trajectory.state(to).head(nx)).cwiseAbs().maxCoeff();
+    // NaN-safe: a part whose integration blew up counts as an infinite gap.
+    checks.piecewise_final_state_error = std::isfinite(gap)
+                                             ? std::max(checks.piecewise_final_state_error, gap)
+                                             : std::numeric_limits<double>::infinity();
+  }
 
   // H and the minimum condition at the nodes and midpoints.
   std::vector<double> points;

@@ -74,6 +74,30 @@ bool solve_again(BuiltProblem& built, SolveOutcome& out, double tolerance) {
   return true;
 }
 
+/// A solution whose only failed check is the final state integrated from the start, while the
+/// integration restarted at kPiecewiseSegments points of it meets the limit, satisfies the
+/// dynamics: the motion is unstable open-loop and amplifies the collocation error. It passes,
+/// with a warning that the control applied open-loop will not reach the target.
+void accept_unstable_open_loop(const BuiltProblem& built, SolveOutcome& out) {
+  const io::ProblemChecks& limit = built.check_limits;
+  const indirect::SolutionChecks& c = out.checks;
+  if (out.checks_passed || !within(c.piecewise_final_state_error, limit.final_state_error) ||
+      !within(c.max_abs_hamiltonian, limit.hamiltonian) ||
+      !within(c.max_minimum_condition_violation, limit.minimum_condition))
+    return;
+  out.checks_passed = true;
+  std::ostringstream w;
+  w.precision(3);
+  w << "the motion is unstable open-loop: its control integrated from the start ends "
+    << c.final_state_error << " from the target (limit " << limit.final_state_error
+    << "), while integrated again from the solution's state at each of "
+    << indirect::kPiecewiseSegments << " equal parts of [0, T] it stays within "
+    << c.piecewise_final_state_error
+    << " of it: the solution satisfies the dynamics, but applied open-loop (without feedback) "
+       "the control will not reach the target";
+  out.warnings.push_back(w.str());
+}
+
 /// Where a row of the solution goes furthest beyond [lower, upper]: by how much (0: never), its
 /// value, the bound it passes and the time.
 struct Excess {
@@ -161,15 +185,23 @@ SolveOutcome solve_problem(BuiltProblem& built) {
   // minimum condition holds at the nodes by construction: no tolerance changes it).
   const io::ProblemChecks& limit = built.check_limits;
   double tolerance = built.options.collocation.tolerance;
+  // The final-state error falls about as fast as the tolerance, or up to its square (a two-link
+  // arm: 2.1e-4 to 4.7e-7 from 1e-6 to 1e-8): one the tries cannot bring within the limit even
+  // so (an open-loop unstable motion, whose piecewise integration decides) is left alone.
+  const auto within_reach = [&](int tries_left) {
+    return out.checks.final_state_error <=
+           limit.final_state_error * std::pow(kTighterBy, 2 * tries_left);
+  };
   for (int attempt = 0;
        attempt < kTighterTries && !out.checks_passed &&
        within(out.checks.max_minimum_condition_violation, limit.minimum_condition) &&
-       tolerance / kTighterBy >= kTightestTolerance;
+       tolerance / kTighterBy >= kTightestTolerance && within_reach(kTighterTries - attempt);
        ++attempt) {
     tolerance /= kTighterBy;
     if (!solve_again(built, out, tolerance)) break;
     check(built, out);
   }
+  accept_unstable_open_loop(built, out);
   if (!out.checks_passed) out.message += "; the solution fails its independent checks (see checks)";
   warn_about_joint_limits(built, out);
   if (built.sample_period > 0.0 && out.success()) sample(built, out);

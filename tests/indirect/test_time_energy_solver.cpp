@@ -367,6 +367,16 @@ TEST(TimeEnergySolver, MinimumEnergyInAFixedTimeClosedForm) {
   EXPECT_NEAR(checks.cost.energy, 12.0 / (T * T * T), 1e-9);
   EXPECT_EQ(checks.cost.time_term, 0.0);  // T is given: J = (eps / 2) int u'Wu dt, eps = 1
   EXPECT_NEAR(checks.cost.objective, 0.5 * s.eps * 12.0 / (T * T * T), 1e-9);
+  EXPECT_LT(checks.piecewise_final_state_error, 1e-6);
+
+  // The piecewise integration restarts from the solution's own states: a solution whose states
+  // are off the dynamics in the middle shows a gap at the end of each part started there.
+  IndirectSolution corrupted = s;
+  for (std::size_t i = 0; i < s.bvp.mesh.size(); ++i)
+    if (s.bvp.mesh[i] > 0.4 && s.bvp.mesh[i] < 0.6) corrupted.bvp.y(0, i) += 1e-3;
+  const SolutionChecks broken = check_solution(dynamics, unbounded_unit_move(), corrupted);
+  EXPECT_GT(broken.piecewise_final_state_error, 1e-4);
+  EXPECT_LT(broken.final_state_error, 1e-6);  // from the start it never reads those states
 }
 
 // With |u| <= 1 the unit move needs T >= 2 s: at 2.2 s the energy optimum saturates at both ends

@@ -741,6 +741,55 @@ TEST(SolveProblem, AMissedCheckIsSolvedAgainAtATighterTolerance) {
   EXPECT_NEAR(o.solution.final_time, direct.solution.final_time, 1e-7);
 }
 
+// x'' = w^2 x + u (an inverted pendulum, linearised) moved from rest at 0 to rest at 1 in 4 s with
+// the least energy: errors grow as e^(w t), by 5e8 over T, so the computed control integrated
+// from the start misses the target by far more than 1e-6, while restarted from the solution at 16
+// points it follows it. The run passes with a warning. The control is the closed form: with the
+// modes z = x' +- w x, u = a e^(w (T - t)) + b e^(-w (T - t)), (a, b) from the Gram system of the
+// two end conditions (no cancellation: G11 G22 >> T^2).
+TEST(SolveProblem, AnOpenLoopUnstableMotionIsCheckedPiecewise) {
+  const double w = 5.0, T = 4.0;
+  BuiltProblem b = build(R"(model: {linear: {A: [[0, 1], [25, 0]], B: [[0], [1]]}}
+bounds: {lower: -1000, upper: 1000}
+start: {x: [0, 0]}
+target: {x: [1, 0]}
+cost: {type: energy, final_time: 4}
+solver: {tolerance: 1e-6}
+)");
+  const SolveOutcome o = solve_problem(b);
+  ASSERT_TRUE(o.success()) << o.message;
+  EXPECT_GT(o.checks.final_state_error, 1e-3);
+  EXPECT_LT(o.checks.piecewise_final_state_error, 1e-8);
+  ASSERT_EQ(o.warnings.size(), 1u);
+  EXPECT_NE(o.warnings[0].find("unstable open-loop"), std::string::npos) << o.warnings[0];
+  EXPECT_EQ(o.message.find("solved again"), std::string::npos) << o.message;  // it would not help
+
+  const double g11 = (std::exp(2.0 * w * T) - 1.0) / (2.0 * w),
+               g22 = (1.0 - std::exp(-2.0 * w * T)) / (2.0 * w), g12 = T;
+  const double det = g11 * g22 - g12 * g12;
+  const double a = (g22 * w + g12 * w) / det, c = (-g11 * w - g12 * w) / det;
+  const indirect::IndirectSolution& s = o.solution;
+  const double peak = s.controls.cwiseAbs().maxCoeff();
+  for (Eigen::Index i = 0; i < s.controls.cols(); ++i) {
+    const double t = s.time[static_cast<std::size_t>(i)];
+    EXPECT_NEAR(s.controls(0, i), a * std::exp(w * (T - t)) + c * std::exp(-w * (T - t)),
+                1e-8 * peak)
+        << t;
+  }
+
+  // Without the piecewise pass a missed check still fails the run: a limit below what the parts
+  // meet.
+  BuiltProblem strict = build(R"(model: {linear: {A: [[0, 1], [25, 0]], B: [[0], [1]]}}
+bounds: {lower: -1000, upper: 1000}
+start: {x: [0, 0]}
+target: {x: [1, 0]}
+cost: {type: energy, final_time: 4}
+solver: {tolerance: 1e-6}
+checks: {final_state_error: 1e-12}
+)");
+  EXPECT_FALSE(solve_problem(strict).success());
+}
+
 // The same for minimum energy in a given T: the example's two-link move, with a final-state limit
 // of 1e-10 that the tolerance 1e-6 misses (its final state is 6.5e-10 away) and 1e-7 meets.
 TEST(SolveProblem, AMissedCheckOfMinimumEnergyIsSolvedAgainInTheSameTime) {

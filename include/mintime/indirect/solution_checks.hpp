@@ -20,6 +20,13 @@ struct SolutionChecks {
   /// max_i |x_i(T) - xf_i| after integrating x' = f(x, u(t)) from x0 with the computed control
   /// (u(t) from the dense solution's states and costates) by the adaptive integrator at 1e-12.
   double final_state_error;
+  /// The same integration restarted from the solution's state at each of kPiecewiseSegments
+  /// equal parts of [0, T]: the largest gap at a part's end between the integrated state and the
+  /// solution's (the target's, at T; free components skipped). Where the motion is unstable
+  /// open-loop (an arm held near upright) the single integration amplifies the collocation error
+  /// beyond any tolerance (by 1e11 over 2.2 s for a two-link arm), while each part still shows
+  /// whether the solution satisfies the dynamics.
+  double piecewise_final_state_error;
   /// max |H| over the mesh nodes and interval midpoints (H = 0 for free final time); for a fixed
   /// final time (H constant) max |H - H(0)| / max(1, |H(0)|).
   double max_abs_hamiltonian;
@@ -30,6 +37,9 @@ struct SolutionChecks {
   /// What the solution costs (not a check: to compare extremals, or a feasible motion).
   CostIntegrals cost;
 };
+
+/// Parts of [0, T] in SolutionChecks::piecewise_final_state_error.
+inline constexpr int kPiecewiseSegments = 16;
 
 SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
                               const ocp::TimeEnergyProblem& problem,
