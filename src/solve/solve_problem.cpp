@@ -63,6 +63,11 @@ bool solve_again(BuiltProblem& built, SolveOutcome& out, double tolerance) {
   std::vector<indirect::ContinuationStep>& log = out.solution.log;
   if (again.status != Status::success) {
     log.insert(log.end(), again.log.begin(), again.log.end());
+    std::ostringstream note;
+    note << "; solving it again at tolerance " << tolerance
+         << " to meet the checks failed: " << again.bvp.message;
+    out.solution.message += note.str();
+    out.message = out.solution.message;
     return false;
   }
   again.log.insert(again.log.begin(), log.begin(), log.end());

@@ -790,6 +790,24 @@ checks: {final_state_error: 1e-12}
   EXPECT_FALSE(solve_problem(strict).success());
 }
 
+// A re-solve that fails says so: PUMA's weighted time-fuel move at tolerance 1e-5 misses the H
+// limit (6.4e-6), and at 1e-6 the smoothed bang-off-bang controls stall the mesh refinement.
+TEST(SolveProblem, AFailedResolveForTheChecksIsReported) {
+  BuiltProblem b = build(R"(model: {preset: puma600_three_joints, state_form: torque}
+start: {q: [0, 0, 0]}
+target: {q: [38.6, -2.54, 48.44]}
+cost: {type: time_fuel, time_weight: 100, fuel: 0.6, weights: [1.1e-5, 6.3e-6, 2.5e-5], eps_start: 1000, eps_end: 0.01}
+solver: {tolerance: 1e-5}
+)");
+  const SolveOutcome o = solve_problem(b);
+  EXPECT_EQ(o.status, Status::success);
+  EXPECT_FALSE(o.success());
+  EXPECT_NE(o.message.find("solving it again at tolerance 1e-06 to meet the checks failed: "),
+            std::string::npos)
+      << o.message;
+  EXPECT_GT(o.checks.max_abs_hamiltonian, 1e-6);
+}
+
 // The same for minimum energy in a given T: the example's two-link move, with a final-state limit
 // of 1e-10 that the tolerance 1e-6 misses (its final state is 6.5e-10 away) and 1e-7 meets.
 TEST(SolveProblem, AMissedCheckOfMinimumEnergyIsSolvedAgainInTheSameTime) {
