@@ -154,6 +154,53 @@ bool holding_motion(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergy
 
 }  // namespace
 
+namespace {
+
+/// What a homotopy of fixed-time problems solves at one s: the problem (its target), its T and
+/// the log label before the BVP's message.
+struct FixedTimeStage {
+  ocp::TimeEnergyProblem problem;
+  double T;
+  std::string label;
+};
+
+/// follow_homotopy over fixed-time BVPs from `now` (s = 0): at each s the stage at(s) solved from
+/// the secant guess at `collocation` (Newton's smallest steps rather than a stop: from the last
+/// stage the next is often reached only through them) on a continuation step's node budget, and
+/// logged. `start_solved`: `now` was solved at this tolerance (else the first step's budget is
+/// that of a guess, and steps below smallest_first_step are refused until one succeeds).
+/// `failed` ends as the last step refused since the last success (none: max_steps ran out).
+template <class At>
+double follow_fixed_time_homotopy(ocp::DifferentiableDynamics& dynamics,
+                                  const ContinuationOptions& options, double eps,
+                                  const bvp::CollocationOptions& collocation, bool start_solved,
+                                  double smallest_first_step, At&& at,
+                                  std::vector<ContinuationStep>& log, bvp::BvpSolution& now,
+                                  std::optional<bvp::BvpSolution>& failed) {
+  bool solved_yet = start_solved;
+  return follow_homotopy(
+      now, options.max_steps,
+      [&](double s, const bvp::BvpSolution& guess) -> std::optional<bvp::BvpSolution> {
+        if (!solved_yet && s < smallest_first_step) return std::nullopt;
+        const FixedTimeStage stage = at(s);
+        bvp::CollocationOptions step = collocation;
+        step.stop_without_descent = false;
+        cap_step_mesh(options, guess.mesh.size(), step, solved_yet);
+        bvp::BvpSolution solved =
+            solve_fixed_time(dynamics, stage.problem, eps, stage.T, guess.mesh, guess.y, step);
+        options.record(log, fixed_time_step(eps, stage.T, solved, stage.label + solved.message));
+        if (solved.status == Status::success) {
+          solved_yet = true;
+          failed.reset();
+          return solved;
+        }
+        failed = std::move(solved);
+        return std::nullopt;
+      });
+}
+
+}  // namespace
+
 bvp::BvpSolution fixed_time_by_moving_target(ocp::DifferentiableDynamics& dynamics,
                                              const ocp::TimeEnergyProblem& problem,
                                              const ContinuationOptions& options, double eps,
@@ -171,32 +218,17 @@ bvp::BvpSolution fixed_time_by_moving_target(ocp::DifferentiableDynamics& dynami
   // itself: a start the moving target does not help (smaller steps cost as much each).
   constexpr double kSmallestFirstStep = 1.0 / 16.0;
   std::optional<bvp::BvpSolution> failed;  // the last refused step, for the message
-  bool moved_yet = false;
-  const double reached = follow_homotopy(
-      now, options.max_steps,
-      [&](double s, const bvp::BvpSolution& guess) -> std::optional<bvp::BvpSolution> {
-        if (!moved_yet && s < kSmallestFirstStep) return std::nullopt;
+  const double reached = follow_fixed_time_homotopy(
+      dynamics, options, eps, collocation, false, kSmallestFirstStep,
+      [&](double s) {
         ocp::TimeEnergyProblem moved = problem;
         moved.final_state = from + s * (problem.final_state - from);
-        bvp::CollocationOptions step = collocation;
-        // Newton's smallest steps rather than a stop: from the last target the next one is often
-        // reached only through them.
-        step.stop_without_descent = false;
-        // The first step starts from the holding motion, not from a solution at this tolerance.
-        cap_step_mesh(options, guess.mesh.size(), step, moved_yet);
-        bvp::BvpSolution solved =
-            solve_fixed_time(dynamics, moved, eps, T, guess.mesh, guess.y, step);
         std::ostringstream text;
         text.precision(4);
-        text << label << " with the target moved " << s << " of the way: " << solved.message;
-        options.record(log, fixed_time_step(eps, T, solved, text.str()));
-        if (solved.status == Status::success) {
-          moved_yet = true;
-          return solved;
-        }
-        failed = std::move(solved);
-        return std::nullopt;
-      });
+        text << label << " with the target moved " << s << " of the way: ";
+        return FixedTimeStage{std::move(moved), T, text.str()};
+      },
+      log, now, failed);
   if (reached >= 1.0) return now;
   // From the holding motion the failure itself is the answer; further on, the last target
   // reached (a solution of another problem, never a success).
@@ -229,23 +261,15 @@ bvp::BvpSolution stretch_time(ocp::DifferentiableDynamics& dynamics,
     return s >= 1.0 ? T : std::pow(from, 1.0 - s) * std::pow(T, s);
   };
   std::optional<bvp::BvpSolution> failed;  // the last refused step, for the message
-  const double reached = follow_homotopy(
-      now, options.max_steps,
-      [&](double s, const bvp::BvpSolution& guess) -> std::optional<bvp::BvpSolution> {
-        bvp::CollocationOptions step = collocation;
-        step.stop_without_descent = false;
-        cap_step_mesh(options, guess.mesh.size(), step, true);
-        bvp::BvpSolution solved =
-            solve_fixed_time(dynamics, problem, eps, time_at(s), guess.mesh, guess.y, step);
+  const double reached = follow_fixed_time_homotopy(
+      dynamics, options, eps, collocation, true, 0.0,
+      [&](double s) {
         std::ostringstream text;
         text.precision(6);
-        text << label << " over T = " << time_at(s) << " s, on the way from " << from
-             << " s: " << solved.message;
-        options.record(log, fixed_time_step(eps, time_at(s), solved, text.str()));
-        if (solved.status == Status::success) return solved;
-        failed = std::move(solved);
-        return std::nullopt;
-      });
+        text << label << " over T = " << time_at(s) << " s, on the way from " << from << " s: ";
+        return FixedTimeStage{problem, time_at(s), text.str()};
+      },
+      log, now, failed);
   if (reached >= 1.0) return now;
   std::ostringstream why;
   why.precision(6);
@@ -266,6 +290,7 @@ bvp::BvpSolution fixed_time_by_stretching_time(ocp::DifferentiableDynamics& dyna
                                                std::vector<ContinuationStep>& log) {
   std::string stops;  // why each stretch that started stopped
   for (const double factor : {0.5, 2.0, 0.25, 4.0, 0.125, 8.0}) {
+    if (!std::isnormal(factor * T)) continue;  // 8 T beyond the doubles, T / 8 below them
     FixedTimeGuess source{};
     std::ostringstream text;
     text.precision(6);
@@ -363,7 +388,9 @@ bvp::BvpSolution fixed_time_from_guesses(ocp::DifferentiableDynamics& dynamics,
   if (fine < 2 * options.initial_nodes) return s;
   ContinuationOptions finer = options;
   finer.initial_nodes = fine;
-  return from_guesses(finer, label + " on " + std::to_string(fine) + " nodes for its fastest mode");
+  s = from_guesses(finer, label + " on " + std::to_string(fine) + " nodes for its fastest mode");
+  source = FixedTimeGuess::fine_mesh;
+  return s;
 }
 
 bvp::BvpSolution fixed_time_from_nearby_or_moving_target(

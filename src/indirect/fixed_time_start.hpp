@@ -38,6 +38,7 @@ enum class FixedTimeGuess {
   guess_path,       ///< options.guess_path
   nearby_solution,  ///< the converged fixed-time solution at the nearest other T
   moving_target,    ///< the target moved from where the holding motion ends (moving_target_start)
+  fine_mesh,        ///< either guess, on the mesh fine enough for the fastest mode of f_x
 };
 
 /// The log entry of a fixed-time BVP at (eps, T) with its message.

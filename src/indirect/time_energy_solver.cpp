@@ -503,28 +503,38 @@ IndirectSolution minimum_energy_as_posed(ocp::DifferentiableDynamics& dynamics,
                                             options.collocation, "minimum energy", out.log, source);
   std::string route;  // how the slower routes went, where they were tried
   if (out.bvp.status != Status::success && options.moving_target_start) {
-    // Each route at the intermediate tolerance, then the answer at the final one: the target
-    // moved from where the holding motion ends, then T stretched from a shorter or longer one.
-    bvp::BvpSolution reached = detail::fixed_time_by_moving_target(
-        dynamics, problem, options, 1.0, final_time, collocation_at(options, false),
-        "minimum energy", out.log);
-    route = "; from a moving target, as the guessed paths failed";
-    if (reached.status != Status::success) {
-      bvp::BvpSolution stretched = detail::fixed_time_by_stretching_time(
-          dynamics, problem, options, 1.0, final_time, collocation_at(options, false),
-          "minimum energy", out.log);
-      route = stretched.status == Status::success
-                  ? "; through other final times, as the guessed paths and a moving target failed"
-                  : "; " + reached.message + "; " + stretched.message;
-      reached = std::move(stretched);
-    }
-    if (reached.status == Status::success) {
-      out.bvp = bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, 1.0, final_time),
-                               reached.mesh, reached.y, Eigen::VectorXd(0), options.collocation);
+    // Each route at the intermediate tolerance, then the answer at the final one from it: the
+    // target moved from where the holding motion ends, then T stretched from another one.
+    std::string stops;  // why each route stopped
+    const auto answer_from = [&](const bvp::BvpSolution& reached, const std::string& how) {
+      if (reached.status != Status::success) {
+        stops += "; " + reached.message;
+        return false;
+      }
+      bvp::BvpSolution answer =
+          bvp::solve_bvp(pmp_boundary_value_problem(dynamics, problem, 1.0, final_time),
+                         reached.mesh, reached.y, Eigen::VectorXd(0), options.collocation);
       options.record(out.log, detail::fixed_time_step(
-                                  1.0, final_time, out.bvp,
-                                  "minimum energy at the final tolerance: " + out.bvp.message));
-    }
+                                  1.0, final_time, answer,
+                                  "minimum energy at the final tolerance: " + answer.message));
+      if (answer.status != Status::success) {
+        stops += "; " + how + " it converged at the intermediate tolerance, but not at the " +
+                 "final one from there: " + answer.message;
+        return false;
+      }
+      out.bvp = std::move(answer);
+      route = "; " + how + ", as the guessed paths failed";
+      return true;
+    };
+    const bool reached = answer_from(detail::fixed_time_by_moving_target(
+                                         dynamics, problem, options, 1.0, final_time,
+                                         collocation_at(options, false), "minimum energy", out.log),
+                                     "from a moving target") ||
+                         answer_from(detail::fixed_time_by_stretching_time(
+                                         dynamics, problem, options, 1.0, final_time,
+                                         collocation_at(options, false), "minimum energy", out.log),
+                                     "through other final times (the moving target failed)");
+    if (!reached) route = stops;
   }
   out.status = out.bvp.status;
   std::ostringstream T;  // %g-like: a T of 1e-9 s is not "0.000000"

@@ -82,13 +82,17 @@ bool solve_again(BuiltProblem& built, SolveOutcome& out, double tolerance) {
 /// A solution whose only failed check is the final state integrated from the start, while the
 /// integration restarted at kPiecewiseSegments points of it meets the limit, satisfies the
 /// dynamics: the motion is unstable open-loop and amplifies the collocation error. It passes,
-/// with a warning that the control applied open-loop will not reach the target.
+/// with a warning that the control applied open-loop will not reach the target. Only where the
+/// error from the start is kUnstableGrowth times the piecewise one or more: a stable motion's
+/// differ by the 16 parts' sum at most, and would loosen the limit by that much.
 void accept_unstable_open_loop(const BuiltProblem& built, SolveOutcome& out) {
+  constexpr double kUnstableGrowth = 100.0;
   const io::ProblemChecks& limit = built.check_limits;
   const indirect::SolutionChecks& c = out.checks;
   if (out.checks_passed || !within(c.piecewise_final_state_error, limit.final_state_error) ||
       !within(c.max_abs_hamiltonian, limit.hamiltonian) ||
-      !within(c.max_minimum_condition_violation, limit.minimum_condition))
+      !within(c.max_minimum_condition_violation, limit.minimum_condition) ||
+      !(c.final_state_error >= kUnstableGrowth * c.piecewise_final_state_error))
     return;
   out.checks_passed = true;
   std::ostringstream w;
@@ -191,16 +195,25 @@ SolveOutcome solve_problem(BuiltProblem& built) {
   const io::ProblemChecks& limit = built.check_limits;
   double tolerance = built.options.collocation.tolerance;
   // The final-state error falls about as fast as the tolerance, or up to its square (a two-link
-  // arm: 2.1e-4 to 4.7e-7 from 1e-6 to 1e-8): one the tries cannot bring within the limit even
-  // so (an open-loop unstable motion, whose piecewise integration decides) is left alone.
-  const auto within_reach = [&](int tries_left) {
-    return out.checks.final_state_error <=
-           limit.final_state_error * std::pow(kTighterBy, 2 * tries_left);
+  // arm: 2.1e-4 to 4.7e-7 from 1e-6 to 1e-8). Where it is the only check missed and the tries
+  // left cannot bring it within the limit even so (an open-loop unstable motion, for which the
+  // piecewise integration decides), the solution is not solved again.
+  const auto worth_a_try = [&](int attempt) {
+    const indirect::SolutionChecks& c = out.checks;
+    if (!within(c.piecewise_final_state_error, limit.final_state_error) ||
+        !within(c.max_abs_hamiltonian, limit.hamiltonian))
+      return true;
+    int tries_left = 0;
+    for (double t = tolerance;
+         tries_left < kTighterTries - attempt && t / kTighterBy >= kTightestTolerance;
+         t /= kTighterBy)
+      ++tries_left;
+    return c.final_state_error <= limit.final_state_error * std::pow(kTighterBy, 2 * tries_left);
   };
   for (int attempt = 0;
        attempt < kTighterTries && !out.checks_passed &&
        within(out.checks.max_minimum_condition_violation, limit.minimum_condition) &&
-       tolerance / kTighterBy >= kTightestTolerance && within_reach(kTighterTries - attempt);
+       tolerance / kTighterBy >= kTightestTolerance && worth_a_try(attempt);
        ++attempt) {
     tolerance /= kTighterBy;
     if (!solve_again(built, out, tolerance)) break;

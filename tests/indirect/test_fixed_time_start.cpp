@@ -163,6 +163,11 @@ TEST(FixedTimeStart, StretchingTLandsOnTheClosedFormMinimumEnergyMove) {
       dynamics, problem, options, 1.0, 0.01, collocation, "minimum energy", log);
   EXPECT_NE(none.status, Status::success);
   EXPECT_NE(none.message.find("T/8 ... 8T"), std::string::npos) << none.message;
+  // Other T beyond the doubles are skipped, not passed on (2 T = inf would be invalid input).
+  bvp::BvpSolution huge;
+  EXPECT_NO_THROW(huge = detail::fixed_time_by_stretching_time(
+                      dynamics, problem, options, 1.0, 1e308, collocation, "minimum energy", log));
+  EXPECT_NE(huge.status, Status::success);
 }
 
 // Under gravity, holding still is no extremal of minimum energy (lam_dq = -M W g would have to be

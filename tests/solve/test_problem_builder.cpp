@@ -741,6 +741,17 @@ TEST(SolveProblem, AMissedCheckIsSolvedAgainAtATighterTolerance) {
   EXPECT_NEAR(o.solution.final_time, direct.solution.final_time, 1e-7);
 }
 
+/// The unit move of x'' = a x + u, |u| <= 1000, in 4 s with the least energy, with `settings`
+/// (solver, checks) appended.
+std::string linear_oscillator_move(const std::string& A, const std::string& settings) {
+  return "model: {linear: {A: " + A + R"(, B: [[0], [1]]}}
+bounds: {lower: -1000, upper: 1000}
+start: {x: [0, 0]}
+target: {x: [1, 0]}
+cost: {type: energy, final_time: 4}
+)" + settings;
+}
+
 // x'' = w^2 x + u (an inverted pendulum, linearised) moved from rest at 0 to rest at 1 in 4 s with
 // the least energy: errors grow as e^(w t), by 5e8 over T, so the computed control integrated
 // from the start misses the target by far more than 1e-6, while restarted from the solution at 16
@@ -749,13 +760,8 @@ TEST(SolveProblem, AMissedCheckIsSolvedAgainAtATighterTolerance) {
 // two end conditions (no cancellation: G11 G22 >> T^2).
 TEST(SolveProblem, AnOpenLoopUnstableMotionIsCheckedPiecewise) {
   const double w = 5.0, T = 4.0;
-  BuiltProblem b = build(R"(model: {linear: {A: [[0, 1], [25, 0]], B: [[0], [1]]}}
-bounds: {lower: -1000, upper: 1000}
-start: {x: [0, 0]}
-target: {x: [1, 0]}
-cost: {type: energy, final_time: 4}
-solver: {tolerance: 1e-6}
-)");
+  const std::string inverted = "[[0, 1], [25, 0]]";
+  BuiltProblem b = build(linear_oscillator_move(inverted, "solver: {tolerance: 1e-6}\n"));
   const SolveOutcome o = solve_problem(b);
   ASSERT_TRUE(o.success()) << o.message;
   EXPECT_GT(o.checks.final_state_error, 1e-3);
@@ -777,16 +783,29 @@ solver: {tolerance: 1e-6}
         << t;
   }
 
-  // Without the piecewise pass a missed check still fails the run: a limit below what the parts
-  // meet.
-  BuiltProblem strict = build(R"(model: {linear: {A: [[0, 1], [25, 0]], B: [[0], [1]]}}
-bounds: {lower: -1000, upper: 1000}
-start: {x: [0, 0]}
-target: {x: [1, 0]}
-cost: {type: energy, final_time: 4}
-solver: {tolerance: 1e-6}
-checks: {final_state_error: 1e-12}
-)");
+  // At tolerance 1e-3 the parts miss the limit too (1.9e-5): solved again, at 1e-4 and 1e-5,
+  // though the error from the start alone would not have been worth it.
+  BuiltProblem loose = build(linear_oscillator_move(inverted, "solver: {tolerance: 1e-3}\n"));
+  const SolveOutcome again = solve_problem(loose);
+  ASSERT_TRUE(again.success()) << again.message;
+  EXPECT_NE(again.message.find("solved again at tolerance 0.0001"), std::string::npos)
+      << again.message;
+  EXPECT_LT(again.checks.piecewise_final_state_error, 1e-6);
+
+  // A stable motion (the oscillator damped) is not let through by its parts: from the start it
+  // misses 1e-4 by 2.4 times, piecewise it meets it, and its nodes cannot grow to do better.
+  BuiltProblem stable =
+      build(linear_oscillator_move("[[0, 1], [-25, -0.5]]",
+                                   "solver: {tolerance: 1e-3, initial_nodes: 5, max_nodes: 120}\n"
+                                   "checks: {hamiltonian: 1e-2, final_state_error: 1e-4}\n"));
+  const SolveOutcome damped = solve_problem(stable);
+  EXPECT_FALSE(damped.success()) << damped.message;
+  EXPECT_GT(damped.checks.final_state_error, 1e-4);
+  EXPECT_LT(damped.checks.piecewise_final_state_error, 1e-4);
+
+  // A limit below what the parts meet fails the run.
+  BuiltProblem strict = build(linear_oscillator_move(
+      inverted, "solver: {tolerance: 1e-6}\nchecks: {final_state_error: 1e-12}\n"));
   EXPECT_FALSE(solve_problem(strict).success());
 }
 
