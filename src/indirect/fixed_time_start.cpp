@@ -336,7 +336,8 @@ namespace {
 /// eigenvalue lambda of f_x along the straight line from start to target (under the control in
 /// the box nearest zero): Lobatto IIIa is A-stable but not L-stable, and on a mesh too coarse for
 /// a fast mode (a motor's L/R of a millisecond in a move of seconds) Newton converges to a
-/// collocation solution far from the true one, from which the refined meshes diverge.
+/// collocation solution far from the true one, from which the refined meshes diverge. At most
+/// half of max_nodes (motor arms with L/R of 1e-5 s start on 5 000 nodes, h |lambda| near 15).
 int stiff_mesh_nodes(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergyProblem& problem,
                      const ContinuationOptions& options, double T) {
   constexpr double kStiffStep = 4.0;
@@ -369,8 +370,8 @@ bvp::BvpSolution fixed_time_from_guesses(ocp::DifferentiableDynamics& dynamics,
                                          const ContinuationOptions& options, double eps, double T,
                                          const bvp::CollocationOptions& collocation,
                                          const std::string& label,
-                                         std::vector<ContinuationStep>& log,
-                                         FixedTimeGuess& source) {
+                                         std::vector<ContinuationStep>& log, FixedTimeGuess& source,
+                                         bool fine_mesh) {
   const auto from_guesses = [&](const ContinuationOptions& on, const std::string& text) {
     bvp::BvpSolution s;
     for (const bool use_path : {false, true}) {
@@ -384,6 +385,7 @@ bvp::BvpSolution fixed_time_from_guesses(ocp::DifferentiableDynamics& dynamics,
   bvp::BvpSolution s = from_guesses(options, label);
   if (s.status == Status::success) return s;
   // Only after the guesses failed on the initial mesh, so that what solves there keeps its answer.
+  if (!fine_mesh) return s;
   const int fine = stiff_mesh_nodes(dynamics, problem, options, T);
   if (fine < 2 * options.initial_nodes) return s;
   ContinuationOptions finer = options;

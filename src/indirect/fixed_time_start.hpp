@@ -60,15 +60,15 @@ bvp::BvpSolution fixed_time_attempt(ocp::DifferentiableDynamics& dynamics,
 /// that fails (Newton's region of convergence from any one guess is a matter of luck), and where
 /// both fail both again on an equally spaced mesh fine enough for the fastest mode of f_x along
 /// the straight line (h |lambda| <= 4), if that is at least twice initial_nodes: on a mesh too
-/// coarse for a fast mode Newton converges to a collocation solution far from the true one.
-/// `source` says which guess the result comes from.
+/// coarse for a fast mode Newton converges to a collocation solution far from the true one
+/// (`fine_mesh` false: not tried). `source` says which guess the result comes from.
 bvp::BvpSolution fixed_time_from_guesses(ocp::DifferentiableDynamics& dynamics,
                                          const ocp::TimeEnergyProblem& problem,
                                          const ContinuationOptions& options, double eps, double T,
                                          const bvp::CollocationOptions& collocation,
                                          const std::string& label,
-                                         std::vector<ContinuationStep>& log,
-                                         FixedTimeGuess& source);
+                                         std::vector<ContinuationStep>& log, FixedTimeGuess& source,
+                                         bool fine_mesh = true);
 
 /// The fixed-time problem at (eps, T) reached by moving its target: from where the motion under
 /// the constant control that best holds the start (clamped into the box) ends at T (s = 0, which

@@ -220,7 +220,9 @@ IndirectSolution search_starts_and_continue(ocp::DifferentiableDynamics& dynamic
   for (int attempt = 0;; ++attempt) {
     // Past the search's budget with nothing converged at any T from the guessed paths: further
     // out (a long move under weak bounds, or a short one, takes a T the walk did not reach). Not
-    // with warm starts, whose moving targets at such T cost far more than a guess.
+    // with warm starts, whose moving targets at such T cost far more than a guess, and not on the
+    // meshes for a fast mode, which grow with T (an arm the bounds cannot hold spent 23 of 33 s
+    // failing on 5 000 nodes at T = 64 to 1 024 s; 10 s without).
     const bool within_budget = attempt <= options.final_time_search;
     if (!within_budget && (start || warm || options.final_time_search == 0)) break;
     const double T = attempt == 0    ? options.final_time_guess
@@ -234,7 +236,8 @@ IndirectSolution search_starts_and_continue(ocp::DifferentiableDynamics& dynamic
                    dynamics, problem, options, options.eps_start, T, collocation,
                    "fixed-time start", converged, out.log, source)
              : detail::fixed_time_from_guesses(dynamics, problem, options, options.eps_start, T,
-                                               collocation, "fixed-time start", out.log, source);
+                                               collocation, "fixed-time start", out.log, source,
+                                               within_budget);
     if (fixed.status != Status::success) {
       search.failed(T);
       continue;
