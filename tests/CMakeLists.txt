@@ -164,16 +164,24 @@ if(MINTIME_BUILD_APPS)
     add_test(NAME cli.solve_check_${example} COMMAND ${cli} solve ${path} --check)
     set_tests_properties(cli.solve_check_${example} PROPERTIES LABELS cli)
   endforeach()
-  # Minimum energy in a given time with a free end velocity: no continuation figure.
-  set(dir ${CMAKE_CURRENT_BINARY_DIR}/cli_solve_two_link_minimum_energy)
-  add_test(NAME cli.solve_two_link_minimum_energy
-           COMMAND ${cli} solve ${problems}/two_link_minimum_energy.yaml --out ${dir} --json ${dir}.json)
-  add_test(NAME cli.solve_two_link_minimum_energy_files
-           COMMAND ${check_solve} success ${dir}.json ${dir} 4)
-  set_tests_properties(cli.solve_two_link_minimum_energy_files PROPERTIES
-                       DEPENDS cli.solve_two_link_minimum_energy)
-  set_tests_properties(cli.solve_two_link_minimum_energy cli.solve_two_link_minimum_energy_files
-                       PROPERTIES LABELS cli RESOURCE_LOCK cli_solve_two_link_minimum_energy)
+  # Minimum energy in a given time (no continuation figure): with a free end velocity; and a
+  # motion unstable open-loop, whose final state from the start exceeds its limit while the
+  # piecewise integration meets it (a success with a warning).
+  set(solve_output_inverted_pendulum_energy
+      "exceeded: unstable open-loop.*warning: the motion is unstable open-loop")
+  foreach(example two_link_minimum_energy inverted_pendulum_energy)
+    set(dir ${CMAKE_CURRENT_BINARY_DIR}/cli_solve_${example})
+    add_test(NAME cli.solve_${example}
+             COMMAND ${cli} solve ${problems}/${example}.yaml --out ${dir} --json ${dir}.json)
+    add_test(NAME cli.solve_${example}_files COMMAND ${check_solve} success ${dir}.json ${dir} 4)
+    if(solve_output_${example})
+      set_tests_properties(cli.solve_${example} PROPERTIES PASS_REGULAR_EXPRESSION
+                           "${solve_output_${example}}")
+    endif()
+    set_tests_properties(cli.solve_${example}_files PROPERTIES DEPENDS cli.solve_${example})
+    set_tests_properties(cli.solve_${example} cli.solve_${example}_files PROPERTIES
+                         LABELS cli RESOURCE_LOCK cli_solve_${example})
+  endforeach()
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/cli_solve_pedro)
   add_test(NAME cli.solve_pedro
            COMMAND ${cli} solve ${problems}/pedro.yaml -q --no-plots --out ${dir} --json ${dir}.json)

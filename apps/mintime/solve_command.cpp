@@ -45,9 +45,14 @@ void print_step(const indirect::ContinuationStep& s) {
 }
 
 void print_checks(const solve::SolveOutcome& o, const io::ProblemChecks& limit) {
-  const auto line = [](const char* what, double value, double bound) {
+  // Beyond its limit in a run that passed: the from-the-start error of a motion unstable
+  // open-loop, which the piecewise one decides (the run's warning says so).
+  const auto line = [&](const char* what, double value, double bound) {
     std::cout << "  " << what << format("%10.3e", value) << "  (limit " << format("%.1e", bound)
-              << (value <= bound ? ", ok)" : ", FAILED)") << "\n";
+              << (value <= bound    ? ", ok)"
+                  : o.checks_passed ? ", exceeded: unstable open-loop)"
+                                    : ", FAILED)")
+              << "\n";
   };
   std::cout << "checks (forward integration of the control at 1e-12, from the start and piecewise "
                "from "
