@@ -790,6 +790,8 @@ TEST(SolveProblem, AnOpenLoopUnstableMotionIsCheckedPiecewise) {
   ASSERT_TRUE(again.success()) << again.message;
   EXPECT_NE(again.message.find("solved again at tolerance 0.0001"), std::string::npos)
       << again.message;
+  EXPECT_NE(again.message.find("the piecewise integration met them"), std::string::npos)
+      << again.message;
   EXPECT_LT(again.checks.piecewise_final_state_error, 1e-6);
 
   // A stable motion (the oscillator damped) is not let through by its parts: from the start it
