@@ -4,6 +4,7 @@
 // acceptance of a free-time step, its log entry, the solution read off a BVP, and the scaling of a
 // fixed-time solution into an exact free-time one (docs/derivations/pmp_time_energy.md).
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,16 @@ namespace mintime::indirect::detail {
 /// The motion x' = f(x, u) from x0 under the constant control u, initialised at t = 0.
 ode::DenseIntegrator motion_under(ocp::DifferentiableDynamics& dynamics, const Eigen::VectorXd& u,
                                   const Eigen::VectorXd& x0);
+
+/// Continues the solution `from` (free-time at from.eps, or minimum energy in from.final_time)
+/// through the problems at(s) for s from 0 (from's own) to 1 in HomotopySteps, each BVP from the
+/// secant guess, before s = 1 at options.intermediate_tolerance; each step logged after its
+/// `label` and s. `out` starts as `from` and ends as the last accepted solution, its log from's
+/// log and the steps; returns the s reached (1: `out` solves at(1)).
+double continue_in_cost(ocp::DifferentiableDynamics& dynamics,
+                        const std::function<ocp::TimeEnergyProblem(double)>& at,
+                        const IndirectSolution& from, const ContinuationOptions& options,
+                        const std::string& label, IndirectSolution& out);
 
 /// "[w1, w2, ...]" to three significant digits, for messages.
 std::string weights_text(const Eigen::VectorXd& w);

@@ -437,10 +437,10 @@ IndirectSolution through_balanced_weights(ocp::DifferentiableDynamics& dynamics,
   return out;
 }
 
-/// solve_time_energy on the problem as it is given (no scaling).
-IndirectSolution solve_time_energy_as_posed(ocp::DifferentiableDynamics& dynamics,
-                                            const ocp::TimeEnergyProblem& problem,
-                                            const ContinuationOptions& options) {
+/// solve_time_energy on the problem as it is given (no scaling), without its last route.
+IndirectSolution solve_by_starts(ocp::DifferentiableDynamics& dynamics,
+                                 const ocp::TimeEnergyProblem& problem,
+                                 const ContinuationOptions& options) {
   // The routes from the cheapest: starts from guessed paths with the problem's weights, then with
   // input-balanced ones, then starts from moving targets, with either.
   IndirectSolution out = solve_with_given_weights(dynamics, problem, options, false);
@@ -484,6 +484,65 @@ IndirectSolution solve_time_energy_as_posed(ocp::DifferentiableDynamics& dynamic
   if (balanced.size() != 0)
     return through_balanced_weights(dynamics, problem, options, balanced, out, true);
   return out;
+}
+
+/// solve_time_energy's last route for a cost with fuel, after the others failed (`given`): the
+/// problem without its fuel term to eps_end (its starts meet no dead zone |sigma| <= F, where
+/// du*/dsigma = 0), then the fuel weights raised from 0 to F there (continue_in_cost). `given`,
+/// with what this route reached, where it fails.
+IndirectSolution through_rising_fuel(ocp::DifferentiableDynamics& dynamics,
+                                     const ocp::TimeEnergyProblem& problem,
+                                     const ContinuationOptions& options, IndirectSolution given) {
+  ocp::TimeEnergyProblem smooth = problem;
+  smooth.fuel_weights.resize(0);
+  ContinuationOptions labelled = options;
+  labelled.step_label = options.step_label + "without fuel: ";
+  IndirectSolution first = solve_by_starts(dynamics, smooth, labelled);
+  std::vector<ContinuationStep> log = std::move(given.log);
+  append_log(log, first, 0);
+  std::ostringstream how;
+  how.precision(4);
+  if (first.status != Status::success) {
+    given.log = std::move(log);
+    given.message += "; without its fuel term it failed too: " + first.message;
+    return given;
+  }
+  first.log.clear();
+  IndirectSolution out;
+  const Eigen::VectorXd F = problem.fuel_weights;
+  const double s = detail::continue_in_cost(
+      dynamics,
+      [&](double next) {
+        ocp::TimeEnergyProblem at = problem;  // at s = 1 the problem's own F, not a rounding
+        if (next < 1.0) at.fuel_weights = next * F;
+        return at;
+      },
+      first, options, "fuel", out);
+  append_log(log, out, 0);
+  out.log = std::move(log);
+  if (s >= 1.0) {
+    out.status = Status::success;
+    how << "reached eps = " << out.eps << ": T = " << out.final_time << " s on "
+        << out.bvp.mesh.size() << " nodes; the fuel term raised from 0 at eps = " << out.eps
+        << ", as the problem with it failed: " << given.message;
+    out.message = how.str();
+    return out;
+  }
+  how << "; without its fuel term it reached eps = " << first.eps
+      << ", but raising the fuel from there stalled at s = " << s << " of 1";
+  if (!out.log.empty()) how << ": " << out.log.back().message;
+  given.log = std::move(out.log);
+  given.message += how.str();
+  return given;
+}
+
+/// solve_time_energy on the problem as it is given (no scaling).
+IndirectSolution solve_time_energy_as_posed(ocp::DifferentiableDynamics& dynamics,
+                                            const ocp::TimeEnergyProblem& problem,
+                                            const ContinuationOptions& options) {
+  IndirectSolution out = solve_by_starts(dynamics, problem, options);
+  if (out.status == Status::success || !problem.has_fuel()) return out;
+  return through_rising_fuel(dynamics, problem, options, std::move(out));
 }
 
 /// solve_minimum_energy on the problem as it is given (no scaling).

@@ -25,6 +25,41 @@ Eigen::VectorXd input_balanced_weights(ocp::DifferentiableDynamics& dynamics,
   return scale * norms;
 }
 
+namespace detail {
+
+double continue_in_cost(ocp::DifferentiableDynamics& dynamics,
+                        const std::function<ocp::TimeEnergyProblem(double)>& at,
+                        const IndirectSolution& from, const ContinuationOptions& options,
+                        const std::string& label, IndirectSolution& out) {
+  out = from;
+  bvp::BvpSolution now = from.bvp;
+  return follow_homotopy(
+      now, options.max_steps,
+      [&](double next, const bvp::BvpSolution& guess) -> std::optional<bvp::BvpSolution> {
+        const ocp::TimeEnergyProblem problem = at(next);
+        bvp::CollocationOptions collocation = options.collocation;
+        if (next < 1.0)
+          collocation.tolerance = std::max(collocation.tolerance, options.intermediate_tolerance);
+        IndirectSolution attempt =
+            from.fixed_time ? solve_minimum_energy_from_guess(dynamics, problem, from.final_time,
+                                                              guess, collocation)
+                            : solve_from_guess(dynamics, problem, out.eps, guess, collocation);
+        ContinuationStep entry = attempt.log.back();
+        std::ostringstream text;
+        text.precision(4);
+        text << label << " s = " << next << ": ";
+        entry.message = text.str() + entry.message;
+        options.record(out.log, std::move(entry));
+        if (attempt.status != Status::success) return std::nullopt;
+        std::vector<ContinuationStep> log = std::move(out.log);
+        out = std::move(attempt);
+        out.log = std::move(log);
+        return out.bvp;
+      });
+}
+
+}  // namespace detail
+
 IndirectSolution continue_in_weights(ocp::DifferentiableDynamics& dynamics,
                                      const ocp::TimeEnergyProblem& problem,
                                      const IndirectSolution& from,
@@ -40,29 +75,15 @@ IndirectSolution continue_in_weights(ocp::DifferentiableDynamics& dynamics,
   if (options.max_steps < 1) throw InvalidArgument("ContinuationOptions.max_steps: expected >= 1");
   const Eigen::ArrayXd log_from = from_weights.array().log(),
                        log_to = problem.weight_vector(nu).array().log();
-  IndirectSolution out = from;
-  bvp::BvpSolution now = from.bvp;
-  const double s = detail::follow_homotopy(
-      now, options.max_steps,
-      [&](double next, const bvp::BvpSolution& guess) -> std::optional<bvp::BvpSolution> {
+  IndirectSolution out;
+  const double s = detail::continue_in_cost(
+      dynamics,
+      [&](double next) {
         ocp::TimeEnergyProblem at = problem;  // at s = 1 the problem's own weights, not a rounding
         if (next < 1.0) at.weights = ((1.0 - next) * log_from + next * log_to).exp().matrix();
-        bvp::CollocationOptions collocation = options.collocation;
-        if (next < 1.0)
-          collocation.tolerance = std::max(collocation.tolerance, options.intermediate_tolerance);
-        IndirectSolution attempt = solve_from_guess(dynamics, at, out.eps, guess, collocation);
-        ContinuationStep entry = attempt.log.back();
-        std::ostringstream label;
-        label.precision(4);
-        label << "weights s = " << next << ": ";
-        entry.message = label.str() + entry.message;
-        options.record(out.log, std::move(entry));
-        if (attempt.status != Status::success) return std::nullopt;
-        std::vector<ContinuationStep> log = std::move(out.log);
-        out = std::move(attempt);
-        out.log = std::move(log);
-        return out.bvp;
-      });
+        return at;
+      },
+      from, options, "weights", out);
   std::ostringstream message;
   message.precision(4);
   if (s >= 1.0) {

@@ -446,6 +446,30 @@ TEST(TimeEnergySolver, TimeFuelIsBangOffBang) {
   EXPECT_THROW(solve_time_energy(dynamics, problem), InvalidArgument);
 }
 
+// From eps_start = 1 the dead zone |sigma| <= F = 1 swallows the start's controls and every
+// route with the fuel term fails; without it the continuation reaches eps_end = 0.01, and the
+// fuel raised from 0 to 1 there lands on the extremal that the continuation from eps_start = 100
+// reaches, near the bang-off-bang limit. (At eps_end = 1e-3 the raise fails at once: the
+// smoothing's transitions, 2 eps wide in sigma, fall between the nodes and the dead zone and the
+// bounds leave Newton's matrix singular.)
+TEST(TimeEnergySolver, FuelRaisedAtEpsEndWhereTheStartsFail) {
+  DoubleIntegrator dynamics;
+  const auto problem = unit_move_with_fuel();
+  const IndirectSolution s = solve_time_energy(dynamics, problem, from_eps_one(1e-2));
+  ASSERT_EQ(s.status, Status::success) << s.message;
+  EXPECT_NE(s.message.find("the fuel term raised from 0"), std::string::npos) << s.message;
+  const double t1 = std::sqrt(1.0 / 3.0);
+  EXPECT_NEAR(s.final_time, t1 + 1.0 / t1, 5e-3);
+  EXPECT_NEAR(check_solution(dynamics, problem, s).cost.fuel, 2.0 * t1, 5e-3);
+  testing::expect_checks_pass(dynamics, problem, s, {.minimum_condition = 1e-9});
+  ContinuationOptions from_above = time_fuel_options();
+  from_above.eps_end = 1e-2;
+  const IndirectSolution direct = solve_time_energy(dynamics, problem, from_above);
+  ASSERT_EQ(direct.status, Status::success) << direct.message;
+  EXPECT_EQ(direct.message.find("the fuel term raised"), std::string::npos) << direct.message;
+  EXPECT_NEAR(s.final_time, direct.final_time, 1e-6);
+}
+
 // A fuel term's fixed-time start cannot be scaled into a free-time solution. From a long first T
 // (30 s) the free-time BVP started at that start lands on T <= 0; the free-time BVPs with
 // H(T) = (1 - s) H0 lead from the start (s = 0) to it, and the continuation on to T* = 2.3094 s.
