@@ -45,22 +45,26 @@ void print_step(const indirect::ContinuationStep& s) {
 }
 
 void print_checks(const solve::SolveOutcome& o, const io::ProblemChecks& limit) {
-  // Beyond its limit in a run that passed: the from-the-start error of a motion unstable
-  // open-loop, which the piecewise one decides (the run's warning says so).
-  const auto line = [&](const char* what, double value, double bound) {
+  // `beyond`: what a value beyond its limit means (FAILED unless the run passed without it).
+  const auto line = [&](const char* what, double value, double bound, const char* beyond) {
     std::cout << "  " << what << format("%10.3e", value) << "  (limit " << format("%.1e", bound)
-              << (value <= bound    ? ", ok)"
-                  : o.checks_passed ? ", exceeded: unstable open-loop)"
-                                    : ", FAILED)")
-              << "\n";
+              << ", " << (value <= bound ? "ok" : beyond) << ")\n";
   };
+  // The from-the-start error of a motion unstable open-loop, decided by the piecewise one (the
+  // run's warning says so); the piecewise one decides nothing where the other meets the limit.
+  const char* from_start = o.unstable_open_loop ? "exceeded: unstable open-loop" : "FAILED";
+  const char* piecewise = o.checks.final_state_error <= limit.final_state_error
+                              ? "above: met from the start"
+                              : "FAILED";
   std::cout << "checks (forward integration of the control at 1e-12, from the start and piecewise "
                "from "
             << indirect::kPiecewiseSegments << " points of the solution; H; minimum condition):\n";
-  line("final-state error   ", o.checks.final_state_error, limit.final_state_error);
-  line("  piecewise         ", o.checks.piecewise_final_state_error, limit.final_state_error);
-  line("max |H|             ", o.checks.max_abs_hamiltonian, limit.hamiltonian);
-  line("min-condition error ", o.checks.max_minimum_condition_violation, limit.minimum_condition);
+  line("final-state error   ", o.checks.final_state_error, limit.final_state_error, from_start);
+  line("  piecewise         ", o.checks.piecewise_final_state_error, limit.final_state_error,
+       piecewise);
+  line("max |H|             ", o.checks.max_abs_hamiltonian, limit.hamiltonian, "FAILED");
+  line("min-condition error ", o.checks.max_minimum_condition_violation, limit.minimum_condition,
+       "FAILED");
   const indirect::CostIntegrals& c = o.checks.cost;
   std::cout << "cost J = " << format("%.6g", c.objective) << " (time "
             << format("%.6g", c.time_term) << ", energy eps/2 int u'Wu dt "

@@ -20,11 +20,11 @@ namespace mintime::indirect::detail {
 ode::DenseIntegrator motion_under(ocp::DifferentiableDynamics& dynamics, const Eigen::VectorXd& u,
                                   const Eigen::VectorXd& x0);
 
-/// Continues the solution `from` (free-time at from.eps, or minimum energy in from.final_time)
-/// through the problems at(s) for s from 0 (from's own) to 1 in HomotopySteps, each BVP from the
-/// secant guess, before s = 1 at options.intermediate_tolerance; each step logged after its
-/// `label` and s. `out` starts as `from` and ends as the last accepted solution, its log from's
-/// log and the steps; returns the s reached (1: `out` solves at(1)).
+/// Continues the free-time solution `from` (at from.eps) through the problems at(s) for s from 0
+/// (from's own) to 1 in HomotopySteps, each BVP from the secant guess, before s = 1 at
+/// options.intermediate_tolerance; each step logged after its `label` and s. `out` starts as `from`
+/// and ends as the last accepted solution, its log from's log and the steps; returns the s reached
+/// (1: `out` solves at(1)).
 double continue_in_cost(ocp::DifferentiableDynamics& dynamics,
                         const std::function<ocp::TimeEnergyProblem(double)>& at,
                         const IndirectSolution& from, const ContinuationOptions& options,

@@ -523,8 +523,8 @@ IndirectSolution through_rising_fuel(ocp::DifferentiableDynamics& dynamics,
   if (s >= 1.0) {
     out.status = Status::success;
     how << "reached eps = " << out.eps << ": T = " << out.final_time << " s on "
-        << out.bvp.mesh.size() << " nodes; the fuel term raised from 0 at eps = " << out.eps
-        << ", as the problem with it failed: " << given.message;
+        << out.bvp.mesh.size() << " nodes; the fuel term raised from 0 there, after the problem "
+        << "without it " << first.message << ", as the problem with it failed: " << given.message;
     out.message = how.str();
     return out;
   }

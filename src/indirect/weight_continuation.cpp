@@ -40,10 +40,7 @@ double continue_in_cost(ocp::DifferentiableDynamics& dynamics,
         bvp::CollocationOptions collocation = options.collocation;
         if (next < 1.0)
           collocation.tolerance = std::max(collocation.tolerance, options.intermediate_tolerance);
-        IndirectSolution attempt =
-            from.fixed_time ? solve_minimum_energy_from_guess(dynamics, problem, from.final_time,
-                                                              guess, collocation)
-                            : solve_from_guess(dynamics, problem, out.eps, guess, collocation);
+        IndirectSolution attempt = solve_from_guess(dynamics, problem, out.eps, guess, collocation);
         ContinuationStep entry = attempt.log.back();
         std::ostringstream text;
         text.precision(4);

@@ -95,9 +95,13 @@ void accept_unstable_open_loop(const BuiltProblem& built, SolveOutcome& out) {
       !(c.final_state_error >= kUnstableGrowth * c.piecewise_final_state_error))
     return;
   out.checks_passed = true;
+  out.unstable_open_loop = true;
   // The message said a tighter solve was to meet the checks: which one did.
-  if (out.message.find("to meet the checks") != std::string::npos)
-    out.message += "; the piecewise integration met them (unstable open-loop, see warnings)";
+  if (out.message.find("to meet the checks") != std::string::npos) {
+    out.solution.message +=
+        "; the piecewise integration met them (unstable open-loop, see warnings)";
+    out.message = out.solution.message;
+  }
   std::ostringstream w;
   w.precision(3);
   w << "the motion is unstable open-loop: its control integrated from the start ends "

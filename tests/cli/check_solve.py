@@ -81,9 +81,11 @@ def success(summary, out_dir, min_figures):
     assert checks["passed"] is True
     # From the start, or (a motion unstable open-loop, with a warning saying so) piecewise.
     if checks["final_state_error"] >= 1e-6:
+        assert checks["unstable_open_loop"] is True, checks
         assert checks["piecewise_final_state_error"] < 1e-6, checks
         assert any("unstable open-loop" in w for w in summary.get("warnings", [])), summary
-    assert checks["piecewise_final_state_error"] < 1e-6, checks
+    else:
+        assert checks["unstable_open_loop"] is False, checks
     assert checks["max_abs_hamiltonian"] < 1e-6, checks
     problem = summary["problem"]
     names = [s["name"] for s in problem["states"]]

@@ -766,6 +766,7 @@ TEST(SolveProblem, AnOpenLoopUnstableMotionIsCheckedPiecewise) {
   ASSERT_TRUE(o.success()) << o.message;
   EXPECT_GT(o.checks.final_state_error, 1e-3);
   EXPECT_LT(o.checks.piecewise_final_state_error, 1e-8);
+  EXPECT_TRUE(o.unstable_open_loop);
   ASSERT_EQ(o.warnings.size(), 1u);
   EXPECT_NE(o.warnings[0].find("unstable open-loop"), std::string::npos) << o.warnings[0];
   EXPECT_EQ(o.message.find("solved again"), std::string::npos) << o.message;  // it would not help
@@ -802,6 +803,7 @@ TEST(SolveProblem, AnOpenLoopUnstableMotionIsCheckedPiecewise) {
                                    "checks: {hamiltonian: 1e-2, final_state_error: 1e-4}\n"));
   const SolveOutcome damped = solve_problem(stable);
   EXPECT_FALSE(damped.success()) << damped.message;
+  EXPECT_FALSE(damped.unstable_open_loop);
   EXPECT_GT(damped.checks.final_state_error, 1e-4);
   EXPECT_LT(damped.checks.piecewise_final_state_error, 1e-4);
 

@@ -138,7 +138,9 @@ struct IndirectSolution {
 /// fails from that start, it runs from the other starts found (and from the guess path at each T
 /// where the straight line converged) until one reaches eps_end. Where that fails, the same with
 /// input-balanced weights (options.balanced_weights_start), then both again with fixed-time
-/// starts found by moving the target (options.moving_target_start). Returns the last accepted
+/// starts found by moving the target (options.moving_target_start); with a fuel term, where all
+/// of those fail, the problem without it by the same routes to eps_end and the fuel weights then
+/// raised from 0 to theirs there. Returns the last accepted
 /// solution with the log of every route (on failure the partial solution that came nearest
 /// eps_end among the problem's weights' routes); status success only when eps_end was reached.
 IndirectSolution solve_time_energy(ocp::DifferentiableDynamics& dynamics,

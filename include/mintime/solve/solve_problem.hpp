@@ -21,6 +21,9 @@ struct SolveOutcome {
   bool checked = false;  ///< checks were run (only on a converged, non-trivial solution)
   indirect::SolutionChecks checks{};
   bool checks_passed = false;  ///< every check within BuiltProblem::check_limits
+  /// Passed on the piecewise integration while the one from the start missed its limit (a motion
+  /// unstable open-loop; a warning says so).
+  bool unstable_open_loop = false;
   double solve_seconds = 0.0;  ///< wall-clock time of the continuation [s]
   double check_seconds = 0.0;  ///< wall-clock time of the checks [s]
   /// About the solution, not failures: e.g. a motion that leaves the joints' position or velocity
