@@ -12,6 +12,8 @@ namespace mintime::indirect::detail {
 ode::DenseIntegrator motion_under(ocp::DifferentiableDynamics& dynamics, const Eigen::VectorXd& u,
                                   const Eigen::VectorXd& x0) {
   const int n = dynamics.state_dim();
+  ode::IntegratorOptions options;
+  options.max_steps = kMotionSteps;
   ode::DenseIntegrator motion(
       [&dynamics, u, x = Eigen::VectorXd(n), f = Eigen::VectorXd(n)](
           double, const Eigen::Ref<const Eigen::VectorXd>& state,
@@ -20,7 +22,7 @@ ode::DenseIntegrator motion_under(ocp::DifferentiableDynamics& dynamics, const E
         dynamics.value(x, u, f);
         rate = f;
       },
-      n);
+      n, options);
   motion.initialize(0.0, x0);
   return motion;
 }

@@ -16,7 +16,12 @@
 
 namespace mintime::indirect::detail {
 
-/// The motion x' = f(x, u) from x0 under the constant control u, initialised at t = 0.
+/// Steps a motion_under run may take: such motions only seed guesses, and one that needs more (an
+/// arm falling from an unstable rest and tumbling for 1e4 s took 4 minutes) seeds nothing useful.
+inline constexpr long kMotionSteps = 100'000;
+
+/// The motion x' = f(x, u) from x0 under the constant control u, initialised at t = 0; a run
+/// stops with Status::max_steps after kMotionSteps steps.
 ode::DenseIntegrator motion_under(ocp::DifferentiableDynamics& dynamics, const Eigen::VectorXd& u,
                                   const Eigen::VectorXd& x0);
 

@@ -210,7 +210,10 @@ bvp::BvpSolution fixed_time_by_moving_target(ocp::DifferentiableDynamics& dynami
   bvp::BvpSolution now;
   if (!holding_motion(dynamics, problem, options, eps, T, now)) {
     now.status = Status::numerical_failure;
-    now.message = "the holding motion that starts the moving target is not finite";
+    now.message =
+        "the holding motion that starts the moving target is not finite or takes more "
+        "than " +
+        std::to_string(kMotionSteps) + " integration steps";
     return now;
   }
   const Eigen::VectorXd from = now.y.col(now.y.cols() - 1).head(dynamics.state_dim());

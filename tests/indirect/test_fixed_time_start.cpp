@@ -215,6 +215,21 @@ TEST(FixedTimeStart, StretchingTReachesAMinimumEnergyMoveFarFromTheGuesses) {
   EXPECT_NE(solve_minimum_energy(dynamics, problem, T, options).status, Status::success);
 }
 
+// The PUMA held at rest at q = 0 over 1e4 s: rounding tips it off its unstable rest and it tumbles
+// for hours of simulated time. The holding motion that would seed the moving target gives up
+// after detail::kMotionSteps steps and says so, instead of integrating for minutes.
+TEST(FixedTimeStart, AHoldingMotionThatTumblesIsCutShort) {
+  auto dynamics = testing::puma_torques();
+  const ocp::TimeEnergyProblem problem = testing::puma_move_to(10.0, 10.0, 10.0);
+  ContinuationOptions options = testing::puma_options(problem);
+  std::vector<ContinuationStep> log;
+  const bvp::BvpSolution s = detail::fixed_time_by_moving_target(
+      dynamics, problem, options, 1.0, 1e4, options.collocation, "minimum energy", log);
+  EXPECT_NE(s.status, Status::success);
+  EXPECT_NE(s.message.find("takes more than 100000 integration steps"), std::string::npos)
+      << s.message;
+}
+
 // From (3, 1) the branch of time-energy extremals folds several times (T(eps) turns back where
 // one more half period of saturation sets in): the eps continuation stalls at each fold and the
 // branch is followed in T across it (without that it stalls at the first, T = 32 s). The end is
