@@ -36,6 +36,17 @@ std::string weights_text(const Eigen::VectorXd& w) {
   return text.str();
 }
 
+void validate_minimum_energy(ocp::DifferentiableDynamics& dynamics,
+                             const ocp::TimeEnergyProblem& problem, double final_time,
+                             const std::string& who) {
+  problem.validate(dynamics.state_dim(), dynamics.control_dim());
+  check::positive(who + " final_time [s]", final_time);
+  if (problem.has_fuel())
+    throw InvalidArgument(who +
+                          ": minimises int u'Wu / 2; the problem's fuel_weights would add int F "
+                          "|u| (clear them, or use solve_time_energy for a time-fuel cost)");
+}
+
 void validate_step_options(const ContinuationOptions& options) {
   if (options.max_steps < 1) throw InvalidArgument("ContinuationOptions.max_steps: expected >= 1");
   if (options.initial_nodes < 3)

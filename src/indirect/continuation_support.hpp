@@ -38,6 +38,12 @@ double continue_in_cost(ocp::DifferentiableDynamics& dynamics,
 /// "[w1, w2, ...]" to three significant digits, for messages.
 std::string weights_text(const Eigen::VectorXd& w);
 
+/// The problem and final_time of a minimum-energy solve by `who` (a function's name): valid, T > 0
+/// and no fuel term, which int u'Wu / 2 does not have.
+void validate_minimum_energy(ocp::DifferentiableDynamics& dynamics,
+                             const ocp::TimeEnergyProblem& problem, double final_time,
+                             const std::string& who);
+
 /// The options a fixed-time start and its steps use (solve_minimum_energy's too).
 void validate_step_options(const ContinuationOptions& options);
 

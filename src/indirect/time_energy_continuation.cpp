@@ -140,12 +140,7 @@ IndirectSolution solve_minimum_energy_from_guess(ocp::DifferentiableDynamics& dy
                                                  const ocp::TimeEnergyProblem& problem,
                                                  double final_time, const bvp::BvpSolution& guess,
                                                  const bvp::CollocationOptions& collocation) {
-  problem.validate(dynamics.state_dim(), dynamics.control_dim());
-  check::positive("solve_minimum_energy_from_guess final_time [s]", final_time);
-  if (problem.has_fuel())
-    throw InvalidArgument(
-        "solve_minimum_energy_from_guess: minimises int u'Wu / 2; the problem's fuel_weights "
-        "would add int F |u| (clear them)");
+  detail::validate_minimum_energy(dynamics, problem, final_time, "solve_minimum_energy_from_guess");
   if (guess.mesh.size() < 2 || guess.y.rows() != 2 * dynamics.state_dim() || guess.p.size() != 0)
     throw InvalidArgument(
         "solve_minimum_energy_from_guess: expected a fixed-time PMP solution (2 nx rows, no "

@@ -549,12 +549,7 @@ IndirectSolution solve_time_energy_as_posed(ocp::DifferentiableDynamics& dynamic
 IndirectSolution minimum_energy_as_posed(ocp::DifferentiableDynamics& dynamics,
                                          const ocp::TimeEnergyProblem& problem, double final_time,
                                          const ContinuationOptions& options) {
-  problem.validate(dynamics.state_dim(), dynamics.control_dim());
-  check::positive("solve_minimum_energy final_time [s]", final_time);
-  if (problem.has_fuel())
-    throw InvalidArgument(
-        "solve_minimum_energy: minimises int u'Wu / 2; the problem's fuel_weights would add "
-        "int F |u| (clear them, or use solve_time_energy for a time-fuel cost)");
+  detail::validate_minimum_energy(dynamics, problem, final_time, "solve_minimum_energy");
   validate_step_options(options);
   IndirectSolution out;
   out.fixed_time = true;

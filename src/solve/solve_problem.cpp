@@ -84,8 +84,9 @@ bool solve_again(BuiltProblem& built, SolveOutcome& out, double tolerance) {
 /// dynamics: the motion is unstable open-loop and amplifies the collocation error. It passes,
 /// with a warning that the control applied open-loop will not reach the target. Only where the
 /// error from the start is kUnstableGrowth times the piecewise one or more: a stable motion's
-/// differ by the 16 parts' sum at most, and would loosen the limit by that much.
-void accept_unstable_open_loop(const BuiltProblem& built, SolveOutcome& out) {
+/// differ by the 16 parts' sum at most, and would loosen the limit by that much. `solved_again`:
+/// a tighter solve replaced the solution, and the message says it was to meet the checks.
+void accept_unstable_open_loop(const BuiltProblem& built, bool solved_again, SolveOutcome& out) {
   constexpr double kUnstableGrowth = 100.0;
   const io::ProblemChecks& limit = built.check_limits;
   const indirect::SolutionChecks& c = out.checks;
@@ -96,8 +97,8 @@ void accept_unstable_open_loop(const BuiltProblem& built, SolveOutcome& out) {
     return;
   out.checks_passed = true;
   out.unstable_open_loop = true;
-  // The message said a tighter solve was to meet the checks: which one did.
-  if (out.message.find("to meet the checks") != std::string::npos) {
+  // The message says a tighter solve was to meet the checks: which one did.
+  if (solved_again) {
     out.solution.message +=
         "; the piecewise integration met them (unstable open-loop, see warnings)";
     out.message = out.solution.message;
@@ -201,6 +202,7 @@ SolveOutcome solve_problem(BuiltProblem& built) {
   // minimum condition holds at the nodes by construction: no tolerance changes it).
   const io::ProblemChecks& limit = built.check_limits;
   double tolerance = built.options.collocation.tolerance;
+  bool solved_again = false;  // a tighter solve replaced the solution
   // The final-state error falls about as fast as the tolerance, or up to its square (a two-link
   // arm: 2.1e-4 to 4.7e-7 from 1e-6 to 1e-8). Where it is the only check missed and the tries
   // left cannot bring it within the limit even so (an open-loop unstable motion, for which the
@@ -224,9 +226,10 @@ SolveOutcome solve_problem(BuiltProblem& built) {
        ++attempt) {
     tolerance /= kTighterBy;
     if (!solve_again(built, out, tolerance)) break;
+    solved_again = true;
     check(built, out);
   }
-  accept_unstable_open_loop(built, out);
+  accept_unstable_open_loop(built, solved_again, out);
   if (!out.checks_passed) out.message += "; the solution fails its independent checks (see checks)";
   warn_about_joint_limits(built, out);
   if (built.sample_period > 0.0 && out.success()) sample(built, out);
