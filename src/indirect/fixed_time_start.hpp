@@ -4,6 +4,7 @@
 // guesses: from guessed paths, from a nearby solution, or by moving the target
 // (docs/derivations/pmp_time_energy.md).
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -78,12 +79,38 @@ bvp::BvpSolution fixed_time_from_guesses(ocp::DifferentiableDynamics& dynamics,
 /// at a time, where Newton from a guess of the whole move diverges. Not converged when s = 1 is
 /// not reached (max_iterations when max_steps ran out), then with the last target's solution
 /// once one was reached.
+/// Where a homotopy of fixed-time problems (a moving target, a stretch in T) stalled after two
+/// accepted steps: the family it followed, with its parameter as the last unknown
+/// (bvp::continue_by_arclength), and its last two solutions, p the parameter's value.
+struct HomotopyStall {
+  bvp::BvpProblem family;
+  double target = 1.0;  ///< the parameter of the problem to solve (s = 1, or its T)
+  double lowest = 0.0;  ///< below this the branch is given up
+  bvp::BvpSolution before, now;
+  std::string what;  ///< e.g. "the moving target's branch from s = 0.156"
+};
+
+/// `stall` (if given) gets where its steps in s stalled, for fixed_time_past_folds.
 bvp::BvpSolution fixed_time_by_moving_target(ocp::DifferentiableDynamics& dynamics,
                                              const ocp::TimeEnergyProblem& problem,
                                              const ContinuationOptions& options, double eps,
                                              double T, const bvp::CollocationOptions& collocation,
                                              const std::string& label,
-                                             std::vector<ContinuationStep>& log);
+                                             std::vector<ContinuationStep>& log,
+                                             std::optional<HomotopyStall>* stall = nullptr);
+
+/// A stalled homotopy's branch of solutions followed in arclength instead
+/// (bvp::continue_by_arclength: past folds, where the solutions turn back in the parameter, and
+/// where they turn so steeply that its steps miss them) to its target, then the problem itself
+/// solved from there at `collocation`. Not converged when the branch does not get there (with
+/// the last solution along it, of another problem) or the problem fails from it. A branch past
+/// a fold may end on another extremal than a direct route would: a last resort.
+bvp::BvpSolution fixed_time_past_folds(ocp::DifferentiableDynamics& dynamics,
+                                       const ocp::TimeEnergyProblem& problem,
+                                       const ContinuationOptions& options, double eps, double T,
+                                       const bvp::CollocationOptions& collocation,
+                                       HomotopyStall stall, const std::string& label,
+                                       std::vector<ContinuationStep>& log);
 
 /// The fixed-time problem at (eps, T) reached through other final times: the guesses of
 /// fixed_time_from_guesses at T/2, 2T, T/4, 4T, T/8, 8T until one converges (at `collocation`,
@@ -95,12 +122,15 @@ bvp::BvpSolution fixed_time_by_moving_target(ocp::DifferentiableDynamics& dynami
 /// over a shorter one, and where saturation over a short T stops Newton from the guesses but not
 /// from the solution over a longer one. Not converged when no other T converged or T was not
 /// reached from any, with why each stretch stopped (no solution: only the final T's would do).
+/// `stalls` (if given) gets where each stretch stalled after two accepted steps, the family in T,
+/// for fixed_time_past_folds.
 bvp::BvpSolution fixed_time_by_stretching_time(ocp::DifferentiableDynamics& dynamics,
                                                const ocp::TimeEnergyProblem& problem,
                                                const ContinuationOptions& options, double eps,
                                                double T, const bvp::CollocationOptions& collocation,
                                                const std::string& label,
-                                               std::vector<ContinuationStep>& log);
+                                               std::vector<ContinuationStep>& log,
+                                               std::vector<HomotopyStall>* stalls = nullptr);
 
 /// The fixed-time problem at (eps, T) from the solution in `nearby` (same eps) whose T is
 /// nearest in ratio, then by moving the target from where the holding motion ends (each step a

@@ -59,10 +59,12 @@ inline bvp::BvpSolution secant_guess(double s_before, const bvp::BvpSolution& be
 /// Follows a homotopy from `now`, the solution at s = 0, towards s = 1 in HomotopySteps:
 /// attempt(next, guess) solves the problem at s = next from the guess (the secant in s through the
 /// last two solutions) and returns its solution, or nothing when the step is refused. At most
-/// max_steps attempts; `now` ends as the last accepted solution. Returns the s it reached.
+/// max_steps attempts; `now` ends as the last accepted solution and `previous` (s and solution)
+/// as the one accepted before it, if any. Returns the s it reached.
 template <class Attempt>
-double follow_homotopy(bvp::BvpSolution& now, int max_steps, Attempt&& attempt) {
-  std::optional<std::pair<double, bvp::BvpSolution>> previous;
+double follow_homotopy(bvp::BvpSolution& now, int max_steps, Attempt&& attempt,
+                       std::optional<std::pair<double, bvp::BvpSolution>>& previous) {
+  previous.reset();
   HomotopySteps steps;
   for (int k = 0; k < max_steps && !steps.done(); ++k) {
     const double s = steps.s(), next = steps.next();
@@ -77,6 +79,11 @@ double follow_homotopy(bvp::BvpSolution& now, int max_steps, Attempt&& attempt) 
     }
   }
   return steps.s();
+}
+template <class Attempt>
+double follow_homotopy(bvp::BvpSolution& now, int max_steps, Attempt&& attempt) {
+  std::optional<std::pair<double, bvp::BvpSolution>> previous;
+  return follow_homotopy(now, max_steps, std::forward<Attempt>(attempt), previous);
 }
 
 }  // namespace mintime::indirect::detail

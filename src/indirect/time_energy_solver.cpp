@@ -583,14 +583,28 @@ IndirectSolution minimum_energy_as_posed(ocp::DifferentiableDynamics& dynamics,
       route = "; " + how + ", as the guessed paths failed";
       return true;
     };
-    const bool reached = answer_from(detail::fixed_time_by_moving_target(
-                                         dynamics, problem, options, 1.0, final_time,
-                                         collocation_at(options, false), "minimum energy", out.log),
-                                     "from a moving target") ||
-                         answer_from(detail::fixed_time_by_stretching_time(
-                                         dynamics, problem, options, 1.0, final_time,
-                                         collocation_at(options, false), "minimum energy", out.log),
-                                     "through other final times (the moving target failed)");
+    const bvp::CollocationOptions intermediate = collocation_at(options, false);
+    std::optional<detail::HomotopyStall> target_stall;
+    std::vector<detail::HomotopyStall> stalls;  // the moving target's, then the stretches'
+    bool reached = answer_from(detail::fixed_time_by_moving_target(
+                                   dynamics, problem, options, 1.0, final_time, intermediate,
+                                   "minimum energy", out.log, &target_stall),
+                               "from a moving target") ||
+                   answer_from(detail::fixed_time_by_stretching_time(
+                                   dynamics, problem, options, 1.0, final_time, intermediate,
+                                   "minimum energy", out.log, &stalls),
+                               "through other final times (the moving target failed)");
+    if (target_stall) stalls.insert(stalls.begin(), std::move(*target_stall));
+    for (detail::HomotopyStall& stall : stalls) {
+      if (reached) break;
+      const std::string what = stall.what;
+      reached = answer_from(
+          detail::fixed_time_past_folds(dynamics, problem, options, 1.0, final_time, intermediate,
+                                        std::move(stall), "minimum energy", out.log),
+          "from " + what +
+              " in arclength, past where its steps stalled (the other routes "
+              "failed)");
+    }
     if (!reached) route = stops;
   }
   out.status = out.bvp.status;

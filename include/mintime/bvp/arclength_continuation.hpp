@@ -1,0 +1,51 @@
+#pragma once
+
+// A one-parameter family of BVPs followed through folds (turning points) by pseudo-arclength
+// continuation: where the natural continuation in the family's parameter s stalls because the
+// branch of solutions turns back in s, the branch is followed in its length instead, with s one
+// more unknown (docs/derivations/collocation.md, *Arclength continuation*).
+
+#include <functional>
+#include <string>
+
+#include "mintime/bvp/collocation_solver.hpp"
+
+namespace mintime::bvp {
+
+/// A family member's problem: `family` takes s as its last unknown parameter and its boundary
+/// writes one row fewer than state_dim + parameter_dim; the member at s adds the row p.back() = s.
+BvpProblem family_member(const BvpProblem& family, double s);
+
+struct ArclengthOptions {
+  double target = 1.0;           ///< the s to reach
+  double lowest = 0.0;           ///< the branch is given up where s falls below this
+  int max_steps = 100;           ///< arclength steps (each one BVP solve)
+  double max_growth = 16.0;      ///< the step length at most this times the first one
+  double smallest_ratio = 1e-3;  ///< ... and at least this times it, or the continuation stops
+};
+
+/// One solve along the branch (arclength steps, and the last solve of the member at target):
+/// `s` the family's parameter of the solution (NaN where the solve failed).
+using ArclengthObserver = std::function<void(const BvpSolution& solved, double s, bool at_target)>;
+
+struct ArclengthResult {
+  bool reached = false;  ///< `solution` solves the member at options.target
+  BvpSolution solution;  ///< on success that member; else the last solution along the branch
+  double s = 0.0;        ///< s of `solution`
+  int steps = 0;         ///< BVP solves in all
+  int turns = 0;         ///< folds passed (sign changes of ds along the branch)
+  std::string message;   ///< why it stopped, when it did not reach target
+};
+
+/// Follows the branch through `before` and `now` (solutions of the family: s in p.back(), before
+/// the nearer end of the branch) beyond `now`, each step along the secant of the last two
+/// solutions in the scaled (y(b), p) space, until s crosses options.target; there the member at
+/// target is solved from the branch between the two solutions around it. Both ends' values
+/// determine a solution of an initial value problem, so (y(b), p) parametrise the branch, and a
+/// row on y(b) and p keeps separated boundary conditions separated (the block LU).
+ArclengthResult continue_by_arclength(const BvpProblem& family, const BvpSolution& before,
+                                      const BvpSolution& now, const ArclengthOptions& options,
+                                      const CollocationOptions& collocation,
+                                      const ArclengthObserver& observe = {});
+
+}  // namespace mintime::bvp
