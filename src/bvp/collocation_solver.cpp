@@ -471,7 +471,7 @@ void measure(BvpSolution& s, double tolerance) {
   s.max_rms_residual = 0.0;
   for (Eigen::Index i = 0; i < s.rms_residuals.size(); ++i) {
     const double r = s.rms_residuals[i];
-    if (!below_rounding(HermiteSegment{s.mesh[i], s.mesh[i + 1]}))
+    if (!below_rounding(HermiteSegment{s.mesh[i], s.mesh[i + 1]}, s.mesh.back() - s.mesh.front()))
       s.max_rms_residual = std::max(s.max_rms_residual, r);
     else if (r > tolerance)
       ++s.rounding_intervals;

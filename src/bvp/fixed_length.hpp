@@ -13,6 +13,7 @@ namespace mintime::bvp::detail {
 /// The state dimensions and padded row lengths the kernels are instantiated for: every even
 /// dimension up to 20, and the six- and seven-joint arms' PMP systems in the torque form (24, 28).
 using StateDimensions = std::integer_sequence<int, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 24, 28>;
-using RowLengths = std::integer_sequence<int, 4, 8, 12, 16, 20, 24, 28, 32, 36, 40, 44, 48, 52, 56, 60>;
+using RowLengths =
+    std::integer_sequence<int, 4, 8, 12, 16, 20, 24, 28, 32, 36, 40, 44, 48, 52, 56, 60>;
 
 }  // namespace mintime::bvp::detail

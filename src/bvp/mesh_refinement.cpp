@@ -78,10 +78,8 @@ class SwitchingRoots {
 
 }  // namespace
 
-/// An interval this short relative to its position holds nodes a few rounding errors apart, and
-/// its residual estimate is rounding noise: splitting it further cannot help.
-bool below_rounding(const HermiteSegment& seg) {
-  return seg.length() < 1e-10 * std::max(std::abs(seg.t0), std::abs(seg.t1));
+bool below_rounding(const HermiteSegment& seg, double span) {
+  return seg.length() < 1e-10 * std::max({std::abs(seg.t0), std::abs(seg.t1), span});
 }
 
 /// Nodes to insert: one midpoint where the residual exceeds the tolerance, two (thirds) where it
@@ -107,7 +105,7 @@ void refine(const BvpProblem& problem, const std::vector<double>& mesh, const Ei
     columns.push_back(y.col(i));
     if (!(rms[i] > tolerance)) continue;
     const HermiteSegment seg{mesh[i], mesh[i + 1]};
-    if (below_rounding(seg)) continue;
+    if (below_rounding(seg, mesh.back() - mesh.front())) continue;
     if (switching.enabled()) {
       const std::vector<double>& at_kinks = switching.inside(seg, static_cast<int>(i), y, f);
       for (double x : at_kinks) insert(seg, i, x);

@@ -12,9 +12,10 @@
 
 namespace mintime::bvp::detail {
 
-/// An interval this short relative to its position holds nodes a few rounding errors apart, and
-/// its residual estimate is rounding noise: splitting it further cannot help.
-bool below_rounding(const HermiteSegment& seg);
+/// An interval shorter than 1e-10 of its position or of the whole interval [a, b] (`span`): its
+/// residual estimate is rounding noise (the cubic's slope is the difference of values that agree
+/// to ten digits), and splitting it further cannot help.
+bool below_rounding(const HermiteSegment& seg, double span);
 
 /// Nodes to insert: one midpoint where the residual exceeds the tolerance, two (thirds) where it
 /// exceeds 100 tolerances (bvp4c's rule). Near the end (`predictive`: Newton converged and every

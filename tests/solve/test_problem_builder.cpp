@@ -813,9 +813,11 @@ TEST(SolveProblem, AnOpenLoopUnstableMotionIsCheckedPiecewise) {
   EXPECT_FALSE(solve_problem(strict).success());
 }
 
-// A re-solve that fails says so: PUMA's weighted time-fuel move at tolerance 1e-5 misses the H
-// limit (6.4e-6), and at 1e-6 the smoothed bang-off-bang controls stall the mesh refinement.
-TEST(SolveProblem, AFailedResolveForTheChecksIsReported) {
+// PUMA's weighted time-fuel move at tolerance 1e-5 misses the H limit (6.4e-6); solved again from
+// itself at 1e-6 it meets it. The refinement there brackets a kink down to intervals shorter
+// than 1e-10 of [0, 1], whose residual estimates are rounding noise, and leaves them out (when
+// only intervals shorter than 1e-10 of their position were, near t = 0 they stalled it).
+TEST(SolveProblem, AMissedHamiltonianCheckIsSolvedAgainPastRoundingIntervals) {
   BuiltProblem b = build(R"(model: {preset: puma600_three_joints, state_form: torque}
 start: {q: [0, 0, 0]}
 target: {q: [38.6, -2.54, 48.44]}
@@ -823,9 +825,33 @@ cost: {type: time_fuel, time_weight: 100, fuel: 0.6, weights: [1.1e-5, 6.3e-6, 2
 solver: {tolerance: 1e-5}
 )");
   const SolveOutcome o = solve_problem(b);
+  ASSERT_TRUE(o.success()) << o.message;
+  EXPECT_NE(o.message.find("solved again at tolerance 1e-06 to meet the checks"), std::string::npos)
+      << o.message;
+  EXPECT_LT(o.checks.max_abs_hamiltonian, 1e-6);
+}
+
+// A re-solve that fails says so: a two-link arm's time-fuel move under gravity misses the H limit
+// (1.14e-6) at tolerance 1e-6, and at 1e-7 Newton cycles about a control that touches the edge
+// of its dead zone (sigma + F about 3e-9 there), and the refinement stalls.
+TEST(SolveProblem, AFailedResolveForTheChecksIsReported) {
+  BuiltProblem b = build(R"(angle_unit: deg
+model:
+  dh:
+    links:
+      - {a: 0.65, mass: 5.1, com: [-0.325, 0, 0], inertia: {xx: 0, yy: 0.17956, zz: 0.17956}, effort: 174.2}
+      - {a: 0.29, mass: 6.63, com: [-0.145, 0, 0], inertia: {xx: 0, yy: 0.04647, zz: 0.04647}, effort: 22.7}
+  gravity: [0, -9.81, 0]
+  state_form: torque
+start: {q: [0, 0]}
+target: {q: [-58.8, 49.0]}
+cost: {type: time_fuel, fuel: 1.95, eps_start: 10, eps_end: 0.001}
+solver: {tolerance: 1e-6}
+)");
+  const SolveOutcome o = solve_problem(b);
   EXPECT_EQ(o.status, Status::success);
   EXPECT_FALSE(o.success());
-  EXPECT_NE(o.message.find("solving it again at tolerance 1e-06 to meet the checks failed: "),
+  EXPECT_NE(o.message.find("solving it again at tolerance 1e-07 to meet the checks failed: "),
             std::string::npos)
       << o.message;
   EXPECT_GT(o.checks.max_abs_hamiltonian, 1e-6);
