@@ -71,66 +71,23 @@ bvp::BvpSolution fixed_time_from_guesses(ocp::DifferentiableDynamics& dynamics,
                                          std::vector<ContinuationStep>& log, FixedTimeGuess& source,
                                          bool fine_mesh = true);
 
-/// The fixed-time problem at (eps, T) reached by moving its target: from where the motion under
-/// the constant control that best holds the start (clamped into the box) ends at T (s = 0, which
-/// that motion solves, at least nearly) straight to the problem's target (s = 1), each step a
-/// fixed-time BVP from the secant through the last two solutions (HomotopySteps) on a
-/// continuation step's node budget. Saturation and the nonlinearity of a long move come in a step
-/// at a time, where Newton from a guess of the whole move diverges. Not converged when s = 1 is
-/// not reached (max_iterations when max_steps ran out), then with the last target's solution
-/// once one was reached.
-/// Where a homotopy of fixed-time problems (a moving target, a stretch in T) stalled after two
-/// accepted steps: the family it followed, with its parameter as the last unknown
-/// (bvp::continue_by_arclength), and its last two solutions, p the parameter's value.
-struct HomotopyStall {
-  bvp::BvpProblem family;
-  double target = 1.0;  ///< the parameter of the problem to solve (s = 1, or its T)
-  double lowest = 0.0;  ///< below this the branch is given up
-  bvp::BvpSolution before, now;
-  std::string what;  ///< e.g. "the moving target's branch from s = 0.156"
-};
+/// The fixed-time problem at (eps, T) solved from (mesh, y). A fuel term's dead zone makes
+/// u* = 0 with du*/dsigma = 0 wherever the guess needs little control, and Newton's matrix
+/// singular: the same problem without it comes first.
+bvp::BvpSolution solve_fixed_time(ocp::DifferentiableDynamics& dynamics,
+                                  const ocp::TimeEnergyProblem& problem, double eps, double T,
+                                  std::vector<double> mesh, Eigen::MatrixXd y,
+                                  const bvp::CollocationOptions& collocation);
 
-/// `stall` (if given) gets where its steps in s stalled, for fixed_time_past_folds.
-bvp::BvpSolution fixed_time_by_moving_target(ocp::DifferentiableDynamics& dynamics,
-                                             const ocp::TimeEnergyProblem& problem,
-                                             const ContinuationOptions& options, double eps,
-                                             double T, const bvp::CollocationOptions& collocation,
-                                             const std::string& label,
-                                             std::vector<ContinuationStep>& log,
-                                             std::optional<HomotopyStall>* stall = nullptr);
-
-/// A stalled homotopy's branch of solutions followed in arclength instead
-/// (bvp::continue_by_arclength: past folds, where the solutions turn back in the parameter, and
-/// where they turn so steeply that its steps miss them) to its target, then the problem itself
-/// solved from there at `collocation`. Not converged when the branch does not get there (with
-/// the last solution along it, of another problem) or the problem fails from it. A branch past
-/// a fold may end on another extremal than a direct route would: a last resort.
-bvp::BvpSolution fixed_time_past_folds(ocp::DifferentiableDynamics& dynamics,
-                                       const ocp::TimeEnergyProblem& problem,
-                                       const ContinuationOptions& options, double eps, double T,
-                                       const bvp::CollocationOptions& collocation,
-                                       HomotopyStall stall, const std::string& label,
-                                       std::vector<ContinuationStep>& log);
-
-/// The fixed-time problem at (eps, T) reached through other final times: the guesses of
-/// fixed_time_from_guesses at T/2, 2T, T/4, 4T, T/8, 8T until one converges (at `collocation`,
-/// without a moving target), then T itself approached geometrically from there, T(s) =
-/// T0^(1-s) T^s, each step a fixed-time BVP from the secant through the last two solutions
-/// (HomotopySteps) on a continuation step's node budget; when a stretch stops, the next T0 of
-/// that list whose guesses converge starts another. Where the motion over T strays far from
-/// every guess (minimum energy over a long T under gravity swings the arm down and back) but not
-/// over a shorter one, and where saturation over a short T stops Newton from the guesses but not
-/// from the solution over a longer one. Not converged when no other T converged or T was not
-/// reached from any, with why each stretch stopped (no solution: only the final T's would do).
-/// `stalls` (if given) gets where each stretch stalled after two accepted steps, the family in T,
-/// for fixed_time_past_folds.
-bvp::BvpSolution fixed_time_by_stretching_time(ocp::DifferentiableDynamics& dynamics,
-                                               const ocp::TimeEnergyProblem& problem,
-                                               const ContinuationOptions& options, double eps,
-                                               double T, const bvp::CollocationOptions& collocation,
-                                               const std::string& label,
-                                               std::vector<ContinuationStep>& log,
-                                               std::vector<HomotopyStall>* stalls = nullptr);
+/// The motion from the start over T under the constant control u0 that best holds the start
+/// (least squares of f(x0, u0) = 0, clamped into the box), on options.initial_nodes equally
+/// spaced nodes, with costates fitting u0: an arm at rest stays where it is, held against gravity;
+/// a start that no control in the box holds drifts (an oscillator swings, an arm falls). Without
+/// drift (u0 = 0, zero costates) it solves the fixed-time problem whose target is where it ends
+/// exactly; holding against gravity, nearly. False when the motion is not finite.
+bool holding_motion(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergyProblem& problem,
+                    const ContinuationOptions& options, double eps, double T,
+                    bvp::BvpSolution& motion);
 
 /// The fixed-time problem at (eps, T) from the solution in `nearby` (same eps) whose T is
 /// nearest in ratio, then by moving the target from where the holding motion ends (each step a

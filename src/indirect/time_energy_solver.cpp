@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "continuation_support.hpp"
+#include "fixed_time_homotopies.hpp"
 #include "fixed_time_start.hpp"
 #include "homotopy_steps.hpp"
 #include "mintime/core/error.hpp"

@@ -12,6 +12,7 @@
 #include <numbers>
 
 #include "indirect/continuation_support.hpp"
+#include "indirect/fixed_time_homotopies.hpp"
 #include "indirect/fixed_time_start.hpp"
 #include "mintime/core/error.hpp"
 #include "mintime/indirect/solution_checks.hpp"
