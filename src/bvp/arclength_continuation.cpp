@@ -83,8 +83,12 @@ ArclengthResult continue_by_arclength(const BvpProblem& family, const BvpSolutio
         s->y.cols() != static_cast<Eigen::Index>(s->mesh.size()))
       throw InvalidArgument(
           "continue_by_arclength: expected two solutions of the family, with their rates");
+  if (before.mesh.front() != now.mesh.front() || before.mesh.back() != now.mesh.back())
+    throw InvalidArgument("continue_by_arclength: expected two solutions on the same [a, b]");
   check::finite("ArclengthOptions.target", options.target);
-  check::finite("ArclengthOptions.lowest", options.lowest);
+  if (std::isnan(options.lowest) || std::isnan(options.highest) ||
+      !(options.lowest < options.highest))
+    throw InvalidArgument("ArclengthOptions: expected lowest < highest");
   if (!(options.max_growth >= 1.0) || !(options.smallest_ratio > 0.0) ||
       !(options.smallest_ratio < 1.0) || options.max_steps < 1)
     throw InvalidArgument(
@@ -123,7 +127,9 @@ ArclengthResult continue_by_arclength(const BvpProblem& family, const BvpSolutio
     const Eigen::VectorXd c = D.cwiseProduct(secant / secant_norm);
     const BvpProblem step = with_linear_row(family, c.head(n), c.tail(k), c.dot(z_now) + length);
     const BvpSolution guess = blend(last, current, 1.0 + length / secant_norm);
-    BvpSolution next = solve_bvp(step, guess.mesh, guess.y, guess.p, collocation);
+    CollocationOptions this_step = collocation;
+    if (options.per_step) options.per_step(current.mesh.size(), this_step);
+    BvpSolution next = solve_bvp(step, guess.mesh, guess.y, guess.p, this_step);
     ++out.steps;
     const bool ok = solved(next);
     if (observe) observe(next, ok ? s_of(next) : std::numeric_limits<double>::quiet_NaN(), false);
@@ -149,7 +155,9 @@ ArclengthResult continue_by_arclength(const BvpProblem& family, const BvpSolutio
       const double r = (options.target - s_now) / (s_next - s_now);
       for (const BvpSolution& from :
            {blend(current, next, r), r >= 0.5 ? next : current, r >= 0.5 ? current : next}) {
-        BvpSolution at = solve_bvp(member, from.mesh, from.y, from.p, collocation);
+        CollocationOptions member_options = collocation;
+        if (options.per_step) options.per_step(from.mesh.size(), member_options);
+        BvpSolution at = solve_bvp(member, from.mesh, from.y, from.p, member_options);
         ++out.steps;
         const bool hit = solved(at);
         if (observe) observe(at, options.target, true);
@@ -168,11 +176,12 @@ ArclengthResult continue_by_arclength(const BvpProblem& family, const BvpSolutio
     }
     last = std::move(current);
     current = std::move(next);
-    if (s_next < options.lowest) {
+    if (s_next < options.lowest || s_next > options.highest) {
       std::ostringstream why;
       why.precision(4);
-      why << "the branch turned back below s = " << options.lowest << " after " << out.turns
-          << " fold" << (out.turns == 1 ? "" : "s");
+      why << "the branch left [" << options.lowest << ", " << options.highest
+          << "] at s = " << s_next << " after " << out.turns << " fold"
+          << (out.turns == 1 ? "" : "s");
       return fail(why.str());
     }
     // Doubled after two successes in a row (after one, a step that just failed at twice this

@@ -485,7 +485,8 @@ std::string converged_message(const BvpSolution& s) {
           << " nodes";
   if (s.rounding_intervals > 0)
     message << " (" << s.rounding_intervals
-            << " intervals shorter than 1e-10 of their position left out: their residual is "
+            << " intervals shorter than 1e-10 of their position or of [a, b] left out: their "
+               "residual is "
                "rounding noise)";
   return message.str();
 }

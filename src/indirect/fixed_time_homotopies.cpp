@@ -79,7 +79,9 @@ bvp::BvpProblem final_time_family(ocp::DifferentiableDynamics& dynamics,
                                  bvp::ConstVectorRef ya, bvp::ConstVectorRef yb,
                                  bvp::ConstVectorRef p, Eigen::Ref<Eigen::MatrixXd> A,
                                  Eigen::Ref<Eigen::MatrixXd> B, Eigen::Ref<Eigen::MatrixXd> Bp) {
-    Eigen::MatrixXd all_a(rows + 1, rows), all_b(rows + 1, rows), all_p(rows + 1, 1);
+    Eigen::MatrixXd all_a = Eigen::MatrixXd::Zero(rows + 1, rows),
+                    all_b = Eigen::MatrixXd::Zero(rows + 1, rows),
+                    all_p = Eigen::MatrixXd::Zero(rows + 1, 1);
     jacobian(ya, yb, p, all_a, all_b, all_p);
     A = all_a.topRows(rows);
     B = all_b.topRows(rows);
@@ -133,13 +135,17 @@ bvp::BvpSolution fixed_time_past_folds(ocp::DifferentiableDynamics& dynamics,
                                        const ContinuationOptions& options, double eps, double T,
                                        const bvp::CollocationOptions& collocation,
                                        HomotopyStall stall, const std::string& label,
-                                       std::vector<ContinuationStep>& log) {
+                                       std::vector<ContinuationStep>& log, std::string& summary) {
   bvp::CollocationOptions step = collocation;
   step.stop_without_descent = false;
-  cap_step_mesh(options, stall.now.mesh.size(), step, true);
   bvp::ArclengthOptions along;
   along.target = stall.target;
   along.lowest = stall.lowest;
+  along.highest = stall.highest;
+  // A continuation step's node budget, from the mesh each step starts on.
+  along.per_step = [&options](std::size_t nodes, bvp::CollocationOptions& c) {
+    cap_step_mesh(options, nodes, c, true);
+  };
   const bvp::ArclengthResult branch = bvp::continue_by_arclength(
       stall.family, stall.before, stall.now, along, step,
       [&](const bvp::BvpSolution& solved, double at, bool at_target) {
@@ -152,7 +158,8 @@ bvp::BvpSolution fixed_time_past_folds(ocp::DifferentiableDynamics& dynamics,
           text << ", at " << at << ": ";
         else
           text << ": ";
-        options.record(log, fixed_time_step(eps, T, solved, text.str() + solved.message));
+        const double attempt_T = stall.parameter_is_time && std::isfinite(at) ? at : T;
+        options.record(log, fixed_time_step(eps, attempt_T, solved, text.str() + solved.message));
       });
   std::ostringstream why;
   why.precision(6);
@@ -160,6 +167,7 @@ bvp::BvpSolution fixed_time_past_folds(ocp::DifferentiableDynamics& dynamics,
   if (!branch.reached) {
     bvp::BvpSolution out = branch.solution;  // a solution of another problem: never a success
     out.p.resize(0);
+    out.linearisation.reset();  // the Newton matrix of a step's problem, not this one's
     out.status = Status::not_converged;
     out.message = why.str() + branch.message;
     return out;
@@ -167,8 +175,11 @@ bvp::BvpSolution fixed_time_past_folds(ocp::DifferentiableDynamics& dynamics,
   bvp::BvpSolution out = solve_fixed_time(dynamics, problem, eps, T, branch.solution.mesh,
                                           branch.solution.y, collocation);
   options.record(log, fixed_time_step(eps, T, out, label + ": " + out.message));
-  why << "reached its end after " << branch.steps << " solves, " << branch.turns << " fold"
-      << (branch.turns == 1 ? "" : "s") << " passed";
+  std::ostringstream steps;
+  steps << branch.steps << " solves, the parameter turning back " << branch.turns << " time"
+        << (branch.turns == 1 ? "" : "s");
+  summary = steps.str();
+  why << "reached its end after " << summary;
   if (out.status != Status::success)
     why << ", but the problem there failed: " << out.message;
   else
@@ -269,11 +280,14 @@ bvp::BvpSolution stretch_time(ocp::DifferentiableDynamics& dynamics,
       },
       log, now, failed, previous);
   if (reached >= 1.0) return now;
-  if (stalls && reached > 0.0 && previous) {
+  if (stalls && reached > 0.0 && previous &&
+      previous->second.yp.cols() == previous->second.y.cols()) {
     HomotopyStall at;
     at.family = final_time_family(dynamics, problem, eps);
     at.target = T;
     at.lowest = std::min(from, T) / 16.0;
+    at.highest = 16.0 * std::max(from, T);
+    at.parameter_is_time = true;
     at.before = previous->second;
     at.before.p = Eigen::VectorXd::Constant(1, time_at(previous->first));
     at.now = now;

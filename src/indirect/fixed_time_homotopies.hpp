@@ -5,6 +5,7 @@
 // and either followed in arclength past where its steps stalled
 // (docs/derivations/pmp_time_energy.md).
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,13 +17,17 @@
 
 namespace mintime::indirect::detail {
 
-/// Where a homotopy of fixed-time problems (a moving target, a stretch in T) stalled after two
-/// accepted steps: the family it followed, with its parameter as the last unknown
-/// (bvp::continue_by_arclength), and its last two solutions, p the parameter's value.
+/// Where a homotopy of fixed-time problems (a moving target, a stretch in T) stalled, with a
+/// solution before its last (the start, where it has rates, or an accepted step): the family it
+/// followed, with its parameter as the last unknown (bvp::continue_by_arclength), and its last two
+/// solutions, p the parameter's value.
 struct HomotopyStall {
   bvp::BvpProblem family;
   double target = 1.0;  ///< the parameter of the problem to solve (s = 1, or its T)
-  double lowest = 0.0;  ///< below this the branch is given up
+  /// Outside [lowest, highest] the branch is given up.
+  double lowest = 0.0;
+  double highest = std::numeric_limits<double>::infinity();
+  bool parameter_is_time = false;  ///< the parameter is T (the log's T of each attempt)
   bvp::BvpSolution before, now;
   std::string what;  ///< e.g. "the moving target's branch from s = 0.156"
 };
@@ -49,13 +54,15 @@ bvp::BvpSolution fixed_time_by_moving_target(ocp::DifferentiableDynamics& dynami
 /// where they turn so steeply that its steps miss them) to its target, then the problem itself
 /// solved from there at `collocation`. Not converged when the branch does not get there (with
 /// the last solution along it, of another problem) or the problem fails from it. A branch past
-/// a fold may end on another extremal than a direct route would: a last resort.
+/// a fold may end on another extremal than a direct route would: a last resort. On success
+/// `summary` says how many solves it took and how often the parameter turned back (near a fold
+/// the solutions on different meshes may also turn back and forth by their collocation error).
 bvp::BvpSolution fixed_time_past_folds(ocp::DifferentiableDynamics& dynamics,
                                        const ocp::TimeEnergyProblem& problem,
                                        const ContinuationOptions& options, double eps, double T,
                                        const bvp::CollocationOptions& collocation,
                                        HomotopyStall stall, const std::string& label,
-                                       std::vector<ContinuationStep>& log);
+                                       std::vector<ContinuationStep>& log, std::string& summary);
 
 /// The fixed-time problem at (eps, T) reached through other final times: the guesses of
 /// fixed_time_from_guesses at T/2, 2T, T/4, 4T, T/8, 8T until one converges (at `collocation`,

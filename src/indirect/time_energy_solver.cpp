@@ -599,12 +599,12 @@ IndirectSolution minimum_energy_as_posed(ocp::DifferentiableDynamics& dynamics,
     for (detail::HomotopyStall& stall : stalls) {
       if (reached) break;
       const std::string what = stall.what;
-      reached = answer_from(
+      std::string summary;
+      const bvp::BvpSolution past =
           detail::fixed_time_past_folds(dynamics, problem, options, 1.0, final_time, intermediate,
-                                        std::move(stall), "minimum energy", out.log),
-          "from " + what +
-              " in arclength, past where its steps stalled (the other routes "
-              "failed)");
+                                        std::move(stall), "minimum energy", out.log, summary);
+      reached = answer_from(past, "from " + what + " in arclength (" + summary +
+                                      "), past where its steps stalled (the other routes failed)");
     }
     if (!reached) route = stops;
   }

@@ -104,7 +104,6 @@ TEST(ArclengthContinuation, FollowsBratuThroughItsFoldToTheUpperBranch) {
   ASSERT_TRUE(r.reached) << r.message;
   EXPECT_EQ(r.turns, 1);
   EXPECT_EQ(r.steps, solves);
-  EXPECT_NEAR(r.s, 3.0, 0.0);
   EXPECT_NEAR(r.solution.p[0], 3.0, 1e-12);
   EXPECT_LT(highest, kFold + 1e-6);
   EXPECT_GT(highest, kFold - 0.05);
@@ -114,8 +113,9 @@ TEST(ArclengthContinuation, FollowsBratuThroughItsFoldToTheUpperBranch) {
   EXPECT_GT(tr.state(0.5)[0], 1.0);
 }
 
-// The branch that turns back below `lowest` stops there and says so, with its last solution.
-TEST(ArclengthContinuation, StopsWhereTheBranchTurnsBelowLowest) {
+// The branch that turns back below `lowest` stops there and says so, with its last solution;
+// the same branch in mu = -lambda (s falling) stops above `highest`.
+TEST(ArclengthContinuation, StopsWhereTheBranchLeavesItsBounds) {
   const BvpSolution a = member_at(3.0);
   const BvpSolution b = member_at(3.1, &a);
   ArclengthOptions options;
@@ -125,10 +125,36 @@ TEST(ArclengthContinuation, StopsWhereTheBranchTurnsBelowLowest) {
   EXPECT_FALSE(r.reached);
   EXPECT_LT(r.s, 2.0);
   EXPECT_EQ(r.turns, 1);
-  EXPECT_NE(r.message.find("turned back below s = 2"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("the branch left [2, inf]"), std::string::npos) << r.message;
+
+  // y'' - mu exp(y) = 0 with mu = -lambda: from mu = -3 and -3.1 the branch runs to -3.5138
+  // and comes back up, past highest = -2.
+  BvpProblem falling = bratu_family();
+  falling.rhs = [](double, ConstVectorRef y, ConstVectorRef p, Eigen::Ref<Vec> f) {
+    f << y[1], p[0] * std::exp(y[0]);
+  };
+  falling.rhs_jacobian = [](double, ConstVectorRef y, ConstVectorRef p, Eigen::Ref<Mat> J,
+                            Eigen::Ref<Mat> Jp) {
+    J << 0, 1, p[0] * std::exp(y[0]), 0;
+    Jp << 0, std::exp(y[0]);
+  };
+  const auto negated = [](BvpSolution s) {
+    s.p = -s.p;
+    return s;
+  };
+  ArclengthOptions down;
+  down.target = -5.0;
+  down.lowest = -6.0;
+  down.highest = -2.0;
+  const ArclengthResult f = continue_by_arclength(falling, negated(a), negated(b), down, {});
+  EXPECT_FALSE(f.reached);
+  EXPECT_GT(f.s, -2.0);
+  EXPECT_EQ(f.turns, 1);
+  EXPECT_LT(f.steps, 20);
+  EXPECT_NE(f.message.find("the branch left [-6, -2]"), std::string::npos) << f.message;
 }
 
-TEST(ArclengthContinuation, RejectsAFamilyWithoutParameterAndCoincidentStarts) {
+TEST(ArclengthContinuation, RejectsBadFamiliesStartsAndOptions) {
   BvpProblem plain = bratu_family();
   plain.parameter_dim = 0;
   EXPECT_THROW(family_member(plain, 1.0), InvalidArgument);
@@ -137,6 +163,14 @@ TEST(ArclengthContinuation, RejectsAFamilyWithoutParameterAndCoincidentStarts) {
   const ArclengthResult r = continue_by_arclength(bratu_family(), a, a, {}, {});
   EXPECT_FALSE(r.reached);
   EXPECT_NE(r.message.find("coincide"), std::string::npos) << r.message;
+  ArclengthOptions bounds;
+  bounds.lowest = 1.0;
+  bounds.highest = 1.0;
+  EXPECT_THROW(continue_by_arclength(bratu_family(), a, member_at(3.1, &a), bounds, {}),
+               InvalidArgument);
+  BvpSolution shifted = member_at(3.1, &a);
+  for (double& t : shifted.mesh) t += 1.0;
+  EXPECT_THROW(continue_by_arclength(bratu_family(), a, shifted, {}, {}), InvalidArgument);
   ArclengthOptions bad;
   bad.smallest_ratio = 0.0;
   EXPECT_THROW(continue_by_arclength(bratu_family(), a, member_at(3.1, &a), bad, {}),

@@ -88,8 +88,8 @@ TEST(MinimumEnergyBranches, ArclengthCarriesTheMovingTargetPastWhereItStalled) {
 }
 
 // PUMA 600 in 2.95 s, under gravity: guesses and moving target diverge, and the stretch in T
-// from T/8 stalls near 1.80 s, where the branch of solutions turns back in T and forth again.
-// Followed in its arclength the branch in T goes on past both folds to 2.95 s.
+// from T/8 stalls near 1.80 s, where the branch of solutions turns steeply (steps of 1/256 in
+// s miss it). Followed in its arclength the branch in T goes on to 2.95 s.
 TEST(MinimumEnergyBranches, ArclengthCarriesTheStretchInTPastItsFold) {
   BuiltProblem built = build_problem(io::parse_problem_string(R"(
 model: {preset: puma600_three_joints, state_form: torque}
@@ -103,6 +103,13 @@ solver: {tolerance: 1e-6}
   ASSERT_TRUE(out.success()) << out.message;
   EXPECT_GT(accepted_steps_along(out, "the branch in T from"), 5u);
   EXPECT_NE(out.message.find("from the branch in T from"), std::string::npos) << out.message;
+  EXPECT_NE(out.message.find("solves, the parameter turning back"), std::string::npos)
+      << out.message;
+  // Each attempt along the branch is logged at its own T.
+  const auto& log = out.solution.log;
+  EXPECT_TRUE(std::any_of(log.begin(), log.end(), [](const auto& step) {
+    return step.message.find("along the branch in T") != std::string::npos && step.final_time < 2.9;
+  }));
   expect_cheaper_than_the_quintic_path(built, out, 2.95);
 }
 

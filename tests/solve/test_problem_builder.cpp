@@ -829,6 +829,7 @@ solver: {tolerance: 1e-5}
   EXPECT_NE(o.message.find("solved again at tolerance 1e-06 to meet the checks"), std::string::npos)
       << o.message;
   EXPECT_LT(o.checks.max_abs_hamiltonian, 1e-6);
+  EXPECT_GT(o.solution.bvp.rounding_intervals, 0);
 }
 
 // A re-solve that fails says so: a two-link arm's time-fuel move under gravity misses the H limit

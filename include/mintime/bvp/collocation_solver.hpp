@@ -51,9 +51,9 @@ struct BvpSolution {
   Eigen::MatrixXd yp;             ///< f at the nodes
   Eigen::VectorXd p;              ///< parameters
   Eigen::VectorXd rms_residuals;  ///< per interval
-  /// Over the intervals that count: not those shorter than 1e-10 of their position, whose
-  /// residual estimate is rounding noise (the slope of a cubic that short) and whose defect
-  /// moves the solution by less than rounding.
+  /// Over the intervals that count: not those shorter than 1e-10 of their position or of the
+  /// whole interval [a, b], whose residual estimate is rounding noise (the slope of a cubic that
+  /// short) and whose defect moves the solution by less than rounding.
   double max_rms_residual = 0.0;
   int rounding_intervals = 0;  ///< of those left out, how many showed a residual above tolerance
   double bc_residual = 0.0;
