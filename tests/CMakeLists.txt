@@ -26,6 +26,7 @@ target_include_directories(test_bvp PRIVATE ${PROJECT_SOURCE_DIR}/src)
 mintime_test(test_indirect LABEL unit
              SOURCES indirect/test_time_energy_solver.cpp indirect/test_pmp_jacobian.cpp
                      indirect/test_solution_samples.cpp indirect/test_small_moves.cpp
+                     indirect/test_path_energy.cpp
              LIBS mintime::indirect mintime::models)
 # The continuations' secant guess is private to the solver: its test sees src/.
 target_include_directories(test_indirect PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -70,7 +70,10 @@ void print_checks(const solve::SolveOutcome& o, const io::ProblemChecks& limit) 
             << format("%.6g", c.time_term) << ", energy eps/2 int u'Wu dt "
             << format("%.6g", c.energy_term);
   if (c.fuel > 0.0) std::cout << ", fuel " << format("%.6g", c.fuel);
-  std::cout << ")\n";
+  std::cout << ")";
+  if (o.reference_path_energy)
+    std::cout << "; the guessed path's control: " << format("%.6g", *o.reference_path_energy);
+  std::cout << "\n";
 }
 
 int run(const SolveArguments& args) {

@@ -12,6 +12,7 @@
 #include "fixed_time_start.hpp"
 #include "homotopy_steps.hpp"
 #include "mintime/core/error.hpp"
+#include "mintime/indirect/path_energy.hpp"
 #include "mintime/indirect/weight_continuation.hpp"
 #include "small_moves.hpp"
 
@@ -546,6 +547,29 @@ IndirectSolution solve_time_energy_as_posed(ocp::DifferentiableDynamics& dynamic
   return through_rising_fuel(dynamics, problem, options, std::move(out));
 }
 
+/// (1/2) int u'Wu dt of a minimum-energy BVP solution over T (Simpson's rule over its mesh
+/// intervals, u* at the nodes and midpoints of the C1 cubic).
+double energy_of(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergyProblem& problem,
+                 const bvp::BvpSolution& s, double T) {
+  const int nx = dynamics.state_dim(), nu = dynamics.control_dim();
+  const ocp::RunningCost cost(problem, nu, 1.0);
+  const Trajectory cubic = s.trajectory();
+  Eigen::MatrixXd fu;
+  ocp::ControlLaw law;
+  const auto energy_at = [&](double at) {
+    const Eigen::VectorXd y = cubic.state(at);
+    dynamics.input_matrix(y.head(nx), fu);
+    ocp::minimise_hamiltonian(fu.transpose() * y.tail(nx), cost, law);
+    return 0.5 * law.u.dot(cost.W.cwiseProduct(law.u));
+  };
+  double sum = 0.0;
+  for (std::size_t i = 0; i + 1 < s.mesh.size(); ++i) {
+    const double a = s.mesh[i], b = s.mesh[i + 1];
+    sum += (b - a) / 6.0 * (energy_at(a) + 4.0 * energy_at(0.5 * (a + b)) + energy_at(b));
+  }
+  return sum * T;
+}
+
 /// solve_minimum_energy on the problem as it is given (no scaling).
 IndirectSolution minimum_energy_as_posed(ocp::DifferentiableDynamics& dynamics,
                                          const ocp::TimeEnergyProblem& problem, double final_time,
@@ -559,10 +583,23 @@ IndirectSolution minimum_energy_as_posed(ocp::DifferentiableDynamics& dynamics,
   detail::FixedTimeGuess source{};
   out.bvp = detail::fixed_time_from_guesses(dynamics, problem, options, 1.0, final_time,
                                             options.collocation, "minimum energy", out.log, source);
+  // An extremal that costs more than the control driving the guessed path (path_energy, where
+  // that control is admissible) is not the minimum: the slower routes then look for a cheaper one.
+  const std::optional<double> reference =
+      options.guess_path ? path_energy(dynamics, problem, options.guess_path, final_time)
+                         : std::nullopt;
+  const auto costs_more = [&](double J) { return reference && J > *reference * (1.0 + 1e-6); };
+  std::optional<double> best;  // the energy of out.bvp, where that is a solution
+  if (out.bvp.status == Status::success) best = energy_of(dynamics, problem, out.bvp, final_time);
   std::string route;  // how the slower routes went, where they were tried
-  if (out.bvp.status != Status::success && options.moving_target_start) {
+  if ((!best || costs_more(*best)) && options.moving_target_start) {
     // Each route at the intermediate tolerance, then the answer at the final one from it: the
-    // target moved from where the holding motion ends, then T stretched from another one.
+    // target moved from where the holding motion ends, then T stretched from another one, then
+    // either followed in arclength past where it stalled. The cheapest answer is kept; the
+    // first that costs no more than the guessed path's control ends the search.
+    const std::string why_slower =
+        best ? ", as the guessed paths' extremal cost more than the guessed path's control"
+             : ", as the guessed paths failed";
     std::string stops;  // why each route stopped
     const auto answer_from = [&](const bvp::BvpSolution& reached, const std::string& how) {
       if (reached.status != Status::success) {
@@ -580,33 +617,37 @@ IndirectSolution minimum_energy_as_posed(ocp::DifferentiableDynamics& dynamics,
                  "final one from there: " + answer.message;
         return false;
       }
-      out.bvp = std::move(answer);
-      route = "; " + how + ", as the guessed paths failed";
-      return true;
+      const double J = energy_of(dynamics, problem, answer, final_time);
+      if (!best || J < *best) {
+        best = J;
+        out.bvp = std::move(answer);
+        route = "; " + how + why_slower;
+      }
+      return !costs_more(*best);
     };
     const bvp::CollocationOptions intermediate = collocation_at(options, false);
     std::optional<detail::HomotopyStall> target_stall;
     std::vector<detail::HomotopyStall> stalls;  // the moving target's, then the stretches'
-    bool reached = answer_from(detail::fixed_time_by_moving_target(
-                                   dynamics, problem, options, 1.0, final_time, intermediate,
-                                   "minimum energy", out.log, &target_stall),
-                               "from a moving target") ||
-                   answer_from(detail::fixed_time_by_stretching_time(
+    bool done = answer_from(
+        detail::fixed_time_by_moving_target(dynamics, problem, options, 1.0, final_time,
+                                            intermediate, "minimum energy", out.log, &target_stall),
+        "from a moving target");
+    done = done || answer_from(detail::fixed_time_by_stretching_time(
                                    dynamics, problem, options, 1.0, final_time, intermediate,
                                    "minimum energy", out.log, &stalls),
-                               "through other final times (the moving target failed)");
+                               "through other final times");
     if (target_stall) stalls.insert(stalls.begin(), std::move(*target_stall));
     for (detail::HomotopyStall& stall : stalls) {
-      if (reached) break;
+      if (done) break;
       const std::string what = stall.what;
       std::string summary;
       const bvp::BvpSolution past =
           detail::fixed_time_past_folds(dynamics, problem, options, 1.0, final_time, intermediate,
                                         std::move(stall), "minimum energy", out.log, summary);
-      reached = answer_from(past, "from " + what + " in arclength (" + summary +
-                                      "), past where its steps stalled (the other routes failed)");
+      done = answer_from(
+          past, "from " + what + " in arclength (" + summary + "), past where its steps stalled");
     }
-    if (!reached) route = stops;
+    if (!best) route = stops;
   }
   out.status = out.bvp.status;
   std::ostringstream T;  // %g-like: a T of 1e-9 s is not "0.000000"

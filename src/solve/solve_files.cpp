@@ -204,6 +204,8 @@ std::string summary_json(const io::ProblemFile& f, const BuiltProblem& built,
                  {"energy_integral", num(c.cost.energy)},
                  {"energy_term", num(c.cost.energy_term)},
                  {"fuel_term", num(c.cost.fuel)}};
+    if (outcome.reference_path_energy)
+      j["cost"]["guessed_path_energy"] = num(*outcome.reference_path_energy);
   } else {
     j["checks"] = nullptr;
     j["cost"] = nullptr;

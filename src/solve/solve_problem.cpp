@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
+
+#include "mintime/indirect/path_energy.hpp"
 
 namespace mintime::solve {
 namespace {
@@ -112,6 +115,26 @@ void accept_unstable_open_loop(const BuiltProblem& built, bool solved_again, Sol
     << c.piecewise_final_state_error
     << " of it: the solution satisfies the dynamics, but applied open-loop (without feedback) "
        "the control will not reach the target";
+  out.warnings.push_back(w.str());
+}
+
+/// Minimum energy: the solution against the control that drives the guessed path, an admissible
+/// control computed apart from the solver (indirect::path_energy): an extremal that costs more is
+/// not the minimum.
+void compare_with_guessed_path(BuiltProblem& built, SolveOutcome& out) {
+  if (!built.options.guess_path) return;
+  const std::optional<double> reference = indirect::path_energy(
+      *built.dynamics, built.problem, built.options.guess_path, built.fixed_final_time);
+  if (!reference) return;
+  out.reference_path_energy = *reference;
+  const double J = out.checks.cost.energy_term;
+  if (!(J > *reference * (1.0 + 1e-6))) return;
+  std::ostringstream w;
+  w.precision(6);
+  w << "the solution is an extremal but not the minimum: it costs J = " << J
+    << ", while the control that drives the guessed path (the quintic joint path, within the "
+       "bounds) costs "
+    << *reference << "; another route or another final time may reach a cheaper extremal";
   out.warnings.push_back(w.str());
 }
 
@@ -230,6 +253,7 @@ SolveOutcome solve_problem(BuiltProblem& built) {
     check(built, out);
   }
   accept_unstable_open_loop(built, solved_again, out);
+  if (built.fixed_final_time > 0.0 && out.checks_passed) compare_with_guessed_path(built, out);
   if (!out.checks_passed) out.message += "; the solution fails its independent checks (see checks)";
   warn_about_joint_limits(built, out);
   if (built.sample_period > 0.0 && out.success()) sample(built, out);

@@ -1,12 +1,14 @@
-// Minimum-energy moves whose every direct route fails, reached by following a stalled homotopy's
-// branch of fixed-time solutions in its arclength (bvp::continue_by_arclength). Each answer is
-// checked against an admissible control computed independently: the torques that drive the
-// quintic joint path, from the dynamics' own f(x, u) = a(x) + B(x) u (affine in u in the torque
-// form), cost more.
+// Minimum-energy moves that take the slower routes: a stalled homotopy's branch of fixed-time
+// solutions followed in its arclength (bvp::continue_by_arclength), and extremals that are no
+// minimum. Each answer is compared with an admissible control computed independently: the
+// torques that drive the quintic joint path, from the dynamics' own f(x, u) = a(x) + B(x) u
+// (affine in u in the torque form).
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
+#include <sstream>
 #include <string>
 
 #include "mintime/solve/problem_builder.hpp"
@@ -111,6 +113,73 @@ solver: {tolerance: 1e-6}
     return step.message.find("along the branch in T") != std::string::npos && step.final_time < 2.9;
   }));
   expect_cheaper_than_the_quintic_path(built, out, 2.95);
+}
+
+/// A rest-to-rest move from 0 in T [s] of a two-link arm in a vertical plane, each link a rod
+/// "{a, mass, I, effort}" (DH, torque form).
+std::string vertical_two_link(const std::array<std::array<double, 4>, 2>& links,
+                              const std::string& target, double T) {
+  std::ostringstream text;
+  text << "angle_unit: deg\nmodel:\n  dh:\n    links:\n";
+  for (const auto& [a, mass, inertia, effort] : links)
+    text << "      - {a: " << a << ", mass: " << mass << ", com: [" << -a / 2 << ", 0, 0], "
+         << "inertia: {xx: 0, yy: " << inertia << ", zz: " << inertia << "}, effort: " << effort
+         << "}\n";
+  text << "  gravity: [0, -9.81, 0]\n  state_form: torque\nstart: {q: [0, 0]}\ntarget: {q: "
+       << target << "}\ncost: {type: energy, final_time: " << T << "}\nsolver: {tolerance: 1e-6}\n";
+  return text.str();
+}
+
+/// The summary's guessed-path energy is the quintic path's, computed apart.
+void expect_reference_is_the_quintic(BuiltProblem& built, const SolveOutcome& out, double T) {
+  ASSERT_TRUE(out.reference_path_energy.has_value());
+  bool within = false;
+  EXPECT_NEAR(*out.reference_path_energy,
+              quintic_path_energy(*built.dynamics, built.problem, T, within), 1e-6);
+  EXPECT_TRUE(within);
+}
+
+bool warned_not_the_minimum(const SolveOutcome& out) {
+  return std::any_of(out.warnings.begin(), out.warnings.end(), [](const std::string& w) {
+    return w.find("an extremal but not the minimum") != std::string::npos;
+  });
+}
+
+// A two-link arm in a vertical plane (|tau| <= 144.8, 14.8 N m) in 1.55 s. The guesses fail, and
+// the moving target reaches an extremal that passes every check but costs J = 1867, more than
+// the 1405 of the control that drives the quintic joint path, computed apart: it is no minimum.
+// The search goes on, and the stretch in T reaches a cheaper extremal, below the quintic's.
+TEST(MinimumEnergyBranches, AnExtremalDearerThanTheGuessedPathIsNotKept) {
+  BuiltProblem built = build_problem(io::parse_problem_string(
+      vertical_two_link({{{0.57, 4.33, 0.11723, 144.8}, {0.3, 5.33, 0.03997, 14.8}}},
+                        "[57.0, 34.1]", 1.55),
+      "arm.yaml"));
+  const SolveOutcome out = solve_problem(built);
+  ASSERT_TRUE(out.success()) << out.message;
+  expect_reference_is_the_quintic(built, out, 1.55);
+  EXPECT_LT(out.checks.cost.energy_term, *out.reference_path_energy);
+  const auto& log = out.solution.log;
+  EXPECT_TRUE(std::any_of(log.begin(), log.end(), [](const auto& step) {
+    return step.accepted &&
+           step.message.find("with the target moved 1 of the way") != std::string::npos;
+  })) << "the moving target's dearer extremal";
+  EXPECT_NE(out.message.find("through other final times"), std::string::npos) << out.message;
+  EXPECT_FALSE(warned_not_the_minimum(out));
+}
+
+// Where no route finds an extremal cheaper than the guessed path's control, the solution passes
+// its checks and a warning says it is not the minimum: a two-link arm in a vertical plane in
+// 1.07 s, J = 866 against 563 for the quintic joint path.
+TEST(MinimumEnergyBranches, ADearerExtremalThatStaysIsWarnedAbout) {
+  BuiltProblem built = build_problem(io::parse_problem_string(
+      vertical_two_link({{{0.33, 4.34, 0.03939, 90.2}, {0.28, 6.34, 0.04142, 32.8}}},
+                        "[69.6, -39.2]", 1.07),
+      "arm.yaml"));
+  const SolveOutcome out = solve_problem(built);
+  ASSERT_TRUE(out.success()) << out.message;
+  expect_reference_is_the_quintic(built, out, 1.07);
+  EXPECT_GT(out.checks.cost.energy_term, *out.reference_path_energy);
+  EXPECT_TRUE(warned_not_the_minimum(out));
 }
 
 }  // namespace
