@@ -1,6 +1,7 @@
 #include "mintime/indirect/path_energy.hpp"
 
 #include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 
 #include "mintime/core/error.hpp"
@@ -27,12 +28,32 @@ std::optional<double> path_energy(ocp::DifferentiableDynamics& dynamics,
   };
   Eigen::VectorXd x, rate, a, u;
   Eigen::MatrixXd fx, fu;
+  // The rates against the states: Simpson's rule over each pair of intervals and over [0, T].
+  const double h = T / intervals;
+  Eigen::VectorXd x_pair, x_start, rate_before, rate_pair, integral = Eigen::VectorXd::Zero(nx);
+  const auto consistent = [](const Eigen::VectorXd& change, const Eigen::VectorXd& integrated,
+                             const Eigen::VectorXd& at) {
+    return ((change - integrated).array().abs() <= 1e-6 * (1.0 + at.array().abs())).all();
+  };
   double sum = 0.0;
   for (int k = 0; k <= intervals; ++k) {
     const double s = static_cast<double>(k) / intervals;
     path(s, T, x, rate);
     if (x.size() != nx || rate.size() != nx || !x.allFinite() || !rate.allFinite())
       return std::nullopt;
+    if (k == 0) {
+      x_start = x_pair = x;
+      rate_pair = rate;
+    } else if (k % 2 == 1) {
+      rate_before = rate;
+    } else {
+      const Eigen::VectorXd piece = h / 3.0 * (rate_pair + 4.0 * rate_before + rate);
+      if (!consistent(x - x_pair, piece, x)) return std::nullopt;
+      integral += piece;
+      x_pair = x;
+      rate_pair = rate;
+    }
+    if (k == intervals && !consistent(x - x_start, integral, x)) return std::nullopt;
     if ((k == 0 && !meets(x, problem.initial_state, true)) ||
         (k == intervals && !meets(x, problem.final_state, false)))
       return std::nullopt;
@@ -47,6 +68,11 @@ std::optional<double> path_energy(ocp::DifferentiableDynamics& dynamics,
     sum += weight * 0.5 * u.dot(W.cwiseProduct(u));
   }
   return sum * T / (3.0 * intervals);
+}
+
+bool dearer_than_path(double J, double reference, double tolerance) {
+  const double margin = std::max(1e-3, 100.0 * tolerance);
+  return J > (1.0 + margin) * reference;
 }
 
 }  // namespace mintime::indirect

@@ -588,7 +588,10 @@ IndirectSolution minimum_energy_as_posed(ocp::DifferentiableDynamics& dynamics,
   const std::optional<double> reference =
       options.guess_path ? path_energy(dynamics, problem, options.guess_path, final_time)
                          : std::nullopt;
-  const auto costs_more = [&](double J) { return reference && J > *reference * (1.0 + 1e-6); };
+  const double tolerance = options.collocation.tolerance;
+  const auto costs_more = [&](double J) {
+    return reference && dearer_than_path(J, *reference, tolerance);
+  };
   std::optional<double> best;  // the energy of out.bvp, where that is a solution
   if (out.bvp.status == Status::success) best = energy_of(dynamics, problem, out.bvp, final_time);
   std::string route;  // how the slower routes went, where they were tried
@@ -597,9 +600,9 @@ IndirectSolution minimum_energy_as_posed(ocp::DifferentiableDynamics& dynamics,
     // target moved from where the holding motion ends, then T stretched from another one, then
     // either followed in arclength past where it stalled. The cheapest answer is kept; the
     // first that costs no more than the guessed path's control ends the search.
-    const std::string why_slower =
-        best ? ", as the guessed paths' extremal cost more than the guessed path's control"
-             : ", as the guessed paths failed";
+    std::string why_slower = best ? ", as the guessed paths' extremal cost more than the guessed "
+                                    "path's control"
+                                  : ", as the guessed paths failed";
     std::string stops;  // why each route stopped
     const auto answer_from = [&](const bvp::BvpSolution& reached, const std::string& how) {
       if (reached.status != Status::success) {
@@ -618,11 +621,20 @@ IndirectSolution minimum_energy_as_posed(ocp::DifferentiableDynamics& dynamics,
         return false;
       }
       const double J = energy_of(dynamics, problem, answer, final_time);
-      if (!best || J < *best) {
-        best = J;
-        out.bvp = std::move(answer);
-        route = "; " + how + why_slower;
+      if (best && !dearer_than_path(*best, J, tolerance)) {  // no cheaper beyond the noise
+        stops += "; " + how + " it reached an extremal no cheaper";
+        return false;
       }
+      if (best) {
+        std::ostringstream dearer;
+        dearer.precision(6);
+        dearer << ", as the extremal found before cost more (J = " << *best
+               << ") than the guessed path's control (" << *reference << ")";
+        why_slower = dearer.str();
+      }
+      best = J;
+      out.bvp = std::move(answer);
+      route = "; " + how + why_slower;
       return !costs_more(*best);
     };
     const bvp::CollocationOptions intermediate = collocation_at(options, false);
@@ -647,7 +659,10 @@ IndirectSolution minimum_energy_as_posed(ocp::DifferentiableDynamics& dynamics,
       done = answer_from(
           past, "from " + what + " in arclength (" + summary + "), past where its steps stalled");
     }
-    if (!best) route = stops;
+    if (!best)
+      route = stops;
+    else if (costs_more(*best))
+      route += "; no route found an extremal cheaper than the guessed path's control" + stops;
   }
   out.status = out.bvp.status;
   std::ostringstream T;  // %g-like: a T of 1e-9 s is not "0.000000"

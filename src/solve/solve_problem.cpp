@@ -128,7 +128,9 @@ void compare_with_guessed_path(BuiltProblem& built, SolveOutcome& out) {
   if (!reference) return;
   out.reference_path_energy = *reference;
   const double J = out.checks.cost.energy_term;
-  if (!(J > *reference * (1.0 + 1e-6))) return;
+  if (!out.checks_passed ||
+      !indirect::dearer_than_path(J, *reference, built.options.collocation.tolerance))
+    return;
   std::ostringstream w;
   w.precision(6);
   w << "the solution is an extremal but not the minimum: it costs J = " << J
@@ -253,7 +255,7 @@ SolveOutcome solve_problem(BuiltProblem& built) {
     check(built, out);
   }
   accept_unstable_open_loop(built, solved_again, out);
-  if (built.fixed_final_time > 0.0 && out.checks_passed) compare_with_guessed_path(built, out);
+  if (built.fixed_final_time > 0.0) compare_with_guessed_path(built, out);
   if (!out.checks_passed) out.message += "; the solution fails its independent checks (see checks)";
   warn_about_joint_limits(built, out);
   if (built.sample_period > 0.0 && out.success()) sample(built, out);

@@ -38,7 +38,7 @@ TEST(PathEnergy, CubicPathOfTheDoubleIntegratorInClosedForm) {
   EXPECT_NEAR(*path_energy(dynamics, weighted, cubic(), T), 18.0 / (T * T * T), 1e-12);
 }
 
-TEST(PathEnergy, NoneWhereTheControlIsNotAdmissible) {
+TEST(PathEnergy, NoneWhereTheControlIsNotAdmissibleOrThePathNoMotion) {
   testing::DoubleIntegratorDynamics dynamics;
   // |u| peaks at 6 / T^2 = 1.5 at the ends: a bound of 1 does not hold it.
   EXPECT_FALSE(path_energy(dynamics, unit_move(1.0), cubic(), 2.0).has_value());
@@ -51,9 +51,31 @@ TEST(PathEnergy, NoneWhereTheControlIsNotAdmissible) {
   // ... unless that end is free.
   elsewhere.final_free = {true, false};
   EXPECT_TRUE(path_energy(dynamics, elsewhere, cubic(), 2.0).has_value());
+  // A path from another start, unless that start is free.
+  ocp::TimeEnergyProblem from_elsewhere = unit_move(10.0);
+  from_elsewhere.initial_state[0] = -1.0;
+  EXPECT_FALSE(path_energy(dynamics, from_elsewhere, cubic(), 2.0).has_value());
+  from_elsewhere.initial_free = {true, false};
+  EXPECT_TRUE(path_energy(dynamics, from_elsewhere, cubic(), 2.0).has_value());
+  // Positions that move while the path reports no velocity and no rates: u = 0 fits the rates
+  // it gives, but they are not the states' rates.
+  const StatePath frozen = [](double s, double, Eigen::VectorXd& x, Eigen::VectorXd& rate) {
+    x = Eigen::Vector2d(3 * s * s - 2 * s * s * s, 0.0);
+    rate = Eigen::Vector2d::Zero();
+  };
+  EXPECT_FALSE(path_energy(dynamics, unit_move(10.0), frozen, 2.0).has_value());
   EXPECT_THROW(path_energy(dynamics, unit_move(10.0), cubic(), 2.0, 3), InvalidArgument);
   EXPECT_THROW(path_energy(dynamics, unit_move(10.0), cubic(), 0.0), InvalidArgument);
   EXPECT_THROW(path_energy(dynamics, unit_move(10.0), StatePath{}, 2.0), InvalidArgument);
+}
+
+// Beyond the numerical error only: max(1e-3, 100 tolerance) of the reference.
+TEST(PathEnergy, DearerOnlyBeyondTheNumericalError) {
+  EXPECT_FALSE(dearer_than_path(1.0009, 1.0, 1e-6));
+  EXPECT_TRUE(dearer_than_path(1.0011, 1.0, 1e-6));
+  EXPECT_FALSE(dearer_than_path(1.009, 1.0, 1e-4));
+  EXPECT_TRUE(dearer_than_path(1.011, 1.0, 1e-4));
+  EXPECT_FALSE(dearer_than_path(0.5, 1.0, 1e-6));
 }
 
 }  // namespace

@@ -146,9 +146,10 @@ bool warned_not_the_minimum(const SolveOutcome& out) {
 }
 
 // A two-link arm in a vertical plane (|tau| <= 144.8, 14.8 N m) in 1.55 s. The guesses fail, and
-// the moving target reaches an extremal that passes every check but costs J = 1867, more than
-// the 1405 of the control that drives the quintic joint path, computed apart: it is no minimum.
-// The search goes on, and the stretch in T reaches a cheaper extremal, below the quintic's.
+// the moving target reaches an extremal (converged at the final tolerance) that costs J = 1867,
+// more than the 1405 of the control that drives the quintic joint path, computed apart: it is no
+// minimum. The search goes on, and the stretch in T reaches a cheaper extremal, below the
+// quintic's.
 TEST(MinimumEnergyBranches, AnExtremalDearerThanTheGuessedPathIsNotKept) {
   BuiltProblem built = build_problem(io::parse_problem_string(
       vertical_two_link({{{0.57, 4.33, 0.11723, 144.8}, {0.3, 5.33, 0.03997, 14.8}}},
@@ -163,7 +164,26 @@ TEST(MinimumEnergyBranches, AnExtremalDearerThanTheGuessedPathIsNotKept) {
     return step.accepted &&
            step.message.find("with the target moved 1 of the way") != std::string::npos;
   })) << "the moving target's dearer extremal";
-  EXPECT_NE(out.message.find("through other final times"), std::string::npos) << out.message;
+  EXPECT_NE(out.message.find("through other final times, as the extremal found before cost more"),
+            std::string::npos)
+      << out.message;
+  EXPECT_FALSE(warned_not_the_minimum(out));
+}
+
+// A move the guesses solve below the guessed path's energy takes no slower route: the example's
+// two-link arm in a horizontal plane, 1.5 s.
+TEST(MinimumEnergyBranches, AnAnswerCheaperThanTheGuessedPathEndsTheSearch) {
+  BuiltProblem built = build_problem(io::parse_problem_file(
+      std::string(MINTIME_SOURCE_DIR) + "/examples/problems/two_link_minimum_energy.yaml"));
+  const SolveOutcome out = solve_problem(built);
+  ASSERT_TRUE(out.success()) << out.message;
+  expect_reference_is_the_quintic(built, out, 1.5);
+  EXPECT_LT(out.checks.cost.energy_term, *out.reference_path_energy);
+  const auto& log = out.solution.log;
+  EXPECT_TRUE(std::none_of(log.begin(), log.end(), [](const auto& step) {
+    return step.message.find("with the target moved") != std::string::npos ||
+           step.message.find("over T =") != std::string::npos;
+  }));
   EXPECT_FALSE(warned_not_the_minimum(out));
 }
 
@@ -180,6 +200,9 @@ TEST(MinimumEnergyBranches, ADearerExtremalThatStaysIsWarnedAbout) {
   expect_reference_is_the_quintic(built, out, 1.07);
   EXPECT_GT(out.checks.cost.energy_term, *out.reference_path_energy);
   EXPECT_TRUE(warned_not_the_minimum(out));
+  EXPECT_NE(out.message.find("no route found an extremal cheaper than the guessed path's control"),
+            std::string::npos)
+      << out.message;
 }
 
 }  // namespace

@@ -26,8 +26,9 @@ struct SolveOutcome {
   bool unstable_open_loop = false;
   /// Minimum energy: (1/2) int u'Wu dt of the control that drives the guessed path (the arm
   /// models' quintic joint path) where that control is admissible (indirect::path_energy),
-  /// computed apart from the solver. A solution that costs more is an extremal but not the
-  /// minimum, and a warning says so.
+  /// computed apart from the solver. A solution that passes its checks and costs more beyond
+  /// their numerical error (indirect::dearer_than_path) is an extremal but not the minimum, and a
+  /// warning says so.
   std::optional<double> reference_path_energy;
   double solve_seconds = 0.0;  ///< wall-clock time of the continuation [s]
   double check_seconds = 0.0;  ///< wall-clock time of the checks [s]
