@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "mintime/core/error.hpp"
 #include "mintime/ode/dense_integrator.hpp"
@@ -25,7 +27,45 @@ struct Evaluator {
   }
 };
 
+/// The nodes and interval midpoints of `mesh` (in s = t / T, nodes at the even places) with
+/// Simpson's weights in physical time: h T / 6 at each node of an interval, 4 h T / 6 at its
+/// midpoint.
+std::vector<std::pair<double, double>> simpson_points(const std::vector<double>& mesh, double T) {
+  const auto interval = [&](std::size_t i) {  // length of interval i in s; 0 past the last node
+    return i + 1 < mesh.size() ? mesh[i + 1] - mesh[i] : 0.0;
+  };
+  std::vector<std::pair<double, double>> points;
+  points.reserve(2 * mesh.size());
+  for (std::size_t i = 0; i < mesh.size(); ++i) {
+    points.emplace_back(mesh[i], T / 6.0 * ((i > 0 ? interval(i - 1) : 0.0) + interval(i)));
+    if (i + 1 < mesh.size())
+      points.emplace_back(0.5 * (mesh[i] + mesh[i + 1]), T / 6.0 * (4.0 * interval(i)));
+  }
+  return points;
+}
+
 }  // namespace
+
+CostIntegrals cost_integrals(ocp::DifferentiableDynamics& dynamics,
+                             const ocp::TimeEnergyProblem& problem, const bvp::BvpSolution& bvp,
+                             double eps, double T, bool fixed_time) {
+  const int nx = dynamics.state_dim(), nu = dynamics.control_dim();
+  problem.validate(nx, nu);
+  if (bvp.mesh.size() < 2 || bvp.y.rows() != 2 * nx || !(T > 0.0))
+    throw InvalidArgument("cost_integrals: expected a PMP solution over T > 0");
+  Evaluator e{dynamics, problem, bvp.trajectory(), ocp::RunningCost(problem, nu, eps), {}, {}};
+  CostIntegrals cost;
+  for (const auto& [at, weight] : simpson_points(bvp.mesh, T)) {
+    const Eigen::VectorXd y = e.trajectory.state(at);
+    const ocp::ControlLaw law = e.control_at(y.head(nx), y.tail(nx));
+    cost.energy += weight * law.u.dot(e.cost.W.cwiseProduct(law.u));
+    cost.fuel += weight * e.cost.fuel.dot(law.u.cwiseAbs());
+  }
+  cost.time_term = fixed_time ? 0.0 : problem.time_weight * T;
+  cost.energy_term = 0.5 * eps * cost.energy;
+  cost.objective = cost.time_term + cost.energy_term + cost.fuel;
+  return cost;
+}
 
 SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
                               const ocp::TimeEnergyProblem& problem, const IndirectSolution& s) {
@@ -81,41 +121,27 @@ SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
                                              : std::numeric_limits<double>::infinity();
   }
 
-  // H and the minimum condition at the nodes and midpoints.
-  std::vector<double> points;
-  for (std::size_t i = 0; i < s.bvp.mesh.size(); ++i) {
-    points.push_back(s.bvp.mesh[i]);
-    if (i + 1 < s.bvp.mesh.size()) points.push_back(0.5 * (s.bvp.mesh[i] + s.bvp.mesh[i + 1]));
-  }
-  // Free final time: H = 0 all along, on the scale of its constant term 1. Fixed: H constant,
-  // measured from its value at t = 0 relative to that value (when above 1).
+  // H at the nodes and midpoints. Free final time: H = 0 all along, on the scale of its constant
+  // term 1. Fixed: H constant, measured from its value at t = 0 relative to that value (when
+  // above 1).
   double reference = 0.0, scale = 1.0;
-  const auto interval = [&](std::size_t i) {  // length of interval i in s; 0 past the last node
-    return i + 1 < s.bvp.mesh.size() ? s.bvp.mesh[i + 1] - s.bvp.mesh[i] : 0.0;
-  };
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    const Eigen::VectorXd y = e.trajectory.state(points[k]);
+  bool first = true;
+  for (const auto& point : simpson_points(s.bvp.mesh, T)) {
+    const Eigen::VectorXd y = e.trajectory.state(point.first);
     const Eigen::VectorXd x = y.head(nx), lam = y.tail(nx);
     const ocp::ControlLaw law = e.control_at(x, lam);
-    // Simpson's weights in physical time: h / 6 at each node of an interval, 4 h / 6 at its
-    // midpoint (the even points are the nodes).
-    const std::size_t i = k / 2;
-    const double weight =
-        T / 6.0 * (k % 2 ? 4.0 * interval(i) : (i > 0 ? interval(i - 1) : 0.0) + interval(i));
-    checks.cost.energy += weight * law.u.dot(e.cost.W.cwiseProduct(law.u));
-    checks.cost.fuel += weight * e.cost.fuel.dot(law.u.cwiseAbs());
     dynamics.value(x, law.u, e.f);
     const double H = ocp::hamiltonian(e.cost, law.u, lam, e.f);
-    if (k == 0 && s.fixed_time) {
+    if (first && s.fixed_time) {
       reference = H;
       scale = std::max(1.0, std::abs(H));
     }
+    first = false;
     checks.max_abs_hamiltonian =
         std::max(checks.max_abs_hamiltonian, std::abs(H - reference) / scale);
   }
-  checks.cost.time_term = s.fixed_time ? 0.0 : problem.time_weight * T;
-  checks.cost.energy_term = 0.5 * s.eps * checks.cost.energy;
-  checks.cost.objective = checks.cost.time_term + checks.cost.energy_term + checks.cost.fuel;
+  checks.cost = cost_integrals(dynamics, problem, s.bvp, s.eps, T, s.fixed_time);
+  // The minimum condition at the nodes.
   for (Eigen::Index i = 0; i < s.controls.cols(); ++i) {
     for (int j = 0; j < nu; ++j) {
       // The subgradient of L_j(u) + sigma u at u must hold 0 (and point outwards at a bound):

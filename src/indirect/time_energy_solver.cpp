@@ -13,6 +13,7 @@
 #include "homotopy_steps.hpp"
 #include "mintime/core/error.hpp"
 #include "mintime/indirect/path_energy.hpp"
+#include "mintime/indirect/solution_checks.hpp"
 #include "mintime/indirect/weight_continuation.hpp"
 #include "small_moves.hpp"
 
@@ -547,27 +548,10 @@ IndirectSolution solve_time_energy_as_posed(ocp::DifferentiableDynamics& dynamic
   return through_rising_fuel(dynamics, problem, options, std::move(out));
 }
 
-/// (1/2) int u'Wu dt of a minimum-energy BVP solution over T (Simpson's rule over its mesh
-/// intervals, u* at the nodes and midpoints of the C1 cubic).
+/// (1/2) int u'Wu dt of a minimum-energy BVP solution over T, as its checks will measure it.
 double energy_of(ocp::DifferentiableDynamics& dynamics, const ocp::TimeEnergyProblem& problem,
                  const bvp::BvpSolution& s, double T) {
-  const int nx = dynamics.state_dim(), nu = dynamics.control_dim();
-  const ocp::RunningCost cost(problem, nu, 1.0);
-  const Trajectory cubic = s.trajectory();
-  Eigen::MatrixXd fu;
-  ocp::ControlLaw law;
-  const auto energy_at = [&](double at) {
-    const Eigen::VectorXd y = cubic.state(at);
-    dynamics.input_matrix(y.head(nx), fu);
-    ocp::minimise_hamiltonian(fu.transpose() * y.tail(nx), cost, law);
-    return 0.5 * law.u.dot(cost.W.cwiseProduct(law.u));
-  };
-  double sum = 0.0;
-  for (std::size_t i = 0; i + 1 < s.mesh.size(); ++i) {
-    const double a = s.mesh[i], b = s.mesh[i + 1];
-    sum += (b - a) / 6.0 * (energy_at(a) + 4.0 * energy_at(0.5 * (a + b)) + energy_at(b));
-  }
-  return sum * T;
+  return cost_integrals(dynamics, problem, s, 1.0, T, true).energy_term;
 }
 
 /// solve_minimum_energy on the problem as it is given (no scaling).

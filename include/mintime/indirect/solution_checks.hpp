@@ -41,6 +41,13 @@ struct SolutionChecks {
 /// Parts of [0, T] in SolutionChecks::piecewise_final_state_error.
 inline constexpr int kPiecewiseSegments = 16;
 
+/// The cost integrals of a PMP BVP solution at eps over T (fixed_time: T given, no time term):
+/// Simpson's rule over its mesh intervals, u* at the nodes and midpoints of its C1 cubic. What
+/// SolutionChecks::cost holds; also to compare extremals before they are checked.
+CostIntegrals cost_integrals(ocp::DifferentiableDynamics& dynamics,
+                             const ocp::TimeEnergyProblem& problem, const bvp::BvpSolution& bvp,
+                             double eps, double T, bool fixed_time);
+
 SolutionChecks check_solution(ocp::DifferentiableDynamics& dynamics,
                               const ocp::TimeEnergyProblem& problem,
                               const IndirectSolution& solution);
