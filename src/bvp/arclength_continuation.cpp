@@ -43,22 +43,20 @@ Eigen::VectorXd end_point(const BvpSolution& s) {
   return z;
 }
 
-/// (1 - r) `from` + r `to` on to's mesh, `from` through its C1 cubic: r > 1 extrapolates along
-/// the secant, r in [0, 1] interpolates between the two.
-BvpSolution blend(const BvpSolution& from, const BvpSolution& to, double r) {
-  BvpSolution out = to;
-  const Trajectory cubic = from.trajectory();
-  for (std::size_t i = 0; i < to.mesh.size(); ++i)
-    out.y.col(i) = to.y.col(i) + (r - 1.0) * (to.y.col(i) - cubic.state(to.mesh[i]));
-  out.p = to.p + (r - 1.0) * (to.p - from.p);
-  return out;
-}
-
 bool solved(const BvpSolution& s) {
   return s.status == Status::success && s.y.allFinite() && s.p.allFinite();
 }
 
 }  // namespace
+
+BvpSolution along_secant(const BvpSolution& from, const BvpSolution& to, double r) {
+  BvpSolution out = to;
+  const Trajectory cubic = from.trajectory();
+  for (std::size_t i = 0; i < to.mesh.size(); ++i)
+    out.y.col(i) = to.y.col(i) + r * (to.y.col(i) - cubic.state(to.mesh[i]));
+  out.p = to.p + r * (to.p - from.p);
+  return out;
+}
 
 BvpProblem family_member(const BvpProblem& family, double s) {
   family.validate();
@@ -115,6 +113,12 @@ ArclengthResult continue_by_arclength(const BvpProblem& family, const BvpSolutio
   const double first = secant_length(last, current);
   if (!(first > 0.0) || !std::isfinite(first))
     return fail("the two solutions that start the arclength continuation coincide");
+  // Each solve's options, set from the mesh it starts on.
+  const auto options_from = [&](std::size_t nodes) {
+    CollocationOptions c = collocation;
+    if (options.per_step) options.per_step(nodes, c);
+    return c;
+  };
   double length = first;
   bool succeeded_last = false;
   std::string last_failure;
@@ -126,10 +130,9 @@ ArclengthResult continue_by_arclength(const BvpProblem& family, const BvpSolutio
     // tau' D (z - z_now) = length along the unit secant tau in the scaled coordinates.
     const Eigen::VectorXd c = D.cwiseProduct(secant / secant_norm);
     const BvpProblem step = with_linear_row(family, c.head(n), c.tail(k), c.dot(z_now) + length);
-    const BvpSolution guess = blend(last, current, 1.0 + length / secant_norm);
-    CollocationOptions this_step = collocation;
-    if (options.per_step) options.per_step(current.mesh.size(), this_step);
-    BvpSolution next = solve_bvp(step, guess.mesh, guess.y, guess.p, this_step);
+    const BvpSolution guess = along_secant(last, current, length / secant_norm);
+    BvpSolution next =
+        solve_bvp(step, guess.mesh, guess.y, guess.p, options_from(current.mesh.size()));
     ++out.steps;
     const bool ok = solved(next);
     if (observe) observe(next, ok ? s_of(next) : std::numeric_limits<double>::quiet_NaN(), false);
@@ -148,16 +151,17 @@ ArclengthResult continue_by_arclength(const BvpProblem& family, const BvpSolutio
     }
     const double s_before = s_of(last), s_now = s_of(current), s_next = s_of(next);
     if ((s_now - s_before) * (s_next - s_now) < 0.0) ++out.turns;
-    if ((s_now - options.target) * (s_next - options.target) <= 0.0 && s_next != s_now) {
+    const bool crossed =
+        (s_now - options.target) * (s_next - options.target) <= 0.0 && s_next != s_now;
+    if (crossed) {
       // The branch crosses the target between `current` and `next`: the member there, from the
       // branch interpolated linearly in s, else from the nearer end.
       const BvpProblem member = family_member(family, options.target);
       const double r = (options.target - s_now) / (s_next - s_now);
-      for (const BvpSolution& from :
-           {blend(current, next, r), r >= 0.5 ? next : current, r >= 0.5 ? current : next}) {
-        CollocationOptions member_options = collocation;
-        if (options.per_step) options.per_step(from.mesh.size(), member_options);
-        BvpSolution at = solve_bvp(member, from.mesh, from.y, from.p, member_options);
+      for (const BvpSolution& from : {along_secant(current, next, r - 1.0),
+                                      r >= 0.5 ? next : current, r >= 0.5 ? current : next}) {
+        BvpSolution at =
+            solve_bvp(member, from.mesh, from.y, from.p, options_from(from.mesh.size()));
         ++out.steps;
         const bool hit = solved(at);
         if (observe) observe(at, options.target, true);
@@ -169,13 +173,12 @@ ArclengthResult continue_by_arclength(const BvpProblem& family, const BvpSolutio
         }
         last_failure = at.message;
       }
-      last = std::move(current);
-      current = std::move(next);
-      return fail("the branch crosses s = " + std::to_string(options.target) +
-                  " but the member there failed: " + last_failure);
     }
     last = std::move(current);
     current = std::move(next);
+    if (crossed)
+      return fail("the branch crosses s = " + std::to_string(options.target) +
+                  " but the member there failed: " + last_failure);
     if (s_next < options.lowest || s_next > options.highest) {
       std::ostringstream why;
       why.precision(4);

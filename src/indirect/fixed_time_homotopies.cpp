@@ -61,6 +61,24 @@ double follow_fixed_time_homotopy(ocp::DifferentiableDynamics& dynamics,
       previous);
 }
 
+/// Where a homotopy in s stalled at `reached` with `previous` (s and solution) accepted before
+/// `now`: the stall of `family`, both solutions' p their parameter at(s); none before two such
+/// solutions (the holding motion that starts a moving target has no rates for the secant).
+template <class At>
+std::optional<HomotopyStall> stall_of(
+    bvp::BvpProblem family, const std::optional<std::pair<double, bvp::BvpSolution>>& previous,
+    double reached, const bvp::BvpSolution& now, At&& at) {
+  if (!(reached > 0.0) || !previous || previous->second.yp.cols() != previous->second.y.cols())
+    return std::nullopt;
+  HomotopyStall stall;
+  stall.family = std::move(family);
+  stall.before = previous->second;
+  stall.before.p = Eigen::VectorXd::Constant(1, at(previous->first));
+  stall.now = now;
+  stall.now.p = Eigen::VectorXd::Constant(1, at(reached));
+  return stall;
+}
+
 /// The fixed-time problems over T as one family in T, its only parameter: the free-time BVP
 /// without its H(T) row (bvp::continue_by_arclength).
 bvp::BvpProblem final_time_family(ocp::DifferentiableDynamics& dynamics,
@@ -222,20 +240,12 @@ bvp::BvpSolution fixed_time_by_moving_target(ocp::DifferentiableDynamics& dynami
       },
       log, now, failed, previous);
   if (reached >= 1.0) return now;
-  // Two solved steps (the holding motion that starts it has no rates) for an arclength to go on
-  // from.
-  if (stall && reached > 0.0 && previous &&
-      previous->second.yp.cols() == previous->second.y.cols()) {
-    HomotopyStall& at = stall->emplace();
-    at.family = moving_target_family(dynamics, problem, eps, T, from);
-    at.before = previous->second;
-    at.before.p = Eigen::VectorXd::Constant(1, previous->first);
-    at.now = now;
-    at.now.p = Eigen::VectorXd::Constant(1, reached);
+  if (stall && (*stall = stall_of(moving_target_family(dynamics, problem, eps, T, from), previous,
+                                  reached, now, [](double s) { return s; }))) {
     std::ostringstream what;
     what.precision(4);
     what << "the moving target's branch from s = " << reached;
-    at.what = what.str();
+    (*stall)->what = what.str();
   }
   // From the holding motion the failure itself is the answer; further on, the last target
   // reached (a solution of another problem, never a success).
@@ -280,23 +290,18 @@ bvp::BvpSolution stretch_time(ocp::DifferentiableDynamics& dynamics,
       },
       log, now, failed, previous);
   if (reached >= 1.0) return now;
-  if (stalls && reached > 0.0 && previous &&
-      previous->second.yp.cols() == previous->second.y.cols()) {
-    HomotopyStall at;
-    at.family = final_time_family(dynamics, problem, eps);
-    at.target = T;
-    at.lowest = std::min(from, T) / 16.0;
-    at.highest = 16.0 * std::max(from, T);
-    at.parameter_is_time = true;
-    at.before = previous->second;
-    at.before.p = Eigen::VectorXd::Constant(1, time_at(previous->first));
-    at.now = now;
-    at.now.p = Eigen::VectorXd::Constant(1, time_at(reached));
+  if (std::optional<HomotopyStall> at;
+      stalls &&
+      (at = stall_of(final_time_family(dynamics, problem, eps), previous, reached, now, time_at))) {
+    at->target = T;
+    at->lowest = std::min(from, T) / 16.0;
+    at->highest = 16.0 * std::max(from, T);
+    at->parameter_is_time = true;
     std::ostringstream what;
     what.precision(6);
     what << "the branch in T from " << time_at(reached) << " s";
-    at.what = what.str();
-    stalls->push_back(std::move(at));
+    at->what = what.str();
+    stalls->push_back(std::move(*at));
   }
   std::ostringstream why;
   why.precision(6);

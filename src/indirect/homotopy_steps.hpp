@@ -9,6 +9,7 @@
 #include <optional>
 #include <utility>
 
+#include "mintime/bvp/arclength_continuation.hpp"
 #include "mintime/bvp/collocation_solver.hpp"
 
 namespace mintime::indirect::detail {
@@ -45,13 +46,8 @@ class HomotopySteps {
 /// or where `before` has no rates for its cubic (a start that came from elsewhere).
 inline bvp::BvpSolution secant_guess(double s_before, const bvp::BvpSolution& before, double s_now,
                                      const bvp::BvpSolution& now, double s_next) {
-  bvp::BvpSolution guess = now;
-  if (!(std::abs(s_now - s_before) > 0.0) || before.yp.cols() != before.y.cols()) return guess;
-  const double r = (s_next - s_now) / (s_now - s_before);
-  const Trajectory cubic = before.trajectory();
-  for (std::size_t i = 0; i < now.mesh.size(); ++i)
-    guess.y.col(i) = now.y.col(i) + r * (now.y.col(i) - cubic.state(now.mesh[i]));
-  guess.p = now.p + r * (now.p - before.p);
+  if (!(std::abs(s_now - s_before) > 0.0) || before.yp.cols() != before.y.cols()) return now;
+  bvp::BvpSolution guess = bvp::along_secant(before, now, (s_next - s_now) / (s_now - s_before));
   if ((guess.p.size() > 0 && !(guess.p[0] > 0.0)) || !guess.y.allFinite()) return now;
   return guess;
 }

@@ -14,6 +14,11 @@
 
 namespace mintime::bvp {
 
+/// `to` + r (`to` - `from`) on to's mesh, `from` through its C1 cubic (it needs its rates): r > 0
+/// extrapolates along the secant through the two solutions, r in [-1, 0] interpolates between
+/// them (r = -1 is `from`). Their parameters likewise.
+BvpSolution along_secant(const BvpSolution& from, const BvpSolution& to, double r);
+
 /// A family member's problem: `family` takes s as its last unknown parameter and its boundary
 /// writes one row fewer than state_dim + parameter_dim; the member at s adds the row p.back() = s.
 BvpProblem family_member(const BvpProblem& family, double s);
