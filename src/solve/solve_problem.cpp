@@ -20,8 +20,11 @@ bool within(double value, double limit) {
   return std::isfinite(value) && value <= limit;
 }
 
-bool passes(const indirect::SolutionChecks& c, const io::ProblemChecks& limit) {
-  return within(c.final_state_error, limit.final_state_error) &&
+/// Every check within its limit, with `final_state_error` for the final state's (the one from the
+/// start, or the piecewise one).
+bool passes(const indirect::SolutionChecks& c, const io::ProblemChecks& limit,
+            double final_state_error) {
+  return within(final_state_error, limit.final_state_error) &&
          within(c.max_abs_hamiltonian, limit.hamiltonian) &&
          within(c.max_minimum_condition_violation, limit.minimum_condition);
 }
@@ -40,7 +43,7 @@ void check(BuiltProblem& built, SolveOutcome& out) {
   out.checks = indirect::check_solution(*built.dynamics, built.problem, out.solution);
   out.check_seconds += seconds_since(start);
   out.checked = true;
-  out.checks_passed = passes(out.checks, built.check_limits);
+  out.checks_passed = passes(out.checks, built.check_limits, out.checks.final_state_error);
 }
 
 /// Solves out.solution again from itself at `tolerance`, its log steps labelled and reported.
@@ -93,9 +96,7 @@ void accept_unstable_open_loop(const BuiltProblem& built, bool solved_again, Sol
   constexpr double kUnstableGrowth = 100.0;
   const io::ProblemChecks& limit = built.check_limits;
   const indirect::SolutionChecks& c = out.checks;
-  if (out.checks_passed || !within(c.piecewise_final_state_error, limit.final_state_error) ||
-      !within(c.max_abs_hamiltonian, limit.hamiltonian) ||
-      !within(c.max_minimum_condition_violation, limit.minimum_condition) ||
+  if (out.checks_passed || !passes(c, limit, c.piecewise_final_state_error) ||
       !(c.final_state_error >= kUnstableGrowth * c.piecewise_final_state_error))
     return;
   out.checks_passed = true;
